@@ -1,0 +1,32 @@
+# gb_add_package(NAME <name> SOURCES <...> DEPENDS <...>)
+#   One library target per package: packages/<name>/{include,src}. Target grainbridge_<name>,
+#   alias grainbridge::<name>. Our own code is compiled with -Wall -Wextra.
+function(gb_add_package)
+  cmake_parse_arguments(GB "" "NAME" "SOURCES;DEPENDS" ${ARGN})
+  add_library(grainbridge_${GB_NAME} ${GB_SOURCES})
+  add_library(grainbridge::${GB_NAME} ALIAS grainbridge_${GB_NAME})
+  target_include_directories(grainbridge_${GB_NAME} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  target_link_libraries(grainbridge_${GB_NAME} PUBLIC ${GB_DEPENDS})
+  target_compile_options(grainbridge_${GB_NAME} PRIVATE -Wall -Wextra)
+endfunction()
+
+# gb_add_unit_test(NAME <name> SOURCES <...> DEPENDS <...> [MPI_RANKS <n>])
+#   A GoogleTest executable registered with ctest; with MPI_RANKS it runs under mpiexec.
+function(gb_add_unit_test)
+  cmake_parse_arguments(GB "" "NAME;MPI_RANKS" "SOURCES;DEPENDS;LABELS" ${ARGN})
+  add_executable(${GB_NAME} ${GB_SOURCES})
+  target_link_libraries(${GB_NAME} PRIVATE ${GB_DEPENDS} grainbridge_test_main)
+  target_compile_options(${GB_NAME} PRIVATE -Wall -Wextra)
+  set_target_properties(${GB_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
+  if(GB_MPI_RANKS)
+    add_test(NAME ${GB_NAME}_np${GB_MPI_RANKS}
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${GB_MPI_RANKS} --oversubscribe
+              $<TARGET_FILE:${GB_NAME}>)
+    set_tests_properties(${GB_NAME}_np${GB_MPI_RANKS} PROPERTIES PROCESSORS ${GB_MPI_RANKS}
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" LABELS "${GB_LABELS}")
+  else()
+    add_test(NAME ${GB_NAME} COMMAND $<TARGET_FILE:${GB_NAME}>)
+    set_tests_properties(${GB_NAME} PROPERTIES LABELS "${GB_LABELS}")
+  endif()
+endfunction()

@@ -1,0 +1,3 @@
+# One library per physics or infrastructure module, in dependency order.
+add_subdirectory(core)
+add_subdirectory(dem)

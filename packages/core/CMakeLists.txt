@@ -1,0 +1,9 @@
+gb_add_package(NAME core
+  SOURCES
+    src/BoundaryConditions.cpp
+    src/ChainTopology.cpp
+    src/DofSplit.cpp
+    src/MechanicsModelEvaluator.cpp
+    src/ParameterChecks.cpp
+    src/TimeFunction.cpp
+  DEPENDS grainbridge::trilinos METIS::METIS)

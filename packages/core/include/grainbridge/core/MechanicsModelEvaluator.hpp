@@ -1,0 +1,127 @@
+#pragma once
+/// \file MechanicsModelEvaluator.hpp
+/// \brief The Thyra::ModelEvaluator of a chain module: residual of the semi-discrete equations of
+/// motion on the free dofs and their Jacobian.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Teuchos_Array.hpp>
+#include <Thyra_StateFuncModelEvaluatorBase.hpp>
+
+#include "grainbridge/core/BoundaryConditions.hpp"
+#include "grainbridge/core/CellKernel.hpp"
+#include "grainbridge/core/ChainTopology.hpp"
+#include "grainbridge/core/DofSplit.hpp"
+
+namespace grainbridge {
+
+/// \brief Energies of a state, summed over all ranks.
+struct ChainEnergies {
+  double kinetic = 0.0;    ///< T = 1/2 v^T M v over all dofs (seed eqs. 4, 22)
+  double potential = 0.0;  ///< U = sum of cell energies, 0 in the reference state
+};
+
+/// \brief Point fields of a state on the owned all-dof map (free and prescribed dofs together).
+struct ChainFields {
+  RCP<Vector> q, v, a;  ///< displacement, velocity, acceleration
+  RCP<Vector> internal; ///< f_int = dU/dq
+  RCP<Vector> external; ///< f_ext(t) from the Force conditions
+  RCP<Vector> inertia;  ///< M a
+  ChainEnergies energies;
+};
+
+/// \brief Model evaluator of one chain module (DE chain or micropolar FE).
+///
+/// Unknowns x are the free dofs Q (or D); prescribed dofs Q-hat come from the Displacement
+/// conditions. With lambda the load factor (parameter 0, "Load Factor", nominal 1):
+///
+///   f(x'', x, t, lambda) = M_ff x'' + M_fp qhat''(t) + f_int,f(x, qhat(t)) - lambda f_ext,f(t),
+///   qhat(t) = lambda g(t),
+///
+/// the free rows of seed eq. (2) / (20). W = W_x_dot_dot_coeff * M_ff + beta * K_ff with
+/// K = d f_int / dq (alpha multiplies a damping matrix; the elastic modules have none).
+/// Responses: g0 = [kinetic, potential] energy (kinetic needs x_dot), g1 = resultant reaction
+/// [R_x, R_y, R_rotation] summed over the prescribed dofs.
+/// Vectors and maps are Tpetra, distributed as the ChainTopology says.
+class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
+ public:
+  MechanicsModelEvaluator(const RCP<const ChainTopology>& topology,
+                          std::shared_ptr<const CellKernel> kernel,
+                          const BoundaryConditionSet& conditions, std::string moduleName);
+
+  /// \name Thyra::ModelEvaluator
+  //@{
+  RCP<const Thyra::VectorSpaceBase<double>> get_x_space() const override { return xSpace_; }
+  RCP<const Thyra::VectorSpaceBase<double>> get_f_space() const override { return xSpace_; }
+  RCP<const Thyra::VectorSpaceBase<double>> get_p_space(int l) const override;
+  RCP<const Teuchos::Array<std::string>> get_p_names(int l) const override;
+  RCP<const Thyra::VectorSpaceBase<double>> get_g_space(int j) const override;
+  Teuchos::ArrayView<const std::string> get_g_names(int j) const override;
+  Thyra::ModelEvaluatorBase::InArgs<double> getNominalValues() const override { return nominal_; }
+  Thyra::ModelEvaluatorBase::InArgs<double> createInArgs() const override;
+  RCP<Thyra::LinearOpBase<double>> create_W_op() const override;
+  void reportFinalPoint(const Thyra::ModelEvaluatorBase::InArgs<double>&, bool) override {}
+  //@}
+
+  /// Sets the nominal state (the initial guess of a static solve, the initial condition of a
+  /// transient one). Null vectors leave the entry as it is.
+  void setNominalState(const RCP<const Thyra::VectorBase<double>>& x,
+                       const RCP<const Thyra::VectorBase<double>>& xDot);
+
+  /// Fields and energies of the state (x, x', x'') at time t, for observers. Null x' or x''
+  /// count as zero for the free dofs.
+  ChainFields evaluateFields(const Thyra::VectorBase<double>& x,
+                             const Thyra::VectorBase<double>* xDot,
+                             const Thyra::VectorBase<double>* xDotDot, double t,
+                             double loadFactor = 1.0) const;
+
+  const ChainTopology& topology() const { return *topology_; }
+  const DofSplit& dofSplit() const { return *split_; }
+  const CellKernel& kernel() const { return *kernel_; }
+  const std::string& moduleName() const { return moduleName_; }
+  /// Is any dof of owned point \p point prescribed?
+  bool pointHasPrescribedDof(long long point) const;
+  /// Thyra vector space of the free dofs built on a Tpetra map.
+  RCP<const Thyra::VectorSpaceBase<double>> freeSpace() const { return xSpace_; }
+  /// Number of evaluations of f and W so far (diagnostics).
+  long long numResidualEvaluations() const { return numF_; }
+  long long numJacobianEvaluations() const { return numW_; }
+
+ private:
+  Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override;
+  void evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<double>& inArgs,
+                     const Thyra::ModelEvaluatorBase::OutArgs<double>& outArgs) const override;
+
+  /// all = [free; lambda g^(derivative)(t)] on the owned all-dof map.
+  void assembleAllDofs(const Vector* free, double t, double lambda, int derivative,
+                       Vector& all) const;
+  /// f_int on owned dofs (and the energy of owned cells); optionally adds beta*K + coeff*M
+  /// into the free-dof matrix W.
+  void assembleInternal(const Vector& qAll, Vector* fint, double* energy, CrsMatrix* W,
+                        double beta, double massCoeff) const;
+  /// inertia = M a on owned dofs.
+  void applyMass(const Vector& aAll, Vector& inertia) const;
+  void assembleExternal(double t, double lambda, Vector& fext) const;
+  /// Stops the run (RunError on every rank) if any entry of \p v is NaN or Inf.
+  void checkFinite(const Vector& v, double t, const char* what) const;
+
+  RCP<const ChainTopology> topology_;
+  std::shared_ptr<const CellKernel> kernel_;
+  BoundaryConditionSet conditions_;
+  std::string moduleName_;
+  RCP<const DofSplit> split_;
+  RCP<const Thyra::VectorSpaceBase<double>> xSpace_, pSpace_, g0Space_, g1Space_;
+  RCP<const CrsGraph> graph_;
+  Thyra::ModelEvaluatorBase::InArgs<double> nominal_;
+  /// Per owned all-dof: the Displacement condition prescribing it (null if free).
+  std::vector<const DofCondition*> prescribedBy_;
+  /// (owned all-dof lid, condition) of every Force condition on an owned dof.
+  std::vector<std::pair<LO, const DofCondition*>> loads_;
+  std::vector<double> pointMass_;  ///< lumped mass of owned points, kDofsPerPoint each
+  std::vector<std::string> g0Names_, g1Names_;
+  mutable long long numF_ = 0, numW_ = 0;
+};
+
+}  // namespace grainbridge

@@ -1,0 +1,65 @@
+#include "grainbridge/core/DofSplit.hpp"
+
+#include <Tpetra_Import.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "grainbridge/core/Errors.hpp"
+
+namespace grainbridge {
+
+DofSplit::DofSplit(const RCP<const Map>& allMap, const RCP<const Map>& overlapMap,
+                   const RCP<const Import>& importer, const std::vector<bool>& prescribed)
+    : allMap_(allMap), prescribed_(prescribed) {
+  const size_t n = allMap->getNodeNumElements();
+  if (prescribed.size() != n) throw std::logic_error("DofSplit: one flag per owned dof expected");
+  size_t nPresc = 0;
+  for (bool b : prescribed) nPresc += b ? 1 : 0;
+  const size_t nFree = n - nPresc;
+  const auto comm = allMap->getComm();
+  const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  freeMap_ = rcp(new Map(invalid, nFree, 0, comm));
+  prescribedMap_ = rcp(new Map(invalid, nPresc, 0, comm));
+
+  splitLid_.resize(n);
+  LO iFree = 0, iPresc = 0;
+  for (size_t i = 0; i < n; ++i) splitLid_[i] = prescribed[i] ? iPresc++ : iFree++;
+
+  // Free global id of every overlap dof: owners fill an owned vector, the importer spreads it.
+  // Global ids are below 2^53, so a double holds them exactly.
+  Vector owned(allMap), overlap(overlapMap);
+  {
+    auto v = owned.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t i = 0; i < n; ++i)
+      v(i, 0) = prescribed[i] ? -1.0 : static_cast<double>(freeMap_->getGlobalElement(splitLid_[i]));
+  }
+  overlap.doImport(owned, *importer, Tpetra::INSERT);
+  auto ov = overlap.getLocalViewHost(Tpetra::Access::ReadOnly);
+  overlapFreeGid_.resize(overlapMap->getNodeNumElements());
+  for (size_t i = 0; i < overlapFreeGid_.size(); ++i)
+    overlapFreeGid_[i] = static_cast<GO>(ov(i, 0));
+}
+
+void DofSplit::scatter(const Vector& free, const Vector& prescribed, Vector& all) const {
+  auto f = free.getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto p = prescribed.getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto a = all.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (size_t i = 0; i < prescribed_.size(); ++i)
+    a(i, 0) = prescribed_[i] ? p(splitLid_[i], 0) : f(splitLid_[i], 0);
+}
+
+void DofSplit::gatherFree(const Vector& all, Vector& free) const {
+  auto a = all.getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto f = free.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (size_t i = 0; i < prescribed_.size(); ++i)
+    if (!prescribed_[i]) f(splitLid_[i], 0) = a(i, 0);
+}
+
+void DofSplit::gatherPrescribed(const Vector& all, Vector& prescribed) const {
+  auto a = all.getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto p = prescribed.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (size_t i = 0; i < prescribed_.size(); ++i)
+    if (prescribed_[i]) p(splitLid_[i], 0) = a(i, 0);
+}
+
+}  // namespace grainbridge

@@ -1,0 +1,439 @@
+#include "grainbridge/core/MechanicsModelEvaluator.hpp"
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Thyra_TpetraLinearOp.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Thyra_VectorStdOps.hpp>
+#include <Tpetra_CrsGraph.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Import.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "grainbridge/core/Errors.hpp"
+
+namespace grainbridge {
+namespace {
+
+using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>;
+using MEB = Thyra::ModelEvaluatorBase;
+
+RCP<const Thyra::VectorSpaceBase<double>> replicatedSpace(int n, const RCP<const Comm>& comm) {
+  auto map = rcp(new Map(n, 0, comm, Tpetra::LocallyReplicated));
+  return Thyra::createVectorSpace<double, LO, GO, Node>(map);
+}
+
+RCP<const Vector> tpetraOf(const Thyra::VectorBase<double>& v) {
+  return Extract::getConstTpetraVector(Teuchos::rcpFromRef(v));
+}
+
+}  // namespace
+
+MechanicsModelEvaluator::MechanicsModelEvaluator(const RCP<const ChainTopology>& topology,
+                                                 std::shared_ptr<const CellKernel> kernel,
+                                                 const BoundaryConditionSet& conditions,
+                                                 std::string moduleName)
+    : topology_(topology),
+      kernel_(std::move(kernel)),
+      conditions_(conditions),
+      moduleName_(std::move(moduleName)) {
+  const ChainTopology& topo = *topology_;
+  const LO nOwned = static_cast<LO>(topo.ownedDofMap()->getNodeNumElements());
+  conditions_.checkConsistency(topo.numPoints());
+
+  // Free / prescribed split (seed: Q and Q-hat).
+  prescribedBy_.assign(nOwned, nullptr);
+  std::vector<bool> prescribed(nOwned, false);
+  for (const auto& c : conditions_.conditions()) {
+    if (!topo.ownsPoint(c.point)) continue;
+    const LO lid = topo.ownedDof(c.point, c.component);
+    if (c.kind == DofCondition::Kind::Displacement) {
+      prescribed[lid] = true;
+      prescribedBy_[lid] = &c;
+    } else {
+      loads_.emplace_back(lid, &c);
+    }
+  }
+  split_ = rcp(new DofSplit(topo.ownedDofMap(), topo.overlapDofMap(), topo.overlapImporter(),
+                            prescribed));
+  if (split_->numGlobalFree() == 0)
+    throw InputError(moduleName_ + ": every dof is prescribed; nothing is left to solve for");
+
+  xSpace_ = Thyra::createVectorSpace<double, LO, GO, Node>(split_->freeMap());
+  pSpace_ = replicatedSpace(1, topo.comm());
+  g0Space_ = replicatedSpace(2, topo.comm());
+  g1Space_ = replicatedSpace(kDofsPerPoint, topo.comm());
+  g0Names_ = {"kinetic energy", "potential energy"};
+  g1Names_ = {"reaction x", "reaction y", "reaction rotation"};
+
+  pointMass_.assign(static_cast<size_t>(nOwned), 0.0);
+  for (long long p = topo.firstOwnedPoint(); p < topo.firstOwnedPoint() + topo.numOwnedPoints(); ++p)
+    kernel_->pointMass(p, &pointMass_[topo.ownedDof(p, 0)]);
+
+  // Graph of W on the free dofs: every dof couples to the dofs of the cells around its point.
+  std::vector<std::set<GO>> rows(split_->freeMap()->getNodeNumElements());
+  for (long long c = topo.firstCell(); c < topo.firstCell() + topo.numLocalCells(); ++c) {
+    for (long long pr : {c, c + 1}) {
+      if (!topo.ownsPoint(pr)) continue;
+      for (int i = 0; i < kDofsPerPoint; ++i) {
+        const LO rl = topo.ownedDof(pr, i);
+        if (split_->isPrescribed(rl)) continue;
+        auto& row = rows[split_->splitLid(rl)];
+        for (long long pc : {c, c + 1})
+          for (int j = 0; j < kDofsPerPoint; ++j) {
+            const GO col = split_->freeGidOfOverlapDof(topo.overlapDof(pc, j));
+            if (col >= 0) row.insert(col);
+          }
+      }
+    }
+  }
+  // A point without cells (a one-particle chain) still has its diagonal (mass).
+  for (size_t r = 0; r < rows.size(); ++r) rows[r].insert(split_->freeMap()->getGlobalElement(r));
+  size_t maxPerRow = 1;
+  for (const auto& r : rows) maxPerRow = std::max(maxPerRow, r.size());
+  auto graph = rcp(new CrsGraph(split_->freeMap(), maxPerRow));
+  for (size_t r = 0; r < rows.size(); ++r) {
+    std::vector<GO> cols(rows[r].begin(), rows[r].end());
+    graph->insertGlobalIndices(split_->freeMap()->getGlobalElement(r),
+                               Teuchos::ArrayView<const GO>(cols.data(), cols.size()));
+  }
+  graph->fillComplete(split_->freeMap(), split_->freeMap());
+  graph_ = graph;
+
+  MEB::InArgs<double> nominal = createInArgs();
+  auto x0 = Thyra::createMember(xSpace_);
+  Thyra::assign(x0.ptr(), 0.0);
+  auto v0 = Thyra::createMember(xSpace_);
+  Thyra::assign(v0.ptr(), 0.0);
+  auto a0 = Thyra::createMember(xSpace_);
+  Thyra::assign(a0.ptr(), 0.0);
+  auto p0 = Thyra::createMember(pSpace_);
+  Thyra::assign(p0.ptr(), 1.0);
+  nominal.set_x(x0);
+  nominal.set_x_dot(v0);
+  nominal.set_x_dot_dot(a0);
+  nominal.set_p(0, p0);
+  nominal.set_t(0.0);
+  nominal.set_beta(1.0);
+  nominal.set_alpha(0.0);
+  nominal.set_W_x_dot_dot_coeff(0.0);
+  nominal_ = nominal;
+}
+
+RCP<const Thyra::VectorSpaceBase<double>> MechanicsModelEvaluator::get_p_space(int l) const {
+  TEUCHOS_TEST_FOR_EXCEPTION(l != 0, std::out_of_range, "parameter index must be 0");
+  return pSpace_;
+}
+
+RCP<const Teuchos::Array<std::string>> MechanicsModelEvaluator::get_p_names(int l) const {
+  TEUCHOS_TEST_FOR_EXCEPTION(l != 0, std::out_of_range, "parameter index must be 0");
+  return rcp(new Teuchos::Array<std::string>(1, "Load Factor"));
+}
+
+RCP<const Thyra::VectorSpaceBase<double>> MechanicsModelEvaluator::get_g_space(int j) const {
+  TEUCHOS_TEST_FOR_EXCEPTION(j < 0 || j > 1, std::out_of_range, "response index must be 0 or 1");
+  return j == 0 ? g0Space_ : g1Space_;
+}
+
+Teuchos::ArrayView<const std::string> MechanicsModelEvaluator::get_g_names(int j) const {
+  TEUCHOS_TEST_FOR_EXCEPTION(j < 0 || j > 1, std::out_of_range, "response index must be 0 or 1");
+  const auto& names = j == 0 ? g0Names_ : g1Names_;
+  return Teuchos::ArrayView<const std::string>(names.data(), names.size());
+}
+
+MEB::InArgs<double> MechanicsModelEvaluator::createInArgs() const {
+  MEB::InArgsSetup<double> in;
+  in.setModelEvalDescription(moduleName_);
+  in.set_Np(1);
+  in.setSupports(MEB::IN_ARG_x, true);
+  in.setSupports(MEB::IN_ARG_x_dot, true);
+  in.setSupports(MEB::IN_ARG_x_dot_dot, true);
+  in.setSupports(MEB::IN_ARG_t, true);
+  in.setSupports(MEB::IN_ARG_alpha, true);
+  in.setSupports(MEB::IN_ARG_beta, true);
+  in.setSupports(MEB::IN_ARG_W_x_dot_dot_coeff, true);
+  return in;
+}
+
+MEB::OutArgs<double> MechanicsModelEvaluator::createOutArgsImpl() const {
+  MEB::OutArgsSetup<double> out;
+  out.setModelEvalDescription(moduleName_);
+  out.set_Np_Ng(1, 2);
+  out.setSupports(MEB::OUT_ARG_f, true);
+  out.setSupports(MEB::OUT_ARG_W_op, true);
+  out.set_W_properties(MEB::DerivativeProperties(MEB::DERIV_LINEARITY_NONCONST, MEB::DERIV_RANK_FULL,
+                                                 true /*supportsAdjoint*/));
+  return out;
+}
+
+RCP<Thyra::LinearOpBase<double>> MechanicsModelEvaluator::create_W_op() const {
+  auto W = rcp(new CrsMatrix(graph_));
+  W->setAllToScalar(0.0);
+  W->fillComplete();
+  return Thyra::createLinearOp<double, LO, GO, Node>(
+      Teuchos::rcp_implicit_cast<Tpetra::Operator<double, LO, GO, Node>>(W), xSpace_, xSpace_);
+}
+
+void MechanicsModelEvaluator::setNominalState(const RCP<const Thyra::VectorBase<double>>& x,
+                                              const RCP<const Thyra::VectorBase<double>>& xDot) {
+  if (nonnull(x)) nominal_.set_x(x->clone_v());
+  if (nonnull(xDot)) nominal_.set_x_dot(xDot->clone_v());
+}
+
+bool MechanicsModelEvaluator::pointHasPrescribedDof(long long point) const {
+  for (int k = 0; k < kDofsPerPoint; ++k)
+    if (split_->isPrescribed(topology_->ownedDof(point, k))) return true;
+  return false;
+}
+
+void MechanicsModelEvaluator::assembleAllDofs(const Vector* free, double t, double lambda,
+                                              int derivative, Vector& all) const {
+  auto a = all.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  const size_t n = prescribedBy_.size();
+  if (free) {
+    auto f = free->getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (size_t i = 0; i < n; ++i)
+      if (!prescribedBy_[i]) a(i, 0) = f(split_->splitLid(static_cast<LO>(i)), 0);
+  } else {
+    for (size_t i = 0; i < n; ++i)
+      if (!prescribedBy_[i]) a(i, 0) = 0.0;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const DofCondition* c = prescribedBy_[i];
+    if (!c) continue;
+    const TimeFunction& g = *c->function;
+    a(i, 0) = lambda * (derivative == 0 ? g.value(t) : derivative == 1 ? g.rate(t)
+                                                                       : g.acceleration(t));
+  }
+}
+
+void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint, double* energy,
+                                               CrsMatrix* W, double beta,
+                                               double massCoeff) const {
+  const ChainTopology& topo = *topology_;
+  Vector qOv(topo.overlapDofMap());
+  qOv.doImport(qAll, *topo.overlapImporter(), Tpetra::INSERT);
+  auto q = qOv.getLocalViewHost(Tpetra::Access::ReadOnly);
+  constexpr int n = CellKernel::kCellDofs;
+
+  std::string failure;
+  double localEnergy = 0.0;
+  {
+    decltype(fint->getLocalViewHost(Tpetra::Access::ReadWrite)) f;
+    if (fint) {
+      fint->putScalar(0.0);
+      f = fint->getLocalViewHost(Tpetra::Access::ReadWrite);
+    }
+    double qc[n], grad[n], hess[n * n], mass[n * n], e = 0.0;
+    GO cols[n];
+    double vals[n];
+    const bool cellMass = W && massCoeff != 0.0 && kernel_->hasCellMass();
+    for (long long c = topo.firstCell(); c < topo.firstCell() + topo.numLocalCells(); ++c) {
+      for (int k = 0; k < kDofsPerPoint; ++k) {
+        qc[k] = q(topo.overlapDof(c, k), 0);
+        qc[kDofsPerPoint + k] = q(topo.overlapDof(c + 1, k), 0);
+      }
+      try {
+        kernel_->evaluateCell(c, qc, energy ? &e : nullptr, fint ? grad : nullptr,
+                              W ? hess : nullptr);
+      } catch (const RunError& err) {
+        failure = err.what();
+        break;
+      }
+      if (energy && topo.ownsCell(c)) localEnergy += e;
+      if (cellMass) kernel_->cellMass(c, mass);
+      for (int a = 0; a < 2; ++a) {
+        const long long pr = c + a;
+        if (!topo.ownsPoint(pr)) continue;
+        for (int i = 0; i < kDofsPerPoint; ++i) {
+          const int ri = a * kDofsPerPoint + i;
+          const LO rl = topo.ownedDof(pr, i);
+          if (fint) f(rl, 0) += grad[ri];
+          if (!W || split_->isPrescribed(rl)) continue;
+          int nc = 0;
+          for (int b = 0; b < 2; ++b)
+            for (int j = 0; j < kDofsPerPoint; ++j) {
+              const int cj = b * kDofsPerPoint + j;
+              const GO col = split_->freeGidOfOverlapDof(topo.overlapDof(c + b, j));
+              if (col < 0) continue;
+              cols[nc] = col;
+              vals[nc] = beta * hess[ri * n + cj] + (cellMass ? massCoeff * mass[ri * n + cj] : 0.0);
+              ++nc;
+            }
+          W->sumIntoGlobalValues(split_->freeMap()->getGlobalElement(split_->splitLid(rl)), nc,
+                                 vals, cols);
+        }
+      }
+    }
+  }
+  int localFailed = failure.empty() ? 0 : 1, anyFailed = 0;
+  Teuchos::reduceAll<int, int>(*topo.comm(), Teuchos::REDUCE_MAX, localFailed, Teuchos::outArg(anyFailed));
+  if (anyFailed)
+    throw RunError(moduleName_ + ": " +
+                   (failure.empty() ? std::string("a cell on another rank failed") : failure));
+  if (energy) Teuchos::reduceAll<int, double>(*topo.comm(), Teuchos::REDUCE_SUM, localEnergy, Teuchos::ptr(energy));
+  if (W && massCoeff != 0.0) {
+    for (size_t i = 0; i < pointMass_.size(); ++i) {
+      const LO lid = static_cast<LO>(i);
+      if (split_->isPrescribed(lid) || pointMass_[i] == 0.0) continue;
+      const GO g = split_->freeMap()->getGlobalElement(split_->splitLid(lid));
+      const double v = massCoeff * pointMass_[i];
+      W->sumIntoGlobalValues(g, 1, &v, &g);
+    }
+  }
+}
+
+void MechanicsModelEvaluator::applyMass(const Vector& aAll, Vector& inertia) const {
+  const ChainTopology& topo = *topology_;
+  {
+    auto a = aAll.getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto m = inertia.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t i = 0; i < pointMass_.size(); ++i) m(i, 0) = pointMass_[i] * a(i, 0);
+  }
+  if (!kernel_->hasCellMass()) return;
+  Vector aOv(topo.overlapDofMap());
+  aOv.doImport(aAll, *topo.overlapImporter(), Tpetra::INSERT);
+  auto a = aOv.getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto m = inertia.getLocalViewHost(Tpetra::Access::ReadWrite);
+  constexpr int n = CellKernel::kCellDofs;
+  double M[n * n], ac[n];
+  for (long long c = topo.firstCell(); c < topo.firstCell() + topo.numLocalCells(); ++c) {
+    kernel_->cellMass(c, M);
+    for (int k = 0; k < kDofsPerPoint; ++k) {
+      ac[k] = a(topo.overlapDof(c, k), 0);
+      ac[kDofsPerPoint + k] = a(topo.overlapDof(c + 1, k), 0);
+    }
+    for (int r = 0; r < 2; ++r) {
+      if (!topo.ownsPoint(c + r)) continue;
+      for (int i = 0; i < kDofsPerPoint; ++i) {
+        double s = 0.0;
+        for (int j = 0; j < n; ++j) s += M[(r * kDofsPerPoint + i) * n + j] * ac[j];
+        m(topo.ownedDof(c + r, i), 0) += s;
+      }
+    }
+  }
+}
+
+void MechanicsModelEvaluator::assembleExternal(double t, double lambda, Vector& fext) const {
+  fext.putScalar(0.0);
+  auto f = fext.getLocalViewHost(Tpetra::Access::ReadWrite);
+  for (const auto& [lid, c] : loads_) f(lid, 0) += lambda * c->function->value(t);
+}
+
+void MechanicsModelEvaluator::checkFinite(const Vector& v, double t, const char* what) const {
+  auto a = v.getLocalViewHost(Tpetra::Access::ReadOnly);
+  const auto& map = *v.getMap();
+  long long bad = std::numeric_limits<long long>::max();
+  for (size_t i = 0; i < a.extent(0); ++i)
+    if (!std::isfinite(a(i, 0))) {
+      bad = map.getGlobalElement(static_cast<LO>(i));
+      break;
+    }
+  long long firstBad = 0;
+  Teuchos::reduceAll<int, long long>(*topology_->comm(), Teuchos::REDUCE_MIN, bad, Teuchos::outArg(firstBad));
+  if (firstBad != std::numeric_limits<long long>::max()) {
+    std::ostringstream os;
+    os << moduleName_ << ": non-finite " << what << " at dof " << componentName(firstBad % kDofsPerPoint)
+       << " of " << kernel_->pointWord() << " " << firstBad / kDofsPerPoint << " (t = " << t << ")";
+    throw RunError(os.str());
+  }
+}
+
+void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
+                                            const MEB::OutArgs<double>& out) const {
+  const ChainTopology& topo = *topology_;
+  const auto allMap = topo.ownedDofMap();
+  const double t = in.get_t();
+  const double lambda = nonnull(in.get_p(0)) ? Thyra::get_ele(*in.get_p(0), 0) : 1.0;
+
+  const RCP<Thyra::VectorBase<double>> fOut = out.get_f();
+  const RCP<Thyra::LinearOpBase<double>> WOut = out.get_W_op();
+  const RCP<Thyra::VectorBase<double>> g0 = out.get_g(0), g1 = out.get_g(1);
+  TEUCHOS_TEST_FOR_EXCEPTION(is_null(in.get_x()), std::invalid_argument,
+                             moduleName_ << ": evalModel needs x");
+  const RCP<const Vector> x = tpetraOf(*in.get_x());
+  checkFinite(*x, t, "displacement");
+
+  Vector qAll(allMap);
+  assembleAllDofs(x.get(), t, lambda, 0, qAll);
+
+  const bool needForces = nonnull(fOut) || nonnull(g1);
+  Vector fint(allMap);
+  double potential = 0.0;
+  RCP<CrsMatrix> W;
+  if (nonnull(WOut)) {
+    W = Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(WOut), true);
+    W->resumeFill();
+    W->setAllToScalar(0.0);
+    ++numW_;
+  }
+  if (needForces || nonnull(g0) || nonnull(W))
+    assembleInternal(qAll, needForces ? &fint : nullptr, nonnull(g0) ? &potential : nullptr, W.get(),
+                     in.get_beta(), in.get_W_x_dot_dot_coeff());
+  if (nonnull(W)) W->fillComplete();
+
+  if (needForces) {
+    ++numF_;
+    Vector aAll(allMap), inertia(allMap), fext(allMap);
+    RCP<const Vector> xdd = nonnull(in.get_x_dot_dot()) ? tpetraOf(*in.get_x_dot_dot()) : Teuchos::null;
+    assembleAllDofs(xdd.get(), t, lambda, 2, aAll);
+    applyMass(aAll, inertia);
+    assembleExternal(t, lambda, fext);
+    // r = M a + f_int - f_ext (seed eq. 2 / 20)
+    Vector r(allMap);
+    r.update(1.0, inertia, 1.0, fint, 0.0);
+    r.update(-1.0, fext, 1.0);
+    if (nonnull(fOut)) {
+      const RCP<Vector> f = Extract::getTpetraVector(fOut);
+      split_->gatherFree(r, *f);
+      checkFinite(*f, t, "residual");
+    }
+    if (nonnull(g1)) {
+      double local[kDofsPerPoint] = {0, 0, 0}, global[kDofsPerPoint];
+      auto rv = r.getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (size_t i = 0; i < prescribedBy_.size(); ++i)
+        if (prescribedBy_[i]) local[i % kDofsPerPoint] += rv(i, 0);
+      Teuchos::reduceAll<int, double>(*topo.comm(), Teuchos::REDUCE_SUM, kDofsPerPoint, local, global);
+      for (int k = 0; k < kDofsPerPoint; ++k) Thyra::set_ele(k, global[k], g1.ptr());
+    }
+  }
+  if (nonnull(g0)) {
+    Vector vAll(allMap), mv(allMap);
+    RCP<const Vector> xd = nonnull(in.get_x_dot()) ? tpetraOf(*in.get_x_dot()) : Teuchos::null;
+    assembleAllDofs(xd.get(), t, lambda, 1, vAll);
+    applyMass(vAll, mv);
+    Thyra::set_ele(0, 0.5 * vAll.dot(mv), g0.ptr());
+    Thyra::set_ele(1, potential, g0.ptr());
+  }
+}
+
+ChainFields MechanicsModelEvaluator::evaluateFields(const Thyra::VectorBase<double>& x,
+                                                    const Thyra::VectorBase<double>* xDot,
+                                                    const Thyra::VectorBase<double>* xDotDot,
+                                                    double t, double lambda) const {
+  const auto allMap = topology_->ownedDofMap();
+  ChainFields fields;
+  fields.q = rcp(new Vector(allMap));
+  fields.v = rcp(new Vector(allMap));
+  fields.a = rcp(new Vector(allMap));
+  fields.internal = rcp(new Vector(allMap));
+  fields.external = rcp(new Vector(allMap));
+  fields.inertia = rcp(new Vector(allMap));
+  assembleAllDofs(tpetraOf(x).get(), t, lambda, 0, *fields.q);
+  assembleAllDofs(xDot ? tpetraOf(*xDot).get() : nullptr, t, lambda, 1, *fields.v);
+  assembleAllDofs(xDotDot ? tpetraOf(*xDotDot).get() : nullptr, t, lambda, 2, *fields.a);
+  assembleInternal(*fields.q, fields.internal.get(), &fields.energies.potential, nullptr, 0.0, 0.0);
+  assembleExternal(t, lambda, *fields.external);
+  applyMass(*fields.a, *fields.inertia);
+  Vector mv(allMap);
+  applyMass(*fields.v, mv);
+  fields.energies.kinetic = 0.5 * fields.v->dot(mv);
+  return fields;
+}
+
+}  // namespace grainbridge

@@ -1,0 +1,120 @@
+#include "grainbridge/core/TimeFunction.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/ParameterChecks.hpp"
+
+namespace grainbridge {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+class ConstantFunction final : public TimeFunction {
+ public:
+  explicit ConstantFunction(double v) : v_(v) {}
+  double value(double) const override { return v_; }
+  double rate(double) const override { return 0.0; }
+  double acceleration(double) const override { return 0.0; }
+
+ private:
+  double v_;
+};
+
+class RampFunction final : public TimeFunction {
+ public:
+  RampFunction(double v, double tr) : v_(v), tr_(tr) {}
+  double value(double t) const override { return t <= 0 ? 0.0 : v_ * std::min(t / tr_, 1.0); }
+  double rate(double t) const override { return (t >= 0 && t < tr_) ? v_ / tr_ : 0.0; }
+  double acceleration(double) const override { return 0.0; }
+
+ private:
+  double v_, tr_;
+};
+
+class SmoothRampFunction final : public TimeFunction {
+ public:
+  SmoothRampFunction(double v, double tr) : v_(v), tr_(tr) {}
+  double value(double t) const override {
+    const double s = clamp(t);
+    return v_ * s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+  }
+  double rate(double t) const override {
+    const double s = clamp(t);
+    return v_ / tr_ * 30.0 * s * s * (1.0 - s) * (1.0 - s);
+  }
+  double acceleration(double t) const override {
+    const double s = clamp(t);
+    return v_ / (tr_ * tr_) * 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s);
+  }
+
+ private:
+  double clamp(double t) const { return std::min(std::max(t / tr_, 0.0), 1.0); }
+  double v_, tr_;
+};
+
+class SineFunction final : public TimeFunction {
+ public:
+  SineFunction(double v, double f, double phase) : v_(v), w_(2.0 * kPi * f), phase_(phase) {}
+  double value(double t) const override { return v_ * std::sin(w_ * t + phase_); }
+  double rate(double t) const override { return v_ * w_ * std::cos(w_ * t + phase_); }
+  double acceleration(double t) const override { return -v_ * w_ * w_ * std::sin(w_ * t + phase_); }
+
+ private:
+  double v_, w_, phase_;
+};
+
+class HalfSinePulse final : public TimeFunction {
+ public:
+  HalfSinePulse(double v, double duration) : v_(v), w_(kPi / duration), d_(duration) {}
+  double value(double t) const override { return inside(t) ? v_ * std::sin(w_ * t) : 0.0; }
+  double rate(double t) const override { return inside(t) ? v_ * w_ * std::cos(w_ * t) : 0.0; }
+  double acceleration(double t) const override {
+    return inside(t) ? -v_ * w_ * w_ * std::sin(w_ * t) : 0.0;
+  }
+
+ private:
+  bool inside(double t) const { return t >= 0.0 && t < d_; }
+  double v_, w_, d_;
+};
+
+}  // namespace
+
+Teuchos::RCP<const Teuchos::ParameterList> TimeFunction::getValidParameters() {
+  static Teuchos::RCP<Teuchos::ParameterList> valid;
+  if (valid.is_null()) {
+    valid = Teuchos::rcp(new Teuchos::ParameterList("Function"));
+    Teuchos::setStringToIntegralParameter<int>(
+        "Type", "Constant", "Shape of g(t)",
+        Teuchos::tuple<std::string>("Constant", "Ramp", "Smooth Ramp", "Sine", "Half Sine Pulse"),
+        valid.get());
+    valid->set("Value", 0.0, "Amplitude (final value of a ramp), in the dof's units");
+    valid->set("Ramp Time", 1.0, "Ramp duration (> 0) for Ramp and Smooth Ramp");
+    valid->set("Frequency", 1.0, "Frequency in Hz (> 0) for Sine");
+    valid->set("Phase", 0.0, "Phase in radians for Sine");
+    valid->set("Duration", 1.0, "Pulse duration (> 0) for Half Sine Pulse");
+  }
+  return valid;
+}
+
+std::shared_ptr<const TimeFunction> TimeFunction::create(Teuchos::ParameterList& pl) {
+  validateAndSetDefaults(pl, *getValidParameters());
+  const std::string type = pl.get<std::string>("Type");
+  const double v = pl.get<double>("Value");
+  requireInRange(pl, "Value", v, -std::numeric_limits<double>::max(),
+                 std::numeric_limits<double>::max(), true);
+  if (type == "Constant") return std::make_shared<ConstantFunction>(v);
+  if (type == "Ramp") return std::make_shared<RampFunction>(v, getPositive(pl, "Ramp Time"));
+  if (type == "Smooth Ramp")
+    return std::make_shared<SmoothRampFunction>(v, getPositive(pl, "Ramp Time"));
+  if (type == "Sine")
+    return std::make_shared<SineFunction>(v, getPositive(pl, "Frequency"), pl.get<double>("Phase"));
+  if (type == "Half Sine Pulse")
+    return std::make_shared<HalfSinePulse>(v, getPositive(pl, "Duration"));
+  throw InputError("unknown function type \"" + type + "\" in " + pl.name());
+}
+
+}  // namespace grainbridge

@@ -1,0 +1,8 @@
+gb_add_package(NAME dem
+  SOURCES
+    src/HertzMindlinBond.cpp
+    src/LinearBond.cpp
+    src/ParticleChain.cpp
+    src/ParticleChainKernel.cpp
+    src/ParticleChainModel.cpp
+  DEPENDS grainbridge::core)

@@ -1,0 +1,34 @@
+#pragma once
+/// \file BondLaw.hpp
+/// \brief The elastic law of a glued contact between two neighbouring particles.
+
+#include <string>
+
+namespace grainbridge::dem {
+
+/// \brief Stored energy of one bond as a function of its relative displacements.
+///
+/// The relative kinematics of particles alpha (left) and beta (right) are
+///   dn = q_x^beta - q_x^alpha                           (normal opening),
+///   dt = q_y^beta - q_y^alpha - l_alpha omega^alpha - l_beta omega^beta  (tangential slip at the
+///        contact point, l the lever arms to the contact plane),
+///   dw = omega^beta - omega^alpha                       (relative rotation).
+/// A law gives U(dn, dt, dw), its gradient and Hessian; BondKinematics maps them to particle
+/// forces and stiffness (seed eqs. 1-4: f_int = dU/dQ).
+class BondLaw {
+ public:
+  struct Response {
+    double energy = 0.0;
+    double gradient[3] = {0, 0, 0};  ///< dU/d(dn, dt, dw): normal force, shear force, moment
+    double hessian[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};  ///< row-major
+  };
+
+  virtual ~BondLaw() = default;
+  /// Evaluates the law; returns false if the state is inadmissible (a separated Hertz contact).
+  virtual bool evaluate(double dn, double dt, double dw, Response& r) const = 0;
+  /// Small-displacement stiffnesses (k_n, k_t, k_b) at the reference state.
+  virtual void referenceStiffness(double k[3]) const = 0;
+  virtual std::string name() const = 0;
+};
+
+}  // namespace grainbridge::dem

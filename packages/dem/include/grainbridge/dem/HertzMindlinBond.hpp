@@ -1,0 +1,45 @@
+#pragma once
+/// \file HertzMindlinBond.hpp
+/// \brief Glued Hertz-Mindlin contact of two elastic spheres (Mindlin 1949), as in the seed.
+
+#include "grainbridge/dem/BondLaw.hpp"
+
+namespace grainbridge::dem {
+
+/// \brief Hyperelastic glued Hertz-Mindlin bond.
+///
+/// With the overlap delta = delta0 - dn and the contact radius a = sqrt(R* delta):
+///   normal force   F_n(delta) = 4/3 E* sqrt(R*) delta^(3/2),  k_n = dF_n/ddelta = 2 E* a,
+///   tangential     k_t(delta) = 8 G* a                         (Mindlin, no slip),
+///   bending        k_b(delta) = k_n a^2 / 4 = E* a^3 / 2        (bonded disc, I = pi a^4/4).
+/// The glue holds the spheres at the initial overlap delta0 and carries the Hertz preload
+/// F_n(delta0), so the reference state is in equilibrium. The stored energy is
+///   U = V(delta) - V(delta0) + F_n(delta0) dn + 1/2 k_t(delta) dt^2 + 1/2 k_b(delta) dw^2,
+///   V(delta) = 8/15 E* sqrt(R*) delta^(5/2),
+/// and forces and stiffness are its exact derivatives (docs/theory/dem-bonds.md). A bond whose
+/// overlap reaches delta <= 0 has separated: bond failure is not modelled, the run stops.
+class HertzMindlinBond final : public BondLaw {
+ public:
+  /// \param Estar effective modulus E*, \param Gstar effective shear modulus G*,
+  /// \param Rstar effective radius R*, \param delta0 initial (glued) overlap.
+  HertzMindlinBond(double Estar, double Gstar, double Rstar, double delta0);
+
+  /// E* = [(1-nu_a^2)/E_a + (1-nu_b^2)/E_b]^-1
+  static double effectiveModulus(double Ea, double nua, double Eb, double nub);
+  /// G* = [2(2-nu_a)(1+nu_a)/E_a + 2(2-nu_b)(1+nu_b)/E_b]^-1
+  static double effectiveShearModulus(double Ea, double nua, double Eb, double nub);
+  /// R* = R_a R_b / (R_a + R_b)
+  static double effectiveRadius(double Ra, double Rb) { return Ra * Rb / (Ra + Rb); }
+
+  bool evaluate(double dn, double dt, double dw, Response& r) const override;
+  void referenceStiffness(double k[3]) const override;
+  std::string name() const override { return "Hertz-Mindlin"; }
+  double initialOverlap() const { return delta0_; }
+  /// F_n(delta) = 4/3 E* sqrt(R*) delta^(3/2)
+  double normalForce(double delta) const;
+
+ private:
+  double Estar_, Gstar_, Rstar_, delta0_, sqrtR_, F0_, V0_;
+};
+
+}  // namespace grainbridge::dem

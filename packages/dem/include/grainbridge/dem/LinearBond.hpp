@@ -1,0 +1,25 @@
+#pragma once
+/// \file LinearBond.hpp
+/// \brief Linear springs for the normal, tangential and rotational relative motion.
+
+#include "grainbridge/dem/BondLaw.hpp"
+
+namespace grainbridge::dem {
+
+/// \brief U = 1/2 k_n dn^2 + 1/2 k_t dt^2 + 1/2 k_b dw^2, constant stiffnesses from the scene.
+///
+/// For verification (closed-form discrete solutions) and for comparison with other DE codes.
+class LinearBond final : public BondLaw {
+ public:
+  LinearBond(double kn, double kt, double kb) : k_{kn, kt, kb} {}
+  bool evaluate(double dn, double dt, double dw, Response& r) const override;
+  void referenceStiffness(double k[3]) const override {
+    for (int i = 0; i < 3; ++i) k[i] = k_[i];
+  }
+  std::string name() const override { return "Linear"; }
+
+ private:
+  double k_[3];
+};
+
+}  // namespace grainbridge::dem

@@ -1,0 +1,44 @@
+#pragma once
+/// \file ParticleChain.hpp
+/// \brief Geometry and material of a 1D chain of glued spheres, read from a scene.
+
+#include <memory>
+#include <vector>
+
+#include <Teuchos_ParameterList.hpp>
+
+#include "grainbridge/dem/BondLaw.hpp"
+
+namespace grainbridge::dem {
+
+/// \brief Particles along x: reference centres, radii, masses and the bond of each neighbour pair.
+///
+/// Scene sublist "Discrete Elements" (see getValidParameters() for every option). Particle i+1
+/// sits at x_i + R_i + R_{i+1} - delta0, with delta0 the bond's "Initial Overlap". Mass m = rho 4/3 pi R^3 and rotational inertia m_omega = 2/5 m R^2
+/// (seed eq. 1).
+class ParticleChain {
+ public:
+  /// Builds the chain from a validated "Discrete Elements" list (InputError on bad values).
+  explicit ParticleChain(Teuchos::ParameterList& deList);
+  /// The valid parameters of "Discrete Elements", with defaults and documentation.
+  static Teuchos::RCP<const Teuchos::ParameterList> getValidParameters();
+
+  long long numParticles() const { return static_cast<long long>(radius_.size()); }
+  double radius(long long i) const { return radius_[i]; }
+  double position(long long i) const { return x0_[i]; }
+  double mass(long long i) const { return mass_[i]; }
+  double rotationalInertia(long long i) const { return 0.4 * mass_[i] * radius_[i] * radius_[i]; }
+  /// Lever arms from the centres of particles i and i+1 to their contact plane: the plane of the
+  /// circle in which the two spheres intersect, so that l_alpha + l_beta equals the centre distance
+  /// and a rigid rotation produces no tangential slip (docs/theory/dem-bonds.md).
+  void leverArms(long long bond, double& la, double& lb) const;
+  const BondLaw& bond(long long i) const { return *bonds_[i]; }
+  double density() const { return density_; }
+
+ private:
+  std::vector<double> radius_, x0_, mass_;
+  std::vector<std::shared_ptr<const BondLaw>> bonds_;
+  double density_ = 0.0;
+};
+
+}  // namespace grainbridge::dem

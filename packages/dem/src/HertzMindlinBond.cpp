@@ -1,0 +1,62 @@
+#include "grainbridge/dem/HertzMindlinBond.hpp"
+
+#include <cmath>
+
+namespace grainbridge::dem {
+
+HertzMindlinBond::HertzMindlinBond(double Estar, double Gstar, double Rstar, double delta0)
+    : Estar_(Estar), Gstar_(Gstar), Rstar_(Rstar), delta0_(delta0), sqrtR_(std::sqrt(Rstar)) {
+  F0_ = normalForce(delta0_);
+  V0_ = 8.0 / 15.0 * Estar_ * sqrtR_ * std::pow(delta0_, 2.5);
+}
+
+double HertzMindlinBond::effectiveModulus(double Ea, double nua, double Eb, double nub) {
+  return 1.0 / ((1.0 - nua * nua) / Ea + (1.0 - nub * nub) / Eb);
+}
+
+double HertzMindlinBond::effectiveShearModulus(double Ea, double nua, double Eb, double nub) {
+  return 1.0 / (2.0 * (2.0 - nua) * (1.0 + nua) / Ea + 2.0 * (2.0 - nub) * (1.0 + nub) / Eb);
+}
+
+double HertzMindlinBond::normalForce(double delta) const {
+  return 4.0 / 3.0 * Estar_ * sqrtR_ * delta * std::sqrt(delta);
+}
+
+void HertzMindlinBond::referenceStiffness(double k[3]) const {
+  const double a = std::sqrt(Rstar_ * delta0_);
+  k[0] = 2.0 * Estar_ * a;
+  k[1] = 8.0 * Gstar_ * a;
+  k[2] = 0.5 * Estar_ * a * a * a;
+}
+
+bool HertzMindlinBond::evaluate(double dn, double dt, double dw, Response& r) const {
+  const double delta = delta0_ - dn;
+  if (!(delta > 0.0)) return false;
+  const double s = std::sqrt(delta);
+  const double R32 = Rstar_ * sqrtR_;
+  // Hertz potential V and its derivatives in delta.
+  const double V = 8.0 / 15.0 * Estar_ * sqrtR_ * delta * delta * s;
+  const double V1 = 4.0 / 3.0 * Estar_ * sqrtR_ * delta * s;  // F_n
+  const double V2 = 2.0 * Estar_ * sqrtR_ * s;                // k_n = 2 E* a
+  // k_t = 8 G* sqrt(R*) delta^(1/2) and k_b = 1/2 E* R*^(3/2) delta^(3/2), with derivatives.
+  const double kt = 8.0 * Gstar_ * sqrtR_ * s;
+  const double kt1 = 4.0 * Gstar_ * sqrtR_ / s;
+  const double kt2 = -2.0 * Gstar_ * sqrtR_ / (delta * s);
+  const double kb = 0.5 * Estar_ * R32 * delta * s;
+  const double kb1 = 0.75 * Estar_ * R32 * s;
+  const double kb2 = 0.375 * Estar_ * R32 / s;
+  // U(dn, dt, dw) with d/d(dn) = -d/d(delta).
+  r.energy = V - V0_ + F0_ * dn + 0.5 * kt * dt * dt + 0.5 * kb * dw * dw;
+  r.gradient[0] = -V1 + F0_ - 0.5 * kt1 * dt * dt - 0.5 * kb1 * dw * dw;
+  r.gradient[1] = kt * dt;
+  r.gradient[2] = kb * dw;
+  r.hessian[0] = V2 + 0.5 * kt2 * dt * dt + 0.5 * kb2 * dw * dw;
+  r.hessian[1] = r.hessian[3] = -kt1 * dt;
+  r.hessian[2] = r.hessian[6] = -kb1 * dw;
+  r.hessian[4] = kt;
+  r.hessian[5] = r.hessian[7] = 0.0;
+  r.hessian[8] = kb;
+  return true;
+}
+
+}  // namespace grainbridge::dem
