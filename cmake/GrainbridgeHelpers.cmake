@@ -8,7 +8,9 @@ function(gb_add_package)
   target_include_directories(grainbridge_${GB_NAME} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
   target_link_libraries(grainbridge_${GB_NAME} PUBLIC ${GB_DEPENDS})
-  target_compile_options(grainbridge_${GB_NAME} PRIVATE -Wall -Wextra)
+  # -Wno-stringop-overflow: GCC 12 false positive inside Piro/Teuchos templates (Piro_RythmosSolver_Def.hpp)
+  # instantiated in our translation units; it is not about our code.
+  target_compile_options(grainbridge_${GB_NAME} PRIVATE -Wall -Wextra -Wno-stringop-overflow)
 endfunction()
 
 # gb_add_unit_test(NAME <name> SOURCES <...> DEPENDS <...> [MPI_RANKS <n>])

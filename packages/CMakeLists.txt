@@ -1,3 +1,4 @@
 # One library per physics or infrastructure module, in dependency order.
 add_subdirectory(core)
 add_subdirectory(dem)
+add_subdirectory(solvers)

@@ -1,0 +1,51 @@
+#pragma once
+/// \file PiroStyleSolver.hpp
+/// \brief Common base of grainbridge's own solvers, shaped like Piro's.
+
+#include <Piro_ObserverBase.hpp>
+#include <Teuchos_ParameterList.hpp>
+#include <Thyra_ResponseOnlyModelEvaluatorBase.hpp>
+
+#include "grainbridge/solvers/SolverStatistics.hpp"
+
+namespace grainbridge::solvers {
+
+/// \brief A solver is itself a response-only model evaluator (as in Piro): its one parameter is
+/// the load factor of the underlying model, its one response (g0) the final state x.
+/// evalModel runs the whole solve and calls the Piro observer on every step with (x, x', x'', t).
+class PiroStyleSolver : public Thyra::ResponseOnlyModelEvaluatorBase<double> {
+ public:
+  PiroStyleSolver(const Teuchos::RCP<Thyra::ModelEvaluator<double>>& model,
+                  const Teuchos::RCP<Piro::ObserverBase<double>>& observer, std::string name);
+
+  Teuchos::RCP<const Thyra::VectorSpaceBase<double>> get_p_space(int l) const override;
+  Teuchos::RCP<const Thyra::VectorSpaceBase<double>> get_g_space(int j) const override;
+  Thyra::ModelEvaluatorBase::InArgs<double> getNominalValues() const override;
+  Thyra::ModelEvaluatorBase::InArgs<double> createInArgs() const override;
+
+  /// What the last evalModel did.
+  const SolverStatistics& statistics() const { return stats_; }
+  const Teuchos::RCP<Thyra::ModelEvaluator<double>>& model() const { return model_; }
+
+ protected:
+  /// The load factor to evaluate the model with: the solver's p0 if given, else the model's.
+  Teuchos::RCP<const Thyra::VectorBase<double>> loadFactor(
+      const Thyra::ModelEvaluatorBase::InArgs<double>& in) const;
+  /// Copies the final state into g0 if it was requested.
+  void returnFinalState(const Thyra::ModelEvaluatorBase::OutArgs<double>& out,
+                        const Thyra::VectorBase<double>& x) const;
+  void observe(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
+               const Thyra::VectorBase<double>& a, double t) const;
+
+  Teuchos::RCP<Thyra::ModelEvaluator<double>> model_;
+  Teuchos::RCP<Piro::ObserverBase<double>> observer_;
+  mutable SolverStatistics stats_;
+
+ private:
+  Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override;
+};
+
+/// Number of steps of size <= dt from t0 to t1 (at least 1), and the step that fits exactly.
+long long stepsToReach(double t0, double t1, double dt, double& fittedDt);
+
+}  // namespace grainbridge::solvers

@@ -1,0 +1,32 @@
+#pragma once
+/// \file SolverFactory.hpp
+/// \brief Picks the solver named by "Piro -> Solver Type": grainbridge's own where Piro 13.2's is
+/// missing or broken, Piro::SolverFactory otherwise.
+
+#include <Piro_ObserverBase.hpp>
+#include <Teuchos_ParameterList.hpp>
+#include <Thyra_ResponseOnlyModelEvaluatorBase.hpp>
+
+namespace grainbridge::solvers {
+
+/// \brief Solver Types:
+///  - "NOX": static load stepping, each step Piro::NOXSolver (LoadSteppingSolver);
+///  - "Central Difference", "Velocity Verlet": explicit (CentralDifferenceSolver);
+///  - "Newmark", "Trapezoid Rule": implicit (NewmarkSolver);
+///  - anything else ("LOCA", "Rythmos"): handed to Piro::SolverFactory unchanged.
+/// The "Piro" list's sublists "Stratimikos" (linear solver) and "Newton" (convergence test)
+/// apply to every solver grainbridge builds.
+class SolverFactory {
+ public:
+  Teuchos::RCP<Thyra::ResponseOnlyModelEvaluatorBase<double>> createSolver(
+      const Teuchos::RCP<Teuchos::ParameterList>& piroParams,
+      const Teuchos::RCP<Thyra::ModelEvaluator<double>>& model,
+      const Teuchos::RCP<Piro::ObserverBase<double>>& observer) const;
+
+  /// The valid top-level entries of "Piro" (sublists are validated by their solvers).
+  static Teuchos::RCP<const Teuchos::ParameterList> getValidParameters();
+  /// Is this Solver Type one of grainbridge's own?
+  static bool isOwnSolver(const std::string& solverType);
+};
+
+}  // namespace grainbridge::solvers

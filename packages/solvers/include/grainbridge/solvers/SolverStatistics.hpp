@@ -1,0 +1,24 @@
+#pragma once
+/// \file SolverStatistics.hpp
+/// \brief What a solver did, for summary.json and for tests.
+
+#include <string>
+#include <vector>
+
+namespace grainbridge::solvers {
+
+/// \brief Counters and figures of one solver run.
+struct SolverStatistics {
+  std::string solver;                ///< the Solver Type that ran
+  std::string origin;                ///< "Piro" or "grainbridge"
+  long long steps = 0;               ///< load or time steps taken
+  long long newtonIterations = 0;    ///< summed over all steps
+  long long maxNewtonIterations = 0; ///< of any single step
+  double timeStep = 0.0;             ///< transient solvers: the step used
+  double criticalTimeStep = 0.0;     ///< explicit solvers: 2 / omega_max of the initial state
+  double finalTime = 0.0;
+  /// Residual norm ||f|| before and after every Newton iteration of the last solve.
+  std::vector<double> lastResidualHistory;
+};
+
+}  // namespace grainbridge::solvers

@@ -1,0 +1,115 @@
+#include "grainbridge/solvers/CentralDifferenceSolver.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <Thyra_VectorStdOps.hpp>
+
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/solvers/CriticalTimeStep.hpp"
+#include "grainbridge/solvers/MassMatrixInverse.hpp"
+
+namespace grainbridge::solvers {
+
+using MEB = Thyra::ModelEvaluatorBase;
+
+Teuchos::RCP<const Teuchos::ParameterList> CentralDifferenceSolver::getValidParameters() {
+  auto valid = Teuchos::rcp(new Teuchos::ParameterList("Central Difference"));
+  valid->set("Initial Time", 0.0, "t_0 in s");
+  valid->set("Final Time", 1.0e-3, "t_end in s (> Initial Time)");
+  valid->set("Time Step", 0.0,
+             "dt in s; 0 means Critical Step Fraction * dt_crit. Shrunk to fit t_end exactly");
+  valid->set("Critical Step Fraction", 0.5, "dt / dt_crit when Time Step is 0 (> 0)");
+  valid->set("Allow Unstable Time Step", false,
+             "Run even if dt > dt_crit (the run then stops at the first non-finite state)");
+  valid->set("Maximum Steps", 10000000, "Refuse runs that would need more steps (>= 1)");
+  return valid;
+}
+
+CentralDifferenceSolver::CentralDifferenceSolver(
+    Teuchos::ParameterList& params, const Teuchos::RCP<Thyra::ModelEvaluator<double>>& model,
+    const Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>>& lows,
+    const Teuchos::RCP<Piro::ObserverBase<double>>& observer, const std::string& solverType)
+    : PiroStyleSolver(model, observer, solverType), lows_(lows) {
+  validateAndSetDefaults(params, *getValidParameters());
+  const double t0 = params.get<double>("Initial Time");
+  requireInRange(params, "Final Time", params.get<double>("Final Time"), t0,
+                 std::numeric_limits<double>::max());
+  getNonNegative(params, "Time Step");
+  getPositive(params, "Critical Step Fraction");
+  getIntInRange(params, "Maximum Steps", 1, std::numeric_limits<int>::max());
+  params_ = params;
+}
+
+void CentralDifferenceSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
+                                            const MEB::OutArgs<double>& outArgs) const {
+  const double t0 = params_.get<double>("Initial Time"), t1 = params_.get<double>("Final Time");
+  const auto nominal = model_->getNominalValues();
+  auto x = nominal.get_x()->clone_v();
+  auto v = nominal.get_x_dot()->clone_v();
+  auto a = Thyra::createMember(model_->get_x_space());
+  auto r = Thyra::createMember(model_->get_f_space());
+  Thyra::assign(a.ptr(), 0.0);
+
+  auto in = model_->createInArgs();
+  in.set_p(0, loadFactor(inArgs));
+  in.set_x(x);
+  in.set_x_dot(v);
+  in.set_x_dot_dot(a);  // zero: f then holds f_int - f_ext (+ prescribed inertia)
+  in.set_t(t0);
+  auto out = model_->createOutArgs();
+  out.set_f(r);
+
+  MassMatrixInverse Minv(*model_, in, lows_);
+  if (!Minv.isDiagonal())
+    throw InputError("\"" + stats_.solver + "\" is explicit and needs a diagonal (lumped) mass matrix");
+  stats_.criticalTimeStep = criticalTimeStep(*model_, in, *Minv.diagonal());
+  const double dtUser = params_.get<double>("Time Step");
+  double dt = dtUser > 0.0 ? dtUser : params_.get<double>("Critical Step Fraction") * stats_.criticalTimeStep;
+  if (!std::isfinite(dt)) dt = t1 - t0;
+  const long long n = stepsToReach(t0, t1, dt, dt);
+  if (dt > stats_.criticalTimeStep && !params_.get<bool>("Allow Unstable Time Step")) {
+    std::ostringstream os;
+    os << "time step dt = " << dt << " s exceeds the critical step dt_crit = "
+       << stats_.criticalTimeStep << " s of " << stats_.solver
+       << " (ratio " << dt / stats_.criticalTimeStep << "): allowed (0, " << stats_.criticalTimeStep
+       << "]; set \"Allow Unstable Time Step\" to run anyway";
+    throw InputError(os.str());
+  }
+  if (n > params_.get<int>("Maximum Steps")) {
+    std::ostringstream os;
+    os << stats_.solver << " would need " << n << " steps of dt = " << dt
+       << " s, more than \"Maximum Steps\" = " << params_.get<int>("Maximum Steps");
+    throw InputError(os.str());
+  }
+  stats_.timeStep = dt;
+  stats_.steps = 0;
+
+  // a_0 = -M^-1 f(x_0)
+  model_->evalModel(in, out);
+  Minv.apply(*r, *a);
+  Thyra::scale(-1.0, a.ptr());
+  observe(*x, *v, *a, t0);
+
+  auto zero = Thyra::createMember(model_->get_x_space());
+  Thyra::assign(zero.ptr(), 0.0);
+  in.set_x_dot_dot(zero);
+  for (long long k = 1; k <= n; ++k) {
+    const double t = t0 + static_cast<double>(k) * dt;
+    Thyra::Vp_StV(v.ptr(), 0.5 * dt, *a);
+    Thyra::Vp_StV(x.ptr(), dt, *v);
+    in.set_t(t);
+    model_->evalModel(in, out);
+    Minv.apply(*r, *a);
+    Thyra::scale(-1.0, a.ptr());
+    Thyra::Vp_StV(v.ptr(), 0.5 * dt, *a);
+    stats_.steps = k;
+    stats_.finalTime = t;
+    observe(*x, *v, *a, t);
+  }
+  returnFinalState(outArgs, *x);
+}
+
+}  // namespace grainbridge::solvers

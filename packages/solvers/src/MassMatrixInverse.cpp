@@ -1,0 +1,87 @@
+#include "grainbridge/solvers/MassMatrixInverse.hpp"
+
+#include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
+#include <Thyra_LinearOpWithSolveHelpers.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Thyra_VectorStdOps.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/Types.hpp"
+
+namespace grainbridge::solvers {
+
+using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>;
+
+namespace {
+
+/// Is every off-diagonal entry of the locally owned rows zero (on every rank)?
+bool isDiagonalMatrix(const CrsMatrix& M) {
+  int diagonal = 1;
+  const auto& rowMap = *M.getRowMap();
+  const auto& colMap = *M.getColMap();
+  for (LO r = 0; r < static_cast<LO>(rowMap.getNodeNumElements()) && diagonal; ++r) {
+    typename CrsMatrix::local_inds_host_view_type cols;
+    typename CrsMatrix::values_host_view_type vals;
+    M.getLocalRowView(r, cols, vals);
+    for (size_t k = 0; k < cols.extent(0); ++k)
+      if (colMap.getGlobalElement(cols(k)) != rowMap.getGlobalElement(r) && vals(k) != 0.0) {
+        diagonal = 0;
+        break;
+      }
+  }
+  int all = 0;
+  Teuchos::reduceAll<int, int>(*rowMap.getComm(), Teuchos::REDUCE_MIN, diagonal, Teuchos::outArg(all));
+  return all == 1;
+}
+
+}  // namespace
+
+MassMatrixInverse::MassMatrixInverse(
+    const Thyra::ModelEvaluator<double>& model, const Thyra::ModelEvaluatorBase::InArgs<double>& point,
+    const Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>>& lowsFactory) {
+  auto in = model.createInArgs();
+  in.setArgs(point, true);
+  in.set_alpha(0.0);
+  in.set_beta(0.0);
+  in.set_W_x_dot_dot_coeff(1.0);
+  auto out = model.createOutArgs();
+  auto Mop = model.create_W_op();
+  out.set_W_op(Mop);
+  model.evalModel(in, out);
+
+  auto tpetraOp = Extract::getConstTpetraOperator(Mop);
+  auto M = Teuchos::rcp_dynamic_cast<const CrsMatrix>(tpetraOp);
+  if (nonnull(M) && isDiagonalMatrix(*M)) {
+    auto d = rcp(new Vector(M->getRowMap()));
+    M->getLocalDiagCopy(*d);
+    {
+      auto v = d->getLocalViewHost(Tpetra::Access::ReadOnly);
+      int bad = 0, anyBad = 0;
+      for (size_t i = 0; i < v.extent(0); ++i) bad |= !(v(i, 0) > 0.0);
+      Teuchos::reduceAll<int, int>(*M->getComm(), Teuchos::REDUCE_MAX, bad, Teuchos::outArg(anyBad));
+      if (anyBad) throw RunError("the mass matrix has a zero or negative diagonal entry: a free dof without inertia cannot be integrated in time");
+    }
+    auto dinv = rcp(new Vector(M->getRowMap()));
+    dinv->reciprocal(*d);
+    diagonal_ = Thyra::createVector<double, LO, GO, Node>(d, model.get_x_space());
+    inverseDiagonal_ = Thyra::createVector<double, LO, GO, Node>(dinv, model.get_x_space());
+    return;
+  }
+  TEUCHOS_TEST_FOR_EXCEPTION(is_null(lowsFactory), std::logic_error,
+                             "MassMatrixInverse: a non-diagonal mass needs a linear solver");
+  lows_ = Thyra::linearOpWithSolve<double>(*lowsFactory, Mop);
+}
+
+void MassMatrixInverse::apply(const Thyra::VectorBase<double>& r, Thyra::VectorBase<double>& a) const {
+  if (nonnull(inverseDiagonal_)) {
+    Thyra::assign(Teuchos::ptrFromRef(a), 0.0);
+    Thyra::ele_wise_prod(1.0, *inverseDiagonal_, r, Teuchos::ptrFromRef(a));
+    return;
+  }
+  Thyra::assign(Teuchos::ptrFromRef(a), 0.0);
+  Thyra::solve<double>(*lows_, Thyra::NOTRANS, r, Teuchos::ptrFromRef(a));
+}
+
+}  // namespace grainbridge::solvers

@@ -1,0 +1,71 @@
+#include "grainbridge/solvers/PiroStyleSolver.hpp"
+
+#include <cmath>
+
+#include <Thyra_VectorStdOps.hpp>
+
+namespace grainbridge::solvers {
+
+using MEB = Thyra::ModelEvaluatorBase;
+
+PiroStyleSolver::PiroStyleSolver(const Teuchos::RCP<Thyra::ModelEvaluator<double>>& model,
+                                 const Teuchos::RCP<Piro::ObserverBase<double>>& observer,
+                                 std::string name)
+    : model_(model), observer_(observer) {
+  stats_.solver = std::move(name);
+  stats_.origin = "grainbridge";
+}
+
+Teuchos::RCP<const Thyra::VectorSpaceBase<double>> PiroStyleSolver::get_p_space(int l) const {
+  return model_->get_p_space(l);
+}
+
+Teuchos::RCP<const Thyra::VectorSpaceBase<double>> PiroStyleSolver::get_g_space(int j) const {
+  TEUCHOS_TEST_FOR_EXCEPTION(j != 0, std::out_of_range, "the only response is the final state");
+  return model_->get_x_space();
+}
+
+MEB::InArgs<double> PiroStyleSolver::getNominalValues() const {
+  auto in = createInArgs();
+  in.set_p(0, model_->getNominalValues().get_p(0));
+  return in;
+}
+
+MEB::InArgs<double> PiroStyleSolver::createInArgs() const {
+  MEB::InArgsSetup<double> in;
+  in.setModelEvalDescription(stats_.solver);
+  in.set_Np(1);
+  return in;
+}
+
+MEB::OutArgs<double> PiroStyleSolver::createOutArgsImpl() const {
+  MEB::OutArgsSetup<double> out;
+  out.setModelEvalDescription(stats_.solver);
+  out.set_Np_Ng(1, 1);
+  return out;
+}
+
+Teuchos::RCP<const Thyra::VectorBase<double>> PiroStyleSolver::loadFactor(
+    const MEB::InArgs<double>& in) const {
+  return nonnull(in.get_p(0)) ? in.get_p(0) : model_->getNominalValues().get_p(0);
+}
+
+void PiroStyleSolver::returnFinalState(const MEB::OutArgs<double>& out,
+                                       const Thyra::VectorBase<double>& x) const {
+  if (nonnull(out.get_g(0))) Thyra::V_V(out.get_g(0).ptr(), x);
+}
+
+void PiroStyleSolver::observe(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
+                              const Thyra::VectorBase<double>& a, double t) const {
+  if (nonnull(observer_)) observer_->observeSolution(x, v, a, t);
+}
+
+long long stepsToReach(double t0, double t1, double dt, double& fittedDt) {
+  const double span = t1 - t0;
+  long long n = static_cast<long long>(std::ceil(span / dt * (1.0 - 1.0e-12)));
+  if (n < 1) n = 1;
+  fittedDt = span / static_cast<double>(n);
+  return n;
+}
+
+}  // namespace grainbridge::solvers
