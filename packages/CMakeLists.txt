@@ -1,4 +1,5 @@
 # One library per physics or infrastructure module, in dependency order.
 add_subdirectory(core)
 add_subdirectory(dem)
+add_subdirectory(io)
 add_subdirectory(solvers)

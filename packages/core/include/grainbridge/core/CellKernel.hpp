@@ -26,6 +26,8 @@ class CellKernel {
   virtual std::string pointWord() const = 0;
   /// "bond" or "element", for messages.
   virtual std::string cellWord() const = 0;
+  /// Reference coordinate x0 of point \p point.
+  virtual double pointPosition(long long point) const = 0;
 
   /// Energy, gradient (kCellDofs) and row-major Hessian (kCellDofs^2) of cell \p cell at
   /// local state \p q; any output may be null. Throws RunError for an inadmissible state

@@ -23,6 +23,7 @@ class ParticleChainKernel final : public CellKernel {
 
   std::string pointWord() const override { return "particle"; }
   std::string cellWord() const override { return "bond"; }
+  double pointPosition(long long point) const override { return chain_->position(point); }
   void evaluateCell(long long cell, const double* q, double* energy, double* gradient,
                     double* hessian) const override;
   void pointMass(long long point, double* m) const override;

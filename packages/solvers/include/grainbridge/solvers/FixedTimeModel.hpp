@@ -6,11 +6,13 @@
 
 namespace grainbridge::solvers {
 
-/// \brief Delegates to a model, but evaluates it at time setTime() and reports
-/// setInitialGuess() as its nominal x.
+/// \brief The static problem of a second-order model at a fixed time: evaluates the model at
+/// t = setTime() with x' = x'' = 0 and W = df/dx (beta = 1, alpha = W_x_dot_dot_coeff = 0), and
+/// reports setInitialGuess() as its nominal x.
 ///
-/// Piro's NOXSolver forwards only the parameters to its model, not t, and starts from the
-/// model's nominal x; load stepping therefore solves this wrapper once per step.
+/// Piro's NOXSolver forwards only the parameters to its model, not t, starts from the model's
+/// nominal x, and NOX leaves beta at Thyra's default 0; load stepping therefore solves this
+/// wrapper once per step.
 class FixedTimeModel : public Thyra::ModelEvaluatorDelegatorBase<double> {
  public:
   explicit FixedTimeModel(const Teuchos::RCP<Thyra::ModelEvaluator<double>>& model)
@@ -28,6 +30,12 @@ class FixedTimeModel : public Thyra::ModelEvaluatorDelegatorBase<double> {
     auto inner = getUnderlyingModel()->createInArgs();
     inner.setArgs(in, true);
     inner.set_t(t_);
+    if (inner.supports(Thyra::ModelEvaluatorBase::IN_ARG_x_dot)) inner.set_x_dot(Teuchos::null);
+    if (inner.supports(Thyra::ModelEvaluatorBase::IN_ARG_x_dot_dot)) inner.set_x_dot_dot(Teuchos::null);
+    if (inner.supports(Thyra::ModelEvaluatorBase::IN_ARG_alpha)) inner.set_alpha(0.0);
+    if (inner.supports(Thyra::ModelEvaluatorBase::IN_ARG_beta)) inner.set_beta(1.0);
+    if (inner.supports(Thyra::ModelEvaluatorBase::IN_ARG_W_x_dot_dot_coeff))
+      inner.set_W_x_dot_dot_coeff(0.0);
     getUnderlyingModel()->evalModel(inner, out);
   }
 

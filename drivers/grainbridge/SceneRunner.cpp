@@ -1,0 +1,212 @@
+#include "SceneRunner.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <Teuchos_XMLParameterListHelpers.hpp>
+#include <Tpetra_Core.hpp>
+
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/dem/ParticleChainModel.hpp"
+#include "grainbridge/io/ChainOutputObserver.hpp"
+#include "grainbridge/io/RunSummary.hpp"
+#include "grainbridge/solvers/PiroStyleSolver.hpp"
+#include "grainbridge/solvers/SolverFactory.hpp"
+
+namespace grainbridge::app {
+namespace fs = std::filesystem;
+
+std::string SceneRunner::usage() {
+  return "usage: grainbridge SCENE.xml [--output DIR]\n"
+         "       grainbridge --help\n\n"
+         "Runs the scene SCENE.xml (a Teuchos XML ParameterList, see input/ and docs/scenes.md).\n"
+         "Outputs go to DIR, else to the scene's Output -> Directory, else to out/<scene name>:\n"
+         "  particles.csv  step,time,id,x0,qx,qy,omega,fx,fy,moment,role\n"
+         "  energy.csv     step,time,kinetic,potential,external_work,total\n"
+         "  summary.json   scene, solver, dofs, steps, Newton iterations, wall time, status\n"
+         "Exit codes: 0 done, 2 bad input (message names the parameter), 3 run stopped.\n"
+         "Run in parallel with: mpirun -np N grainbridge SCENE.xml\n";
+}
+
+Teuchos::RCP<const Teuchos::ParameterList> SceneRunner::getValidParameters() {
+  auto valid = Teuchos::rcp(new Teuchos::ParameterList("grainbridge"));
+  valid->set("Title", "", "One line saying what the scene models");
+  valid->sublist("Discrete Elements", false, "The DE chain module (see ParticleChain)")
+      .disableRecursiveValidation();
+  valid->sublist("Piro", false, "The solver (see SolverFactory)").disableRecursiveValidation();
+  Teuchos::ParameterList& out = valid->sublist("Output", false, "Where and how often to write");
+  out.set("Directory", "", "Output directory; empty: out/<scene file name>");
+  out.set("Interval", 1, "Write every this many steps (>= 1); the last step is always written");
+  return valid;
+}
+
+namespace {
+
+struct Arguments {
+  std::string scene, output;
+  bool help = false;
+};
+
+Arguments parse(int argc, char** argv) {
+  Arguments a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    if (s == "--help" || s == "-h") {
+      a.help = true;
+    } else if (s == "--output" || s == "-o") {
+      if (i + 1 >= argc) throw InputError("--output needs a directory");
+      a.output = argv[++i];
+    } else if (!s.empty() && s[0] == '-') {
+      throw InputError("unknown option " + s);
+    } else if (a.scene.empty()) {
+      a.scene = s;
+    } else {
+      throw InputError("more than one scene given: " + a.scene + " and " + s);
+    }
+  }
+  if (!a.help && a.scene.empty()) throw InputError("no scene given");
+  return a;
+}
+
+}  // namespace
+
+int SceneRunner::main(int argc, char** argv) {
+  auto comm = Tpetra::getDefaultComm();
+  const bool root = comm->getRank() == 0;
+  const auto start = std::chrono::steady_clock::now();
+  Arguments args;
+  try {
+    args = parse(argc, argv);
+  } catch (const InputError& e) {
+    if (root) std::cerr << "grainbridge: " << e.what() << "\n\n" << usage();
+    return kExitInputError;
+  }
+  if (args.help) {
+    if (root) std::cout << usage();
+    return kExitSuccess;
+  }
+
+  // ---- Input: everything is validated before anything is written.
+  Teuchos::RCP<Teuchos::ParameterList> scene;
+  Teuchos::RCP<dem::ParticleChainModel> model;
+  Teuchos::RCP<io::ChainOutputObserver> observer;
+  Teuchos::RCP<Thyra::ResponseOnlyModelEvaluatorBase<double>> solver;
+  std::string outDir;
+  bool createdOutDir = false;
+  try {
+    if (!fs::exists(args.scene)) throw InputError("scene file " + args.scene + " does not exist");
+    try {
+      scene = Teuchos::getParametersFromXmlFile(args.scene);
+    } catch (const std::exception& e) {
+      throw InputError("cannot read scene " + args.scene + " as a Teuchos XML ParameterList:\n" + e.what());
+    }
+    scene->setName("grainbridge");
+    validateAndSetDefaults(*scene, *getValidParameters());
+    const int interval = getIntInRange(scene->sublist("Output"), "Interval", 1, 1 << 30);
+    if (!scene->isSublist("Discrete Elements") || scene->sublist("Discrete Elements").numParams() == 0)
+      throw InputError("the scene has no module: add a \"Discrete Elements\" sublist");
+    model = Teuchos::rcp(new dem::ParticleChainModel(scene->sublist("Discrete Elements"), comm));
+    outDir = !args.output.empty() ? args.output : scene->sublist("Output").get<std::string>("Directory");
+    if (outDir.empty()) outDir = "out/" + fs::path(args.scene).stem().string();
+    observer = Teuchos::rcp(new io::ChainOutputObserver(
+        model, outDir, {"particles.csv", {"qx", "qy", "omega"}, {"fx", "fy", "moment"}}, interval));
+    auto piro = Teuchos::sublist(scene, "Piro");
+    solver = solvers::SolverFactory().createSolver(piro, model, observer);
+    if (root && !fs::exists(outDir)) {
+      fs::create_directories(outDir);
+      createdOutDir = true;
+    }
+    comm->barrier();
+  } catch (const std::exception& e) {
+    if (root) std::cerr << "grainbridge: input error: " << e.what() << "\n";
+    return kExitInputError;
+  }
+
+  // ---- Run.
+  const auto* own = dynamic_cast<const solvers::PiroStyleSolver*>(solver.get());
+  const std::string solverType = scene->sublist("Piro").get<std::string>("Solver Type");
+  io::RunSummary summary;
+  summary.set("scene", args.scene);
+  summary.set("title", scene->get<std::string>("Title"));
+  summary.set("module", model->moduleName());
+  summary.set("solver", solverType);
+  summary.set("solver_origin", own ? own->statistics().origin : std::string("Piro"));
+  summary.set("ranks", static_cast<long long>(comm->getSize()));
+  summary.set("particles", model->topology().numPoints());
+  summary.set("dofs", static_cast<long long>(model->topology().numPoints() * kDofsPerPoint));
+  summary.set("free_dofs", static_cast<long long>(model->dofSplit().numGlobalFree()));
+  summary.set("prescribed_dofs", static_cast<long long>(model->dofSplit().numGlobalPrescribed()));
+  int code = kExitSuccess;
+  std::string message;
+  try {
+    auto in = solver->createInArgs();
+    auto out = solver->createOutArgs();
+    solver->evalModel(in, out);
+  } catch (const InputError& e) {
+    code = kExitInputError;
+    message = e.what();
+  } catch (const std::exception& e) {
+    code = kExitRunError;
+    message = e.what();
+  }
+  int worst = 0;
+  Teuchos::reduceAll<int, int>(*comm, Teuchos::REDUCE_MAX, code, Teuchos::outArg(worst));
+  code = worst;
+  if (code == kExitInputError) {
+    // Refused before the first step (e.g. an unstable time step): leave nothing behind.
+    if (root) {
+      std::cerr << "grainbridge: input error: " << (message.empty() ? "(see other ranks)" : message) << "\n";
+      if (createdOutDir && fs::is_empty(outDir)) fs::remove(outDir);
+    }
+    return code;
+  }
+  observer->finish();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (own) {
+    const auto& st = own->statistics();
+    summary.set("steps", st.steps);
+    summary.set("newton_iterations", st.newtonIterations);
+    summary.set("max_newton_iterations_per_step", st.maxNewtonIterations);
+    if (st.timeStep > 0) summary.set("time_step", st.timeStep);
+    if (st.criticalTimeStep > 0) summary.set("critical_time_step", st.criticalTimeStep);
+    summary.set("final_time", st.finalTime);
+    if (!st.lastResidualHistory.empty()) summary.set("last_residual_history", st.lastResidualHistory);
+  }
+  summary.set("kinetic_energy", observer->lastEnergies().kinetic);
+  summary.set("potential_energy", observer->lastEnergies().potential);
+  summary.set("external_work", observer->externalWork());
+  summary.set("max_relative_energy_error", observer->maxRelativeEnergyError());
+  summary.set("wall_time_s", wall);
+  summary.set("status", code == kExitSuccess ? "completed" : "stopped");
+  if (code != kExitSuccess) summary.set("message", message);
+  if (root) {
+    summary.write(outDir + "/summary.json");
+    std::ostream& os = code == kExitSuccess ? std::cout : std::cerr;
+    os << "grainbridge: " << scene->get<std::string>("Title") << "\n"
+       << "  module  " << model->moduleName() << ": " << model->topology().numPoints()
+       << " particles, " << model->dofSplit().numGlobalFree() << " free and "
+       << model->dofSplit().numGlobalPrescribed() << " prescribed dofs, " << comm->getSize()
+       << " rank(s)\n"
+       << "  solver  " << solverType << " (" << (own ? own->statistics().origin : "Piro") << ")";
+    if (own) {
+      const auto& st = own->statistics();
+      os << ", " << st.steps << " steps";
+      if (st.newtonIterations) os << ", " << st.newtonIterations << " Newton iterations";
+      if (st.criticalTimeStep > 0)
+        os << "\n  critical time step " << std::setprecision(6) << st.criticalTimeStep
+           << " s, time step " << st.timeStep << " s";
+    }
+    os << "\n  energy  |T + U - W_ext - E_0| / max(T + U) = " << std::setprecision(3)
+       << observer->maxRelativeEnergyError() << "\n"
+       << "  outputs " << outDir << "/{particles.csv, energy.csv, summary.json}\n";
+    if (code != kExitSuccess) os << "grainbridge: run stopped: " << message << "\n";
+  }
+  return code;
+}
+
+}  // namespace grainbridge::app

@@ -1,0 +1,26 @@
+#pragma once
+/// \file SceneRunner.hpp
+/// \brief The grainbridge driver: scene in, outputs out.
+
+#include <string>
+
+#include <Teuchos_ParameterList.hpp>
+
+namespace grainbridge::app {
+
+/// \brief Reads a scene, validates it against every module's valid parameters, builds the
+/// modules, runs the solver named by "Piro -> Solver Type" and writes the outputs.
+///
+/// Exit codes: 0 success, 2 bad input (nothing that looks like a result is left behind),
+/// 3 a run that stopped (the steps up to the last good state are written, summary.json says why).
+class SceneRunner {
+ public:
+  /// The valid top-level entries of a scene; module and solver sublists are validated by them.
+  static Teuchos::RCP<const Teuchos::ParameterList> getValidParameters();
+  /// Runs the command line; returns the exit code.
+  static int main(int argc, char** argv);
+  /// Usage text of `grainbridge --help`.
+  static std::string usage();
+};
+
+}  // namespace grainbridge::app

@@ -1,0 +1,74 @@
+#pragma once
+/// \file ChainOutputObserver.hpp
+/// \brief Writes the point table and the energy balance of a chain module while a solver runs.
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <Piro_ObserverBase.hpp>
+
+#include "grainbridge/core/MechanicsModelEvaluator.hpp"
+
+namespace grainbridge::io {
+
+/// \brief Names of a module's output table.
+struct PointTableLayout {
+  std::string fileName;                 ///< "particles.csv" or "nodes.csv"
+  std::string displacementColumns[3];  ///< e.g. qx, qy, omega
+  std::string forceColumns[3];         ///< e.g. fx, fy, moment
+};
+
+/// \brief Piro observer of a chain module.
+///
+/// Every observed step updates the external work by the trapezoidal rule,
+///   W_ext += 1/2 (F_n + F_{n+1}) . (q_{n+1} - q_n),
+/// with F the force the surroundings apply: f_ext on free dofs, the reaction M a + f_int on
+/// prescribed dofs. Every Output Interval steps (and at the end, see finish()) rank 0 appends
+///  - to the point table: step,time,id,x0,<displacements>,<internal forces>,role
+///    (role: prescribed if any dof of the point is prescribed, else free);
+///  - to energy.csv: step,time,kinetic,potential,external_work,total (total = T + U - W_ext,
+///    constant for a conservative integrator).
+class ChainOutputObserver : public Piro::ObserverBase<double> {
+ public:
+  ChainOutputObserver(Teuchos::RCP<const MechanicsModelEvaluator> model, const std::string& directory,
+                      PointTableLayout layout, int interval);
+
+  using Piro::ObserverBase<double>::observeSolution;
+  void observeSolution(const Thyra::VectorBase<double>& x) override;
+  void observeSolution(const Thyra::VectorBase<double>& x, double t) override;
+  void observeSolution(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                       double t) override;
+  void observeSolution(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                       const Thyra::VectorBase<double>& xDotDot, double t) override;
+
+  /// Writes the last observed step if the interval skipped it, and flushes the files.
+  void finish();
+
+  long long stepsObserved() const { return step_ + 1; }
+  const ChainEnergies& lastEnergies() const { return last_.energies; }
+  double externalWork() const { return externalWork_; }
+  /// Largest |T + U - W_ext - (T + U - W_ext)_0| seen, relative to max(T + U) seen.
+  double maxRelativeEnergyError() const;
+
+ private:
+  void write(const ChainFields& f, double t);
+  /// Opens the files on the first write, so that a run refused before its first step leaves none.
+  void open();
+  RCP<Vector> gather(const Vector& v) const;
+  RCP<Vector> environmentForce(const ChainFields& f) const;
+
+  Teuchos::RCP<const MechanicsModelEvaluator> model_;
+  PointTableLayout layout_;
+  int interval_;
+  std::string directory_;
+  std::ofstream points_, energy_;
+  long long step_ = -1, lastWritten_ = -1;
+  double lastTime_ = 0.0, externalWork_ = 0.0, total0_ = 0.0, maxTotalError_ = 0.0,
+         maxMechanical_ = 0.0;
+  ChainFields last_;
+  RCP<Vector> lastEnvForce_;
+  std::vector<int> rolePrescribed_;  ///< on rank 0: 1 if the point has a prescribed dof
+};
+
+}  // namespace grainbridge::io
