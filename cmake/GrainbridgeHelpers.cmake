@@ -13,22 +13,29 @@ function(gb_add_package)
   target_compile_options(grainbridge_${GB_NAME} PRIVATE -Wall -Wextra -Wno-stringop-overflow)
 endfunction()
 
-# gb_add_unit_test(NAME <name> SOURCES <...> DEPENDS <...> [MPI_RANKS <n>])
-#   A GoogleTest executable registered with ctest; with MPI_RANKS it runs under mpiexec.
+# gb_add_unit_test(NAME <name> SOURCES <...> DEPENDS <...> [MPI_RANKS <n>...] [LABELS <...>])
+#   A GoogleTest executable registered with ctest once per entry of MPI_RANKS (default 1);
+#   entries > 1 run under mpiexec and are named <name>_np<n>.
 function(gb_add_unit_test)
-  cmake_parse_arguments(GB "" "NAME;MPI_RANKS" "SOURCES;DEPENDS;LABELS" ${ARGN})
+  cmake_parse_arguments(GB "" "NAME" "SOURCES;DEPENDS;LABELS;MPI_RANKS" ${ARGN})
   add_executable(${GB_NAME} ${GB_SOURCES})
   target_link_libraries(${GB_NAME} PRIVATE ${GB_DEPENDS} grainbridge_test_main)
-  target_compile_options(${GB_NAME} PRIVATE -Wall -Wextra)
+  target_compile_options(${GB_NAME} PRIVATE -Wall -Wextra -Wno-stringop-overflow)
   set_target_properties(${GB_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
-  if(GB_MPI_RANKS)
-    add_test(NAME ${GB_NAME}_np${GB_MPI_RANKS}
-      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${GB_MPI_RANKS} --oversubscribe
-              $<TARGET_FILE:${GB_NAME}>)
-    set_tests_properties(${GB_NAME}_np${GB_MPI_RANKS} PROPERTIES PROCESSORS ${GB_MPI_RANKS}
-      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" LABELS "${GB_LABELS}")
-  else()
-    add_test(NAME ${GB_NAME} COMMAND $<TARGET_FILE:${GB_NAME}>)
-    set_tests_properties(${GB_NAME} PROPERTIES LABELS "${GB_LABELS}")
+  if(NOT GB_MPI_RANKS)
+    set(GB_MPI_RANKS 1)
   endif()
+  foreach(np IN LISTS GB_MPI_RANKS)
+    if(np EQUAL 1)
+      add_test(NAME ${GB_NAME} COMMAND $<TARGET_FILE:${GB_NAME}>)
+      set(test_name ${GB_NAME})
+    else()
+      set(test_name ${GB_NAME}_np${np})
+      add_test(NAME ${test_name}
+        COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
+                $<TARGET_FILE:${GB_NAME}>)
+    endif()
+    set_tests_properties(${test_name} PROPERTIES PROCESSORS ${np} LABELS "${GB_LABELS}"
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
 endfunction()

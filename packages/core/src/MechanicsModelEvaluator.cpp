@@ -28,6 +28,21 @@ RCP<const Thyra::VectorSpaceBase<double>> replicatedSpace(int n, const RCP<const
   return Thyra::createVectorSpace<double, LO, GO, Node>(map);
 }
 
+/// The message of the lowest rank that failed (empty if none did), known on every rank, so that
+/// all ranks stop together with the same explanation.
+std::string agreeOnFailure(const Comm& comm, const std::string& local) {
+  const int me = local.empty() ? comm.getSize() : comm.getRank();
+  int first = 0;
+  Teuchos::reduceAll<int, int>(comm, Teuchos::REDUCE_MIN, me, Teuchos::outArg(first));
+  if (first == comm.getSize()) return std::string();
+  int length = static_cast<int>(local.size());
+  Teuchos::broadcast<int, int>(comm, first, Teuchos::outArg(length));
+  std::string message(local);
+  message.resize(static_cast<size_t>(length));
+  Teuchos::broadcast<int, char>(comm, first, length, message.data());
+  return message;
+}
+
 RCP<const Vector> tpetraOf(const Thyra::VectorBase<double>& v) {
   return Extract::getConstTpetraVector(Teuchos::rcpFromRef(v));
 }
@@ -271,11 +286,8 @@ void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint,
       }
     }
   }
-  int localFailed = failure.empty() ? 0 : 1, anyFailed = 0;
-  Teuchos::reduceAll<int, int>(*topo.comm(), Teuchos::REDUCE_MAX, localFailed, Teuchos::outArg(anyFailed));
-  if (anyFailed)
-    throw RunError(moduleName_ + ": " +
-                   (failure.empty() ? std::string("a cell on another rank failed") : failure));
+  failure = agreeOnFailure(*topo.comm(), failure);
+  if (!failure.empty()) throw RunError(moduleName_ + ": " + failure);
   if (energy) Teuchos::reduceAll<int, double>(*topo.comm(), Teuchos::REDUCE_SUM, localEnergy, Teuchos::ptr(energy));
   if (W && massCoeff != 0.0) {
     for (size_t i = 0; i < pointMass_.size(); ++i) {
