@@ -1,1 +1,2 @@
 add_subdirectory(grainbridge)
+add_subdirectory(bench)

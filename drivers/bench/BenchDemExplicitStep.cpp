@@ -1,0 +1,446 @@
+/// \file BenchDemExplicitStep.cpp
+/// \brief Cost of one explicit central-difference step of an N-particle DE chain (issue 2):
+/// through the Thyra::ModelEvaluator of grainbridge::dem::ParticleChainModel, and as a plain C++
+/// loop over std::vector<double> with the same physics (Linear bond law, same lever arms, same
+/// bond kinematics, same lumped masses, particle 0 clamped).
+///
+/// One step (both paths): v += dt/2 a; x += dt v; f = f(x, x'' = 0, t); a = -M^-1 f; v += dt/2 a.
+///
+/// Before a size is benchmarked, both paths are built (plain loop first, then the model), their
+/// resident-set growth is measured, they run 10 steps from the same initial velocity field, and the
+/// run aborts unless their states agree to 1e-12 (relative, max norm). The benchmarks then keep
+/// stepping these states. At the end a table "N, ME ns/step, plain ns/step, ..." is printed.
+///
+/// Run: build/bin/bench_dem_explicit_step --benchmark_min_time=0.2
+
+#include <malloc.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include <Teuchos_Array.hpp>
+#include <Teuchos_ParameterList.hpp>
+#include <Thyra_ModelEvaluatorBase.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Thyra_VectorStdOps.hpp>
+#include <Tpetra_Core.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "grainbridge/dem/ParticleChainModel.hpp"
+#include "grainbridge/solvers/CriticalTimeStep.hpp"
+#include "grainbridge/solvers/MassMatrixInverse.hpp"
+
+namespace {
+
+using grainbridge::GO;
+using grainbridge::LO;
+using grainbridge::RCP;
+using grainbridge::dem::ParticleChainModel;
+using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, grainbridge::Node>;
+using ThyraVector = Thyra::VectorBase<double>;
+
+// The chain of the benchmark: Linear bonds, quartz-like spheres, left end clamped.
+constexpr double kRadius = 5.0e-4;           // m
+constexpr double kDensity = 2650.0;          // kg/m^3
+constexpr double kOverlap = 1.0e-6;          // m, "Initial Overlap" (default)
+constexpr double kNormalStiffness = 1.0e7;   // N/m
+constexpr double kTangentStiffness = 1.0e7;  // N/m
+constexpr double kBendingStiffness = 1.0;    // N m / rad
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kCheckSteps = 10;
+constexpr double kCheckTolerance = 1.0e-12;
+
+/// The "Discrete Elements" list of the scene, with the keys of input/dem_axial_pulse.xml.
+Teuchos::ParameterList chainParameters(long long n) {
+  Teuchos::ParameterList de("Discrete Elements");
+  de.set("Number of Particles", static_cast<int>(n));
+  de.set("Radius", kRadius);
+  de.set("Density", kDensity);
+  de.set("Young's Modulus", 2.9e10);
+  de.set("Poisson's Ratio", 0.25);
+  Teuchos::ParameterList& bond = de.sublist("Bond");
+  bond.set("Law", std::string("Linear"));
+  bond.set("Initial Overlap", kOverlap);
+  bond.set("Normal Stiffness", kNormalStiffness);
+  bond.set("Tangential Stiffness", kTangentStiffness);
+  bond.set("Bending Stiffness", kBendingStiffness);
+  Teuchos::ParameterList& clamp = de.sublist("Boundary Conditions").sublist("Clamp left end");
+  clamp.set("Type", std::string("Displacement"));
+  clamp.set("Particles", Teuchos::Array<int>(1, 0));
+  clamp.set("Components", Teuchos::Array<std::string>(Teuchos::tuple<std::string>("x", "y", "rotation")));
+  return de;
+}
+
+/// Initial velocity of dof \p component of particle \p p (a smooth, deterministic field).
+double initialVelocity(long long p, int component) {
+  const double s = static_cast<double>(p);
+  switch (component) {
+    case 0: return 1.0e-3 * std::sin(0.37 * s);
+    case 1: return 1.0e-3 * std::cos(0.23 * s);
+    default: return 1.0e-3 / kRadius * std::sin(0.11 * s + 0.5);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Memory measurement
+
+long long residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  long long size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * static_cast<long long>(sysconf(_SC_PAGESIZE));
+}
+
+/// Resets the peak resident set (VmHWM); false if the kernel does not allow it.
+bool resetPeakResident() {
+  std::ofstream clear("/proc/self/clear_refs");
+  if (!clear) return false;
+  clear << "5";
+  clear.flush();
+  return static_cast<bool>(clear);
+}
+
+long long peakResidentBytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      long long kb = 0;
+      status >> kb;
+      return kb * 1024;
+    }
+    status.ignore(1 << 20, '\n');
+  }
+  return -1;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Path 1: through the Thyra::ModelEvaluator
+
+struct ModelEvaluatorPath {
+  RCP<ParticleChainModel> model;
+  RCP<ThyraVector> x, v, a, f, zero, minv;
+  Thyra::ModelEvaluatorBase::InArgs<double> in;
+  Thyra::ModelEvaluatorBase::OutArgs<double> out;
+  double dt = 0.0, t = 0.0;
+
+  ModelEvaluatorPath(long long n, double timeStep) : dt(timeStep) {
+    Teuchos::ParameterList de = chainParameters(n);
+    model = Teuchos::rcp(new ParticleChainModel(de, Tpetra::getDefaultComm()));
+    const auto space = model->get_x_space();
+    x = Thyra::createMember(space);
+    v = Thyra::createMember(space);
+    a = Thyra::createMember(space);
+    f = Thyra::createMember(space);
+    zero = Thyra::createMember(space);
+    minv = Thyra::createMember(space);
+    Thyra::assign(x.ptr(), 0.0);
+    Thyra::assign(a.ptr(), 0.0);
+    Thyra::assign(f.ptr(), 0.0);
+    Thyra::assign(zero.ptr(), 0.0);
+    {
+      // The mass is diagonal (lumped particle masses): keep its inverse diagonal.
+      const grainbridge::solvers::MassMatrixInverse massInverse(*model, model->getNominalValues(),
+                                                                Teuchos::null);
+      if (!massInverse.isDiagonal()) {
+        std::fprintf(stderr, "bench_dem_explicit_step: the DE chain mass is not diagonal\n");
+        std::abort();
+      }
+      Thyra::reciprocal(*massInverse.diagonal(), minv.ptr());
+    }
+    {
+      const auto& split = model->dofSplit();
+      auto vt = Extract::getTpetraVector(v);
+      auto view = vt->getLocalViewHost(Tpetra::Access::OverwriteAll);
+      for (long long p = 0; p < n; ++p)
+        for (int k = 0; k < grainbridge::kDofsPerPoint; ++k) {
+          const LO lid = model->topology().ownedDof(p, k);
+          if (!split.isPrescribed(lid)) view(split.splitLid(lid), 0) = initialVelocity(p, k);
+        }
+    }
+    in = model->createInArgs();
+    in.set_x(x);
+    in.set_x_dot_dot(zero);
+    in.set_t(t);
+    out = model->createOutArgs();
+    out.set_f(f);
+    accelerate();
+  }
+
+  /// a = -M^-1 f(x, x'' = 0, t)
+  void accelerate() {
+    model->evalModel(in, out);
+    Thyra::assign(a.ptr(), 0.0);
+    Thyra::ele_wise_prod(-1.0, *minv, *f, a.ptr());
+  }
+
+  void step() {
+    Thyra::Vp_StV(v.ptr(), 0.5 * dt, *a);
+    Thyra::Vp_StV(x.ptr(), dt, *v);
+    t += dt;
+    in.set_t(t);
+    accelerate();
+    Thyra::Vp_StV(v.ptr(), 0.5 * dt, *a);
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Path 2: a plain loop over std::vector<double>, dofs [q_x, q_y, omega] per particle
+
+struct PlainLoopPath {
+  long long n;
+  double dt, t = 0.0;
+  std::vector<double> q, v, a, f, minv;  // 3 n each
+  std::vector<double> la, lb;            // lever arms, n - 1 each
+
+  PlainLoopPath(long long numParticles, double timeStep)
+      : n(numParticles), dt(timeStep), q(3 * n, 0.0), v(3 * n, 0.0), a(3 * n, 0.0),
+        f(3 * n, 0.0), minv(3 * n, 0.0), la(n > 0 ? n - 1 : 0), lb(n > 0 ? n - 1 : 0) {
+    // Same reference geometry as ParticleChain: x_{i+1} = x_i + R_i + R_{i+1} - delta0, and the
+    // lever arms to the contact plane l_a = (d^2 + Ra^2 - Rb^2) / (2 d), l_b = d - l_a.
+    double x0 = 0.0;
+    for (long long b = 0; b + 1 < n; ++b) {
+      const double x1 = x0 + kRadius + kRadius - kOverlap;
+      const double d = x1 - x0;
+      la[b] = (d * d + kRadius * kRadius - kRadius * kRadius) / (2.0 * d);
+      lb[b] = d - la[b];
+      x0 = x1;
+    }
+    const double m = kDensity * 4.0 / 3.0 * kPi * std::pow(kRadius, 3);
+    const double mw = 0.4 * m * kRadius * kRadius;
+    for (long long p = 0; p < n; ++p) {
+      minv[3 * p] = minv[3 * p + 1] = 1.0 / m;
+      minv[3 * p + 2] = 1.0 / mw;
+    }
+    for (long long p = 1; p < n; ++p)  // particle 0 is clamped
+      for (int k = 0; k < 3; ++k) v[3 * p + k] = initialVelocity(p, k);
+    accelerate();
+  }
+
+  /// f = dU/dq over all bonds, then a = -M^-1 f on the free dofs (particle 0 clamped).
+  void accelerate() {
+    std::fill(f.begin(), f.end(), 0.0);
+    const double kn = kNormalStiffness, kt = kTangentStiffness, kb = kBendingStiffness;
+    for (long long b = 0; b + 1 < n; ++b) {
+      const double* qa = &q[3 * b];
+      const double* qb = qa + 3;
+      const double dn = qb[0] - qa[0];
+      const double dtan = qb[1] - qa[1] - la[b] * qa[2] - lb[b] * qb[2];
+      const double dw = qb[2] - qa[2];
+      const double fn = kn * dn, ft = kt * dtan, mb = kb * dw;  // dU/d(dn, dt, dw)
+      double* fa = &f[3 * b];
+      double* fb = fa + 3;  // B^T [fn, ft, mb]
+      fa[0] -= fn;
+      fa[1] -= ft;
+      fa[2] -= la[b] * ft + mb;
+      fb[0] += fn;
+      fb[1] += ft;
+      fb[2] += mb - lb[b] * ft;
+    }
+    for (long long i = 3; i < 3 * n; ++i) a[i] = -minv[i] * f[i];
+  }
+
+  void step() {
+    const long long nd = 3 * n;
+    for (long long i = 3; i < nd; ++i) {
+      v[i] += 0.5 * dt * a[i];
+      q[i] += dt * v[i];
+    }
+    t += dt;
+    accelerate();
+    for (long long i = 3; i < nd; ++i) v[i] += 0.5 * dt * a[i];
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// One size: both paths, their memory, and the consistency check
+
+struct Fixture {
+  long long n;
+  std::unique_ptr<PlainLoopPath> plain;
+  std::unique_ptr<ModelEvaluatorPath> me;
+  double plainBytesPerParticle = 0.0, meBytesPerParticle = 0.0, mePeakBuildBytesPerParticle = -1.0;
+};
+
+struct Row {
+  double meNs = -1.0, plainNs = -1.0, meBytes = -1.0, plainBytes = -1.0, mePeakBytes = -1.0;
+};
+
+double g_dt = 0.0;
+std::unique_ptr<Fixture> g_fixture;
+std::map<long long, Row> g_rows;
+
+double relativeDifference(const PlainLoopPath& plain, const ModelEvaluatorPath& me,
+                          const std::vector<double>& ref, const ThyraVector& vec) {
+  auto vt = Extract::getConstTpetraVector(Teuchos::rcpFromRef(vec));
+  auto view = vt->getLocalViewHost(Tpetra::Access::ReadOnly);
+  const auto& split = me.model->dofSplit();
+  double diff = 0.0, scale = 0.0;
+  for (long long p = 0; p < plain.n; ++p)
+    for (int k = 0; k < 3; ++k) {
+      const LO lid = me.model->topology().ownedDof(p, k);
+      const double m = split.isPrescribed(lid) ? 0.0 : view(split.splitLid(lid), 0);
+      const double r = ref[3 * p + k];
+      diff = std::max(diff, std::abs(m - r));
+      scale = std::max(scale, std::abs(r));
+    }
+  return scale > 0.0 ? diff / scale : diff;
+}
+
+Fixture& fixture(long long n) {
+  if (g_fixture && g_fixture->n == n) return *g_fixture;
+  g_fixture.reset();
+  malloc_trim(0);
+
+  auto fx = std::make_unique<Fixture>();
+  fx->n = n;
+  const long long before = residentBytes();
+  fx->plain = std::make_unique<PlainLoopPath>(n, g_dt);
+  const long long afterPlain = residentBytes();
+  const bool peakReset = resetPeakResident();
+  fx->me = std::make_unique<ModelEvaluatorPath>(n, g_dt);
+  const long long peak = peakReset ? peakResidentBytes() : -1;
+  malloc_trim(0);  // give back what the construction freed (e.g. the W graph's row sets)
+  const long long afterMe = residentBytes();
+  const double dn = static_cast<double>(n);
+  fx->plainBytesPerParticle = static_cast<double>(afterPlain - before) / dn;
+  fx->meBytesPerParticle = static_cast<double>(afterMe - afterPlain) / dn;
+  if (peak > 0) fx->mePeakBuildBytesPerParticle = static_cast<double>(peak - afterPlain) / dn;
+
+  for (int s = 0; s < kCheckSteps; ++s) {
+    fx->plain->step();
+    fx->me->step();
+  }
+  const double dq = relativeDifference(*fx->plain, *fx->me, fx->plain->q, *fx->me->x);
+  const double dv = relativeDifference(*fx->plain, *fx->me, fx->plain->v, *fx->me->v);
+  const double da = relativeDifference(*fx->plain, *fx->me, fx->plain->a, *fx->me->a);
+  std::fprintf(stderr,
+               "check N=%lld: after %d steps, max-norm relative difference ME vs plain: "
+               "x %.2e, v %.2e, a %.2e (tolerance %.0e)\n",
+               n, kCheckSteps, dq, dv, da, kCheckTolerance);
+  if (!(dq <= kCheckTolerance && dv <= kCheckTolerance && da <= kCheckTolerance)) {
+    std::fprintf(stderr,
+                 "bench_dem_explicit_step: the ModelEvaluator and plain-loop paths disagree for "
+                 "N = %lld; the comparison would not be honest. Aborting.\n",
+                 n);
+    std::abort();
+  }
+  Row& row = g_rows[n];
+  row.meBytes = fx->meBytesPerParticle;
+  row.plainBytes = fx->plainBytesPerParticle;
+  row.mePeakBytes = fx->mePeakBuildBytesPerParticle;
+  g_fixture = std::move(fx);
+  return *g_fixture;
+}
+
+template <class Path>
+double timedLoop(benchmark::State& state, Path& path) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    path.step();
+    benchmark::ClobberMemory();
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  return std::chrono::duration<double, std::nano>(t1 - t0).count() /
+         static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
+}
+
+void setCommonCounters(benchmark::State& state, long long n, double bytes) {
+  state.counters["particles"] = benchmark::Counter(static_cast<double>(n));
+  state.counters["bytes_per_particle"] = benchmark::Counter(bytes);
+  state.counters["particle_steps/s"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_PlainLoopStep(benchmark::State& state) {
+  const long long n = state.range(0);
+  Fixture& fx = fixture(n);
+  const double ns = timedLoop(state, *fx.plain);
+  g_rows[n].plainNs = ns;
+  setCommonCounters(state, n, fx.plainBytesPerParticle);
+}
+
+void BM_ModelEvaluatorStep(benchmark::State& state) {
+  const long long n = state.range(0);
+  Fixture& fx = fixture(n);
+  const double ns = timedLoop(state, *fx.me);
+  Row& row = g_rows[n];
+  row.meNs = ns;
+  setCommonCounters(state, n, fx.meBytesPerParticle);
+  if (fx.mePeakBuildBytesPerParticle > 0)
+    state.counters["peak_build_bytes_per_particle"] = fx.mePeakBuildBytesPerParticle;
+  if (row.plainNs > 0) state.counters["plain_over_ME"] = row.plainNs / ns;
+}
+
+/// Half the critical step of central differences (grainbridge::solvers::criticalTimeStep) of a
+/// 101-particle chain; omega_max of a uniform chain grows with N towards its infinite-chain limit,
+/// which the factor 1/2 covers with a wide margin.
+double stableTimeStep() {
+  Teuchos::ParameterList de = chainParameters(101);
+  ParticleChainModel model(de, Tpetra::getDefaultComm());
+  const grainbridge::solvers::MassMatrixInverse massInverse(model, model.getNominalValues(),
+                                                            Teuchos::null);
+  return 0.5 * grainbridge::solvers::criticalTimeStep(model, model.getNominalValues(),
+                                                       *massInverse.diagonal());
+}
+
+void printTable() {
+  std::printf("\nDE chain, one explicit central-difference step (ns/step from the final timed run)\n");
+  std::printf("| N | ME ns/step | plain ns/step | ratio plain/ME | ME bytes/particle | "
+              "plain bytes/particle | ME peak build bytes/particle |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const auto& [n, r] : g_rows) {
+    std::printf("| %lld | %.0f | %.0f | %s | %.0f | %.0f | %.0f |\n", n, r.meNs, r.plainNs,
+                r.meNs > 0 && r.plainNs > 0 ? std::to_string(r.plainNs / r.meNs).substr(0, 5).c_str()
+                                            : "-",
+                r.meBytes, r.plainBytes, r.mePeakBytes);
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Tpetra::ScopeGuard mpi(&argc, &argv);
+  int status = 0;
+  {
+    const auto comm = Tpetra::getDefaultComm();
+    if (comm->getSize() != 1) {
+      if (comm->getRank() == 0)
+        std::fprintf(stderr, "bench_dem_explicit_step: run on one MPI rank (the plain loop is serial)\n");
+      return 1;
+    }
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    try {
+      g_dt = stableTimeStep();
+      std::fprintf(stderr, "time step dt = %.6e s (half the critical step)\n", g_dt);
+      // Plain loop before the model evaluator for each N, so the ME run can report the ratio.
+      for (long long n : {1000LL, 10000LL, 100000LL, 1000000LL}) {
+        benchmark::RegisterBenchmark("BM_PlainLoopStep", BM_PlainLoopStep)
+            ->Arg(n)->Unit(benchmark::kMicrosecond);
+        benchmark::RegisterBenchmark("BM_ModelEvaluatorStep", BM_ModelEvaluatorStep)
+            ->Arg(n)->Unit(benchmark::kMicrosecond);
+      }
+      benchmark::RunSpecifiedBenchmarks();
+      benchmark::Shutdown();
+      printTable();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_dem_explicit_step: %s\n", e.what());
+      status = 1;
+    }
+    g_fixture.reset();  // Tpetra objects must go before Kokkos and MPI are finalized
+  }
+  return status;
+}
