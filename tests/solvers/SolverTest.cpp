@@ -1,0 +1,283 @@
+// Solvers on the DE chain: static solutions against the closed-form discrete solution, Newton's
+// quadratic convergence, energy conservation of the explicit and implicit integrators, the
+// critical time step against the analytic spectrum of a spring-mass chain.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include <Piro_InvertMassMatrixDecorator.hpp>
+#include <Thyra_DefaultModelEvaluatorWithSolveFactory.hpp>
+#include <Thyra_VectorStdOps.hpp>
+#include <Tpetra_Core.hpp>
+
+#include "../dem/ChainFixtures.hpp"
+#include "ModelTesting.hpp"
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/dem/ParticleChainModel.hpp"
+#include "grainbridge/solvers/CriticalTimeStep.hpp"
+#include "grainbridge/solvers/MassMatrixInverse.hpp"
+#include "grainbridge/solvers/PiroStyleSolver.hpp"
+#include "grainbridge/solvers/SolverFactory.hpp"
+
+using namespace grainbridge;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Teuchos::RCP<dem::ParticleChainModel> makeModel(Teuchos::ParameterList de) {
+  return Teuchos::rcp(new dem::ParticleChainModel(de, Tpetra::getDefaultComm()));
+}
+
+/// Runs the solver named in \p piro on \p model and returns the final free state.
+std::vector<double> solve(const Teuchos::RCP<dem::ParticleChainModel>& model,
+                          Teuchos::ParameterList piro, solvers::SolverStatistics* stats = nullptr,
+                          const Teuchos::RCP<Piro::ObserverBase<double>>& observer = Teuchos::null) {
+  auto pl = Teuchos::rcp(new Teuchos::ParameterList(piro));
+  auto solver = solvers::SolverFactory().createSolver(pl, model, observer);
+  auto in = solver->createInArgs();
+  auto out = solver->createOutArgs();
+  auto x = Thyra::createMember(model->get_x_space());
+  out.set_g(0, x);
+  solver->evalModel(in, out);
+  if (stats) *stats = dynamic_cast<const solvers::PiroStyleSolver&>(*solver).statistics();
+  return test::gatherAll(*x);
+}
+
+Teuchos::ParameterList staticPiro(int steps, double relTol = 1e-12) {
+  Teuchos::ParameterList piro("Piro");
+  piro.set("Solver Type", "NOX");
+  piro.sublist("Load Stepping").set("Number of Steps", steps);
+  piro.sublist("Newton").set("Relative Tolerance", relTol);
+  return piro;
+}
+
+/// Records H_n = T + U - dt^2/8 a^T M a, the energy that central differences conserve exactly
+/// for a linear system (it follows from multiplying the scheme by (x_{n+1} - x_{n-1}) / 2).
+class ShadowEnergyRecorder : public Piro::ObserverBase<double> {
+ public:
+  ShadowEnergyRecorder(Teuchos::RCP<const MechanicsModelEvaluator> m,
+                       Teuchos::RCP<const Thyra::VectorBase<double>> massDiag, double dt)
+      : model_(std::move(m)), mass_(std::move(massDiag)), dt_(dt) {}
+  using Piro::ObserverBase<double>::observeSolution;
+  void observeSolution(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
+                       const Thyra::VectorBase<double>& a, double t) override {
+    const auto f = model_->evaluateFields(x, &v, &a, t);
+    auto Ma = a.clone_v();
+    Thyra::assign(Ma.ptr(), 0.0);
+    Thyra::ele_wise_prod(1.0, *mass_, a, Ma.ptr());
+    const double mech = f.energies.kinetic + f.energies.potential;
+    shadow.push_back(mech - dt_ * dt_ / 8.0 * Thyra::dot(a, *Ma));
+    mechanical.push_back(mech);
+  }
+  std::vector<double> shadow, mechanical;
+
+ private:
+  Teuchos::RCP<const MechanicsModelEvaluator> model_;
+  Teuchos::RCP<const Thyra::VectorBase<double>> mass_;
+  double dt_;
+};
+
+double maxDeviation(const std::vector<double>& v) {
+  double d = 0.0;
+  for (double e : v) d = std::max(d, std::abs(e - v.front()));
+  return d / std::abs(v.front());
+}
+
+/// Massmatrix diagonal and critical step of a model at rest.
+double criticalStep(const dem::ParticleChainModel& model, Teuchos::RCP<const Thyra::VectorBase<double>>* diag = nullptr) {
+  auto in = model.getNominalValues();
+  solvers::MassMatrixInverse Minv(model, in, Teuchos::null);
+  if (diag) *diag = Minv.diagonal();
+  return solvers::criticalTimeStep(model, in, *Minv.diagonal());
+}
+
+/// Sets a smooth initial velocity (first bending and axial shapes) on every free dof.
+void setInitialVelocity(dem::ParticleChainModel& model, double amplitude) {
+  auto v = Thyra::createMember(model.get_x_space());
+  const int n = v->space()->dim();
+  std::vector<double> vs(n);
+  for (int i = 0; i < n; ++i) {
+    const double s = static_cast<double>(i / 3 + 1) / (n / 3);
+    vs[i] = amplitude * (i % 3 == 2 ? 1000.0 * s : std::sin(0.5 * kPi * s) * (i % 3 == 0 ? 1.0 : 0.7));
+  }
+  test::scatterAll(vs, *v);
+  model.setNominalState(Teuchos::null, v);
+}
+
+}  // namespace
+
+TEST(LoadSteppingSolver, LinearCantileverMatchesTheClosedFormDiscreteSolution) {
+  const int N = 6;
+  const double R = 5e-4, kn = 1e6, kt = 4e5, kb = 0.05, Fx = 0.01, Fy = 1e-4, M = 1e-6;
+  auto de = test::chainList(N, "Linear", R);
+  test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+  test::load(de, "axial", {N - 1}, "x", Fx);
+  test::load(de, "shear", {N - 1}, "y", Fy);
+  test::load(de, "moment", {N - 1}, "rotation", M);
+  auto model = makeModel(de);
+  const auto x = solve(model, staticPiro(1));
+
+  // Closed form: every bond carries N = Fx and V = Fy; the bending moment grows by Fy d per bond
+  // towards the clamp: k_b dw_j = M + Fy l_b + Fy d (N - 2 - j); touching spheres: l_a = l_b = R.
+  const double d = 2 * R, la = R, lb = R;
+  std::vector<double> qx(N, 0.0), qy(N, 0.0), w(N, 0.0);
+  for (int j = 0; j + 1 < N; ++j) {
+    const double dw = (M + Fy * lb + Fy * d * (N - 2 - j)) / kb;
+    qx[j + 1] = qx[j] + Fx / kn;
+    w[j + 1] = w[j] + dw;
+    qy[j + 1] = qy[j] + Fy / kt + la * w[j] + lb * w[j + 1];
+  }
+  double scale[3] = {0, 0, 0};
+  for (int i = 1; i < N; ++i) {
+    scale[0] = std::max(scale[0], std::abs(qx[i]));
+    scale[1] = std::max(scale[1], std::abs(qy[i]));
+    scale[2] = std::max(scale[2], std::abs(w[i]));
+  }
+  // One direct (KLU2) solve of a well-conditioned 15x15 system: round-off ~ cond * eps ~ 1e-12.
+  for (int i = 1; i < N; ++i) {
+    EXPECT_NEAR(x[3 * (i - 1) + 0], qx[i], 1e-10 * scale[0]) << "particle " << i;
+    EXPECT_NEAR(x[3 * (i - 1) + 1], qy[i], 1e-10 * scale[1]) << "particle " << i;
+    EXPECT_NEAR(x[3 * (i - 1) + 2], w[i], 1e-10 * scale[2]) << "particle " << i;
+  }
+}
+
+TEST(LoadSteppingSolver, NewtonConvergesQuadraticallyOnHertzMindlinBonds) {
+  auto de = test::chainList(11, "Hertz-Mindlin", 5e-4);
+  test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+  test::load(de, "push", {-1}, "x", -0.5);  // 4x the preload: strongly nonlinear
+  // A transverse load couples the normal, shear and bending parts of the law. Its size sets how
+  // late the asymptotic regime starts: with 2e-6 N it is reached above round-off in one load
+  // step (with 1e-5 N one more iterate would be needed: r_k+1 / r_k^2 stays ~5 there too, but
+  // the three-point order estimate on the last iterates above the floor reads 1.5).
+  test::load(de, "shear", {-1}, "y", 2e-6);
+  auto model = makeModel(de);
+  solvers::SolverStatistics st;
+  solve(model, staticPiro(1, 1e-13), &st);
+  const auto& r = st.lastResidualHistory;
+  ASSERT_GE(r.size(), 4u);
+  // Order estimates p_k = log(r_k+1 / r_k) / log(r_k / r_k-1) on iterates above the round-off
+  // floor (1e-12 of the initial residual): Newton with the exact Jacobian has p -> 2.
+  int checked = 0;
+  double lastOrder = 0.0;
+  for (size_t k = 1; k + 1 < r.size(); ++k) {
+    if (r[k + 1] < 1e-12 * r[0]) break;
+    lastOrder = std::log(r[k + 1] / r[k]) / std::log(r[k] / r[k - 1]);
+    ++checked;
+  }
+  ASSERT_GE(checked, 1) << "too few iterations above round-off to measure the order";
+  EXPECT_GT(lastOrder, 1.8) << [&] { std::string s; for (double v : r) s += (std::ostringstream() << v).str() + " "; return s; }();
+  EXPECT_LE(st.newtonIterations, 8);
+}
+
+TEST(CriticalTimeStep, MatchesTheSpectrumOfAFixedFreeSpringChain) {
+  // Axial springs dominate (k_t, k_b negligible): the free dofs behave as n masses m on springs
+  // k, fixed at one end, with omega_j^2 = 4 k/m sin^2((2j - 1) pi / (2 (2n + 1))), j = 1..n.
+  for (int N : {11, 201}) {  // 30 free dofs (dense LAPACK) and 600 (Anasazi Krylov-Schur)
+    const double R = 5e-4, kn = 1e6;
+    auto de = test::chainList(N, "Linear", R);
+    de.sublist("Bond").set("Tangential Stiffness", 1e-8 * kn);
+    de.sublist("Bond").set("Bending Stiffness", 1e-16);
+    test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+    auto model = makeModel(de);
+    const double m = model->chain().mass(0), n = N - 1;
+    const double s = std::sin((2 * n - 1) * kPi / (2 * (2 * n + 1)));
+    const double omega2 = 4 * kn / m * s * s;
+    auto in = model->getNominalValues();
+    solvers::MassMatrixInverse Minv(*model, in, Teuchos::null);
+    const double lambda = solvers::maxSquaredFrequency(*model, in, *Minv.diagonal());
+    EXPECT_NEAR(lambda, omega2, (N < 100 ? 1e-12 : 1e-8) * omega2) << N << " particles";
+    EXPECT_NEAR(criticalStep(*model), 2.0 / std::sqrt(omega2), 1e-8 * 2.0 / std::sqrt(omega2));
+  }
+}
+
+TEST(CentralDifferenceSolver, ConservesItsDiscreteEnergyOver10000Steps) {
+  for (const std::string law : {"Linear", "Hertz-Mindlin"}) {
+    auto de = test::chainList(11, law, 5e-4);
+    test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+    auto model = makeModel(de);
+    // Velocities of 1e-5 m/s: displacements ~1e-10 m, far below the glued overlap 5e-7 m.
+    setInitialVelocity(*model, 1e-5);
+    Teuchos::RCP<const Thyra::VectorBase<double>> mass;
+    const double dt = 0.5 * criticalStep(*model, &mass);
+    auto rec = Teuchos::rcp(new ShadowEnergyRecorder(model, mass, dt));
+    Teuchos::ParameterList piro("Piro");
+    piro.set("Solver Type", "Central Difference");
+    piro.sublist("Central Difference").set("Time Step", dt);
+    piro.sublist("Central Difference").set("Final Time", 10000 * dt);
+    solvers::SolverStatistics st;
+    solve(model, piro, &st, rec);
+    EXPECT_EQ(st.steps, 10000);
+    EXPECT_NEAR(st.timeStep, dt, 1e-12 * dt);
+    ASSERT_EQ(rec->shadow.size(), 10001u);
+    // Linear: H is an exact invariant of the scheme, only round-off remains. Hertz-Mindlin at
+    // amplitudes 1e-4 of the overlap: the nonlinear part of the energy is ~1e-4 of U, so the
+    // non-invariant part of H is far below 1e-6.
+    EXPECT_LT(maxDeviation(rec->shadow), 1e-6) << law;
+    // The plain T + U oscillates at O((omega dt)^2): the invariant is what the test measures.
+    EXPECT_GT(maxDeviation(rec->mechanical), 10 * maxDeviation(rec->shadow)) << law;
+  }
+}
+
+TEST(CentralDifferenceSolver, RefusesAnUnstableStepAndDetectsBlowUpWhenAllowed) {
+  auto de = test::chainList(11, "Linear", 5e-4);
+  test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+  auto model = makeModel(de);
+  setInitialVelocity(*model, 1e-5);
+  Teuchos::ParameterList piro("Piro");
+  piro.set("Solver Type", "Central Difference");
+  piro.sublist("Central Difference").set("Critical Step Fraction", 1.01);
+  piro.sublist("Central Difference").set("Final Time", 1e5 * 1.01 * criticalStep(*model));
+  try {
+    solve(model, piro);
+    FAIL() << "an unstable step must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("critical step"), std::string::npos) << e.what();
+  }
+  piro.sublist("Central Difference").set("Allow Unstable Time Step", true);
+  try {
+    solve(model, piro);
+    FAIL() << "the blow-up must be detected";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
+}
+
+TEST(NewmarkSolver, AverageAccelerationConservesEnergyOfALinearChain) {
+  auto de = test::chainList(11, "Linear", 5e-4);
+  test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+  auto model = makeModel(de);
+  setInitialVelocity(*model, 1e-5);
+  const double dt = 5.0 * criticalStep(*model);  // implicit: stable beyond the explicit limit
+  Teuchos::RCP<const Thyra::VectorBase<double>> mass;
+  criticalStep(*model, &mass);
+  auto rec = Teuchos::rcp(new ShadowEnergyRecorder(model, mass, 0.0));  // records T + U
+  Teuchos::ParameterList piro("Piro");
+  piro.set("Solver Type", "Newmark");
+  piro.sublist("Newmark").set("Time Step", dt);
+  piro.sublist("Newmark").set("Final Time", 400 * dt);
+  piro.sublist("Newton").set("Relative Tolerance", 1e-13);
+  solvers::SolverStatistics st;
+  solve(model, piro, &st, rec);
+  EXPECT_EQ(st.steps, 400);
+  // The trapezoidal rule conserves T + U of a linear undamped system exactly; what remains is
+  // the Newton tolerance (1e-13 of the step residual) accumulated over 400 steps.
+  EXPECT_LT(maxDeviation(rec->mechanical), 1e-9);
+  // Linear problem: Newton converges in one iteration per step (plus at most one check).
+  EXPECT_LE(st.maxNewtonIterations, 2);
+}
+
+TEST(PiroVelocityVerlet, CastsItsMassDecoratorToAWrongTypeSoWeProvideOurOwn) {
+  // Piro 13.2's VelocityVerletSolver wraps the model in InvertMassMatrixDecorator and then
+  // rcp_dynamic_casts that wrapper to DefaultModelEvaluatorWithSolveFactory, dereferencing the
+  // result. The cast cannot succeed; this test pins the fact behind docs/solvers.md.
+  auto de = test::chainList(4, "Linear", 5e-4);
+  auto model = makeModel(de);
+  auto strat = Teuchos::rcp(new Teuchos::ParameterList("Stratimikos"));
+  strat->set("Linear Solver Type", "Amesos2");
+  Teuchos::RCP<Thyra::ModelEvaluator<double>> base = model;
+  auto decorator = Teuchos::rcp(new Piro::InvertMassMatrixDecorator<double>(strat, base, true, false, true));
+  auto cast = Teuchos::rcp_dynamic_cast<Thyra::DefaultModelEvaluatorWithSolveFactory<double>>(decorator);
+  EXPECT_TRUE(cast.is_null());
+}
