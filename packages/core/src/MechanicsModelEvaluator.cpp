@@ -43,6 +43,23 @@ std::string agreeOnFailure(const Comm& comm, const std::string& local) {
   return message;
 }
 
+/// Adds vals into the locally owned row \p row of a fill-complete matrix at global columns
+/// \p cols, writing into its local storage. Tpetra 13.2 only allows sumInto* while fill is
+/// active, and a resumeFill / fillComplete cycle per evaluation leaves Amesos2's redistributed copy
+/// of the matrix stale on more than one rank (Newton then diverges), so values change in place.
+template <class LocalMatrix>
+void sumIntoRow(const LocalMatrix& A, const Map& colMap, LO row, int n, const GO* cols,
+                const double* vals) {
+  const auto begin = A.graph.row_map(row), end = A.graph.row_map(row + 1);
+  for (int k = 0; k < n; ++k) {
+    const LO lc = colMap.getLocalElement(cols[k]);
+    auto j = begin;
+    while (j < end && A.graph.entries(j) != lc) ++j;
+    TEUCHOS_TEST_FOR_EXCEPTION(j == end, std::logic_error, "W entry outside its graph");
+    A.values(j) += vals[k];
+  }
+}
+
 RCP<const Vector> tpetraOf(const Thyra::VectorBase<double>& v) {
   return Extract::getConstTpetraVector(Teuchos::rcpFromRef(v));
 }
@@ -248,6 +265,8 @@ void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint,
     GO cols[n];
     double vals[n];
     const bool cellMass = W && massCoeff != 0.0 && kernel_->hasCellMass();
+    decltype(W->getLocalMatrixHost()) Wlocal;
+    if (W) Wlocal = W->getLocalMatrixHost();
     for (long long c = topo.firstCell(); c < topo.firstCell() + topo.numLocalCells(); ++c) {
       for (int k = 0; k < kDofsPerPoint; ++k) {
         qc[k] = q(topo.overlapDof(c, k), 0);
@@ -280,8 +299,7 @@ void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint,
               vals[nc] = beta * hess[ri * n + cj] + (cellMass ? massCoeff * mass[ri * n + cj] : 0.0);
               ++nc;
             }
-          W->sumIntoGlobalValues(split_->freeMap()->getGlobalElement(split_->splitLid(rl)), nc,
-                                 vals, cols);
+          sumIntoRow(Wlocal, *W->getColMap(), split_->splitLid(rl), nc, cols, vals);
         }
       }
     }
@@ -295,7 +313,7 @@ void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint,
       if (split_->isPrescribed(lid) || pointMass_[i] == 0.0) continue;
       const GO g = split_->freeMap()->getGlobalElement(split_->splitLid(lid));
       const double v = massCoeff * pointMass_[i];
-      W->sumIntoGlobalValues(g, 1, &v, &g);
+      sumIntoRow(W->getLocalMatrixHost(), *W->getColMap(), split_->splitLid(lid), 1, &g, &v);
     }
   }
 }
@@ -380,14 +398,14 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
   RCP<CrsMatrix> W;
   if (nonnull(WOut)) {
     W = Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(WOut), true);
-    W->resumeFill();
-    W->setAllToScalar(0.0);
+    // Values change in place on the fill-complete matrix (static graph): a resumeFill /
+    // fillComplete cycle would make Amesos2's redistributed copy stale on more than one rank.
+    Kokkos::deep_copy(W->getLocalMatrixHost().values, 0.0);
     ++numW_;
   }
   if (needForces || nonnull(g0) || nonnull(W))
     assembleInternal(qAll, needForces ? &fint : nullptr, nonnull(g0) ? &potential : nullptr, W.get(),
                      in.get_beta(), in.get_W_x_dot_dot_coeff());
-  if (nonnull(W)) W->fillComplete();
 
   if (needForces) {
     ++numF_;

@@ -12,20 +12,38 @@ namespace grainbridge::solvers {
 
 Teuchos::ParameterList defaultStratimikosParameters() {
   Teuchos::ParameterList pl("Stratimikos");
-  pl.set("Linear Solver Type", "Amesos2");
-  pl.set("Preconditioner Type", "None");
+  pl.set("Linear Solver Type", "Belos");
+  pl.set("Preconditioner Type", "Ifpack2");
+  Teuchos::ParameterList& ifpack2 = pl.sublist("Preconditioner Types").sublist("Ifpack2");
+  ifpack2.set("Prec Type", "RILUK");
+  // Level 4 covers the band of a block-tridiagonal chain matrix: exact LU on one rank.
+  ifpack2.sublist("Ifpack2 Settings").set("fact: iluk level-of-fill", 4);
+  Teuchos::ParameterList& belos = pl.sublist("Linear Solver Types").sublist("Belos");
+  belos.set("Solver Type", "Block GMRES");
+  Teuchos::ParameterList& gmres = belos.sublist("Solver Types").sublist("Block GMRES");
+  gmres.set("Convergence Tolerance", 1.0e-14);
+  gmres.set("Num Blocks", 200);
+  gmres.set("Maximum Iterations", 2000);
   return pl;
 }
 
 Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> createLinearSolveFactory(
-    Teuchos::ParameterList& pl) {
+    Teuchos::ParameterList& pl, int numRanks) {
   Stratimikos::DefaultLinearSolverBuilder builder;
   using Ifpack2Factory = Thyra::Ifpack2PreconditionerFactory<CrsMatrix>;
   builder.setPreconditioningStrategyFactory(
       Teuchos::abstractFactoryStd<Thyra::PreconditionerFactoryBase<double>, Ifpack2Factory>(),
       "Ifpack2");
-  if (!pl.isParameter("Linear Solver Type")) pl.set("Linear Solver Type", "Amesos2");
-  if (!pl.isParameter("Preconditioner Type")) pl.set("Preconditioner Type", "None");
+  if (!pl.isParameter("Linear Solver Type")) {
+    Teuchos::ParameterList defaults = defaultStratimikosParameters();
+    defaults.setParameters(pl);
+    pl.setParameters(defaults);
+  }
+  if (numRanks > 1 && pl.get<std::string>("Linear Solver Type") == "Amesos2")
+    throw InputError("\"" + pl.name() + "->Linear Solver Type\" = Amesos2 is not allowed on " +
+                     std::to_string(numRanks) +
+                     " ranks: Debian's Trilinos 13.2 Amesos2 (KLU2) returns wrong solutions for "
+                     "distributed matrices (docs/solvers.md); use Belos (the default) or 1 rank");
   try {
     builder.setParameterList(Teuchos::rcp(new Teuchos::ParameterList(pl)));
     return builder.createLinearSolveStrategy("");

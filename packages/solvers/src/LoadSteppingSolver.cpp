@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include <NOX_Solver_Generic.H>
+#include <Teuchos_DefaultComm.hpp>
 #include <Piro_NOXSolver.hpp>
 #include <Piro_SolverFactory.hpp>
 #include <Thyra_DefaultModelEvaluatorWithSolveFactory.hpp>
@@ -54,7 +55,8 @@ void LoadSteppingSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
   piro->set("Solver Type", "NOX");
   piro->sublist("NOX").setParameters(piroParams_->sublist("NOX"));
   auto test = Teuchos::rcp(new NewtonConvergenceTest(piroParams_->sublist("Newton")));
-  const bool print = piroParams_->sublist("Newton").get<bool>("Print Iterations");
+  const bool print = piroParams_->sublist("Newton").get<bool>("Print Iterations") &&
+                     Teuchos::DefaultComm<int>::getComm()->getRank() == 0;
   auto log = Teuchos::rcp(new NewtonLog(print ? &std::cout : nullptr));
   configureNox(piro->sublist("NOX"), test, log);
   Piro::SolverFactory factory;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include <NOX_Solver_Generic.H>
+#include <Teuchos_DefaultComm.hpp>
 #include <Thyra_DefaultModelEvaluatorWithSolveFactory.hpp>
 #include <Thyra_NonlinearSolver_NOX.hpp>
 #include <Thyra_VectorStdOps.hpp>
@@ -94,7 +95,9 @@ void NewmarkSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
   auto step = Teuchos::rcp(new NewmarkStepModel(model_, beta, gamma));
   auto withSolver = Teuchos::rcp(new Thyra::DefaultModelEvaluatorWithSolveFactory<double>(step, lows_));
   auto test = Teuchos::rcp(new NewtonConvergenceTest(newton_));
-  auto log = Teuchos::rcp(new NewtonLog(newton_.get<bool>("Print Iterations") ? &std::cout : nullptr));
+  const bool print = newton_.get<bool>("Print Iterations") &&
+                     Teuchos::DefaultComm<int>::getComm()->getRank() == 0;
+  auto log = Teuchos::rcp(new NewtonLog(print ? &std::cout : nullptr));
   auto nox = Teuchos::rcp(new Teuchos::ParameterList(nox_));
   configureNox(*nox, test, log);
   Thyra::NOXNonlinearSolver solver;

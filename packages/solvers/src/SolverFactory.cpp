@@ -1,6 +1,7 @@
 #include "grainbridge/solvers/SolverFactory.hpp"
 
 #include <Piro_SolverFactory.hpp>
+#include <Thyra_SpmdVectorSpaceBase.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
 #include "grainbridge/core/Errors.hpp"
@@ -12,6 +13,13 @@
 #include "grainbridge/solvers/NewtonConvergenceTest.hpp"
 
 namespace grainbridge::solvers {
+
+namespace {
+int numRanksOf(const Thyra::ModelEvaluator<double>& model) {
+  auto spmd = Teuchos::rcp_dynamic_cast<const Thyra::SpmdVectorSpaceBase<double>>(model.get_x_space());
+  return nonnull(spmd) ? spmd->getComm()->getSize() : 1;
+}
+}  // namespace
 
 Teuchos::RCP<const Teuchos::ParameterList> SolverFactory::getValidParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Piro"));
@@ -55,7 +63,8 @@ Teuchos::RCP<Thyra::ResponseOnlyModelEvaluatorBase<double>> SolverFactory::creat
     Piro::SolverFactory piroFactory;
     return piroFactory.createSolver<double>(piro, model, Teuchos::null, observer);
   }
-  auto lows = createLinearSolveFactory(piro->sublist("Stratimikos"));
+  auto lows = createLinearSolveFactory(piro->sublist("Stratimikos"),
+                                       numRanksOf(*model));
   if (type == "NOX") return Teuchos::rcp(new LoadSteppingSolver(piro, model, lows, observer));
   if (type == "Central Difference" || type == "Velocity Verlet")
     return Teuchos::rcp(new CentralDifferenceSolver(piro->sublist(type), model, lows, observer, type));

@@ -11,12 +11,15 @@ namespace grainbridge::solvers {
 ///
 /// Debian's Stratimikos registers Amesos2, Belos, Amesos and AztecOO solvers and the Epetra-only
 /// ML and Ifpack preconditioners; we add Thyra::Ifpack2PreconditionerFactory ("Ifpack2") so that
-/// Belos can be preconditioned on Tpetra matrices. The default is a direct solve with Amesos2
-/// (KLU2). Invalid entries are an InputError naming the parameter.
+/// Belos can be preconditioned on Tpetra matrices. When the scene names no "Linear Solver Type"
+/// the default is Belos block GMRES (relative tolerance 1e-14) preconditioned by Ifpack2 RILUK
+/// with level of fill 4 (exact LU of a chain's banded matrix on one rank). Amesos2 (KLU2) is
+/// refused on more than one rank: in Debian's 13.2 it returns wrong solutions for distributed
+/// matrices (measured; docs/solvers.md). Invalid entries are an InputError naming the parameter.
 Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> createLinearSolveFactory(
-    Teuchos::ParameterList& stratimikosList);
+    Teuchos::ParameterList& stratimikosList, int numRanks);
 
-/// The default "Stratimikos" list: Amesos2 / KLU2, no preconditioner.
+/// The default "Stratimikos" list described above.
 Teuchos::ParameterList defaultStratimikosParameters();
 
 }  // namespace grainbridge::solvers
