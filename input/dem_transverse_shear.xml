@@ -42,5 +42,10 @@
     <ParameterList name="Load Stepping">
       <Parameter name="Number of Steps" type="int" value="4"/>
     </ParameterList>
+    <!-- Converge to round-off: the axial displacements are a second-order effect of the shear
+         (the Mindlin stiffness grows with the overlap), 1e-4 of the transverse ones. -->
+    <ParameterList name="Newton">
+      <Parameter name="Relative Tolerance" type="double" value="1.0e-14"/>
+    </ParameterList>
   </ParameterList>
 </ParameterList>

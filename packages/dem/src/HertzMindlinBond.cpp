@@ -6,8 +6,7 @@ namespace grainbridge::dem {
 
 HertzMindlinBond::HertzMindlinBond(double Estar, double Gstar, double Rstar, double delta0)
     : Estar_(Estar), Gstar_(Gstar), Rstar_(Rstar), delta0_(delta0), sqrtR_(std::sqrt(Rstar)) {
-  F0_ = normalForce(delta0_);
-  V0_ = 8.0 / 15.0 * Estar_ * sqrtR_ * std::pow(delta0_, 2.5);
+  // Everything derives from delta0: nothing else to precompute.
 }
 
 double HertzMindlinBond::effectiveModulus(double Ea, double nua, double Eb, double nub) {
@@ -34,10 +33,18 @@ bool HertzMindlinBond::evaluate(double dn, double dt, double dw, Response& r) co
   if (!(delta > 0.0)) return false;
   const double s = std::sqrt(delta);
   const double R32 = Rstar_ * sqrtR_;
-  // Hertz potential V and its derivatives in delta.
-  const double V = 8.0 / 15.0 * Estar_ * sqrtR_ * delta * delta * s;
-  const double V1 = 4.0 / 3.0 * Estar_ * sqrtR_ * delta * s;  // F_n
-  const double V2 = 2.0 * Estar_ * sqrtR_ * s;                // k_n = 2 E* a
+  // Hertz part relative to the glued state, written without cancellation: with s = sqrt(delta),
+  // s0 = sqrt(delta0) and s - s0 = -dn / (s + s0),
+  //   V(delta) - V(delta0) + F_n(delta0) dn = 8/15 C (dn / (s + s0))^2 (s^3 + 2 s0 s^2 + 3 s0^2 s + 3/2 s0^3),
+  //   F_n(delta0) - F_n(delta)             = 4/3 C dn / (s + s0) (s^2 + s s0 + s0^2),   C = E* sqrt(R*).
+  // Forming V(delta) - V(delta0) directly would lose everything below eps * F_n(delta0) (the
+  // preload) and make small load increments on a glued chain pure round-off.
+  const double C = Estar_ * sqrtR_;
+  const double s0 = std::sqrt(delta0_);
+  const double ratio = dn / (s + s0);
+  const double Un = 8.0 / 15.0 * C * ratio * ratio * (delta * s + 2 * s0 * delta + 3 * delta0_ * s + 1.5 * delta0_ * s0);
+  const double dUn = 4.0 / 3.0 * C * ratio * (delta + s * s0 + delta0_);
+  const double V2 = 2.0 * C * s;  // k_n = dF_n/ddelta = 2 E* a
   // k_t = 8 G* sqrt(R*) delta^(1/2) and k_b = 1/2 E* R*^(3/2) delta^(3/2), with derivatives.
   const double kt = 8.0 * Gstar_ * sqrtR_ * s;
   const double kt1 = 4.0 * Gstar_ * sqrtR_ / s;
@@ -46,8 +53,8 @@ bool HertzMindlinBond::evaluate(double dn, double dt, double dw, Response& r) co
   const double kb1 = 0.75 * Estar_ * R32 * s;
   const double kb2 = 0.375 * Estar_ * R32 / s;
   // U(dn, dt, dw) with d/d(dn) = -d/d(delta).
-  r.energy = V - V0_ + F0_ * dn + 0.5 * kt * dt * dt + 0.5 * kb * dw * dw;
-  r.gradient[0] = -V1 + F0_ - 0.5 * kt1 * dt * dt - 0.5 * kb1 * dw * dw;
+  r.energy = Un + 0.5 * kt * dt * dt + 0.5 * kb * dw * dw;
+  r.gradient[0] = dUn - 0.5 * kt1 * dt * dt - 0.5 * kb1 * dw * dw;
   r.gradient[1] = kt * dt;
   r.gradient[2] = kb * dw;
   r.hessian[0] = V2 + 0.5 * kt2 * dt * dt + 0.5 * kb2 * dw * dw;

@@ -16,7 +16,8 @@ namespace grainbridge::dem {
 /// F_n(delta0), so the reference state is in equilibrium. The stored energy is
 ///   U = V(delta) - V(delta0) + F_n(delta0) dn + 1/2 k_t(delta) dt^2 + 1/2 k_b(delta) dw^2,
 ///   V(delta) = 8/15 E* sqrt(R*) delta^(5/2),
-/// and forces and stiffness are its exact derivatives (docs/theory/dem-bonds.md). A bond whose
+/// and forces and stiffness are its exact derivatives (docs/theory/dem-bonds.md), evaluated in a
+/// form free of cancellation against the preload. A bond whose
 /// overlap reaches delta <= 0 has separated: bond failure is not modelled, the run stops.
 class HertzMindlinBond final : public BondLaw {
  public:
@@ -39,7 +40,7 @@ class HertzMindlinBond final : public BondLaw {
   double normalForce(double delta) const;
 
  private:
-  double Estar_, Gstar_, Rstar_, delta0_, sqrtR_, F0_, V0_;
+  double Estar_, Gstar_, Rstar_, delta0_, sqrtR_;
 };
 
 }  // namespace grainbridge::dem

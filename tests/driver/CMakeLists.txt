@@ -1,0 +1,41 @@
+# Regression tests: the real driver on the input decks of input/ and on bad scenes.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(GB_RUN_SCENE ${CMAKE_CURRENT_SOURCE_DIR}/run_scene.py)
+set(GB_OUT ${CMAKE_BINARY_DIR}/test-output)
+
+file(GLOB GB_SCENES ${PROJECT_SOURCE_DIR}/input/dem_*.xml)
+foreach(scene IN LISTS GB_SCENES)
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME scene_${name}
+    COMMAND ${Python3_EXECUTABLE} ${GB_RUN_SCENE} $<TARGET_FILE:grainbridge> ${scene} ${GB_OUT}/${name})
+  set_tests_properties(scene_${name} PROPERTIES LABELS "regression")
+endforeach()
+
+# 1 and 2 ranks: displacements, rotations and energies agree to 1e-12 (norm-wise). Internal
+# forces too, except in the bending-dominated transverse shear: there the bond slip
+# dt = qy_b - qy_a - l_a w_a - l_b w_b (~4e-14 m) is a difference of ~1e-7 m terms, so shear
+# forces carry eps * 1e-7 / 4e-14 ~ 5e-10 relative round-off on any number of ranks (measured
+# 3.2e-10); that test allows 1e-9 on the force columns and on external_work and total, which
+# integrate the reactions (measured 2.2e-10).
+foreach(case "dem_axial_compression;1e-12" "dem_transverse_shear;1e-9" "dem_axial_pulse;1e-12")
+  list(GET case 0 name)
+  list(GET case 1 force_tol)
+  add_test(NAME ranks_agree_${name}
+    COMMAND ${Python3_EXECUTABLE} ${GB_RUN_SCENE} $<TARGET_FILE:grainbridge>
+            ${PROJECT_SOURCE_DIR}/input/${name}.xml ${GB_OUT}/ranks_${name} --ranks-agree
+            ${MPIEXEC_EXECUTABLE} ${force_tol})
+  set_tests_properties(ranks_agree_${name} PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
+endforeach()
+
+file(GLOB GB_BAD_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes/*.xml)
+foreach(scene IN LISTS GB_BAD_SCENES)
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME bad_scene_${name}
+    COMMAND ${Python3_EXECUTABLE} ${GB_RUN_SCENE} $<TARGET_FILE:grainbridge> ${scene} ${GB_OUT}/bad_${name} --bad)
+  set_tests_properties(bad_scene_${name} PROPERTIES LABELS "regression")
+endforeach()
+
+add_test(NAME driver_help COMMAND grainbridge --help)
+set_tests_properties(driver_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: grainbridge SCENE.xml")
+add_test(NAME driver_without_scene COMMAND grainbridge)
+set_tests_properties(driver_without_scene PROPERTIES WILL_FAIL TRUE)

@@ -1,0 +1,13 @@
+<!-- expect: Particles -->
+<!-- expect: allowed indices are [0, 4] -->
+<ParameterList name="grainbridge">
+  <ParameterList name="Discrete Elements">
+    <Parameter name="Number of Particles" type="int" value="5"/>
+    <ParameterList name="Boundary Conditions">
+      <ParameterList name="Clamp"><Parameter name="Type" type="string" value="Displacement"/>
+        <Parameter name="Particles" type="Array(int)" value="{5}"/>
+        <Parameter name="Components" type="Array(string)" value="{x}"/></ParameterList>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Piro"><Parameter name="Solver Type" type="string" value="NOX"/></ParameterList>
+</ParameterList>

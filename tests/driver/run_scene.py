@@ -1,0 +1,149 @@
+#!/usr/bin/env python3
+"""Regression checks that run the real grainbridge executable on input decks (stdlib only).
+
+  run_scene.py EXE SCENE OUTDIR            the scene runs (exit 0) and writes complete outputs
+  run_scene.py EXE SCENE OUTDIR --bad      the scene is refused: exit 2, a message containing
+                                           every '<!-- expect: TEXT -->' of the scene, no outputs
+  run_scene.py EXE SCENE OUTDIR --ranks-agree MPIEXEC [FORCE_TOL]
+                                           1 and 2 ranks give the same particles.csv and
+                                           energy.csv to 1e-12, norm-wise: the largest difference
+                                           in a column over the largest magnitude among the
+                                           columns of the same physical quantity (displacements
+                                           qx, qy together; forces fx, fy together; energies
+                                           together), so that a column that is itself at the
+                                           round-off level of its quantity is not divided by itself.
+                                           FORCE_TOL (default 1e-12) applies to fx, fy, moment and to
+                                           external_work, total (integrals of the reactions).
+"""
+import csv
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+PARTICLES_HEADER = "step,time,id,x0,qx,qy,omega,fx,fy,moment,role"
+ENERGY_HEADER = "step,time,kinetic,potential,external_work,total"
+
+
+def fail(msg):
+    print("FAIL: " + msg)
+    sys.exit(1)
+
+
+def run(cmd):
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    p = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600)
+    return p.returncode, p.stdout + p.stderr
+
+
+def check_outputs(outdir):
+    for name, header in (("particles.csv", PARTICLES_HEADER), ("energy.csv", ENERGY_HEADER)):
+        path = os.path.join(outdir, name)
+        if not os.path.exists(path):
+            fail(f"{path} missing")
+        with open(path) as f:
+            lines = f.read().splitlines()
+        if lines[0] != header:
+            fail(f"{name} header is {lines[0]!r}, expected {header!r}")
+        if len(lines) < 2:
+            fail(f"{name} has no data rows")
+        for row in csv.reader(lines[1:]):
+            for v in row:
+                if v in ("free", "prescribed", "ghost"):
+                    continue
+                x = float(v)
+                if not math.isfinite(x):
+                    fail(f"{name} holds a non-finite value: {row}")
+    with open(os.path.join(outdir, "summary.json")) as f:
+        s = json.load(f)
+    for key in ("scene", "solver", "dofs", "steps", "newton_iterations", "wall_time_s", "status"):
+        if key not in s:
+            fail(f"summary.json lacks {key}")
+    if s["status"] != "completed":
+        fail(f"summary.json status {s['status']}")
+    return s
+
+
+def table(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+GROUPS = [("qx", "qy"), ("fx", "fy"), ("kinetic", "potential", "external_work", "total")]
+
+
+def compare(a, b, tol, force_tol):
+    ha, ra = table(a)
+    hb, rb = table(b)
+    if ha != hb or len(ra) != len(rb):
+        fail(f"{a} and {b} differ in shape")
+
+    def column_max(name):
+        c = ha.index(name)
+        return max(abs(float(r[c])) for r in ra)
+
+    for c, name in enumerate(ha):
+        try:
+            col_a = [float(r[c]) for r in ra]
+            col_b = [float(r[c]) for r in rb]
+        except ValueError:
+            if [r[c] for r in ra] != [r[c] for r in rb]:
+                fail(f"column {name} differs")
+            continue
+        group = next((g for g in GROUPS if name in g), (name,))
+        scale = max(max(column_max(n) for n in group if n in ha), 1e-300)
+        worst = max(abs(x - y) for x, y in zip(col_a, col_b)) / scale
+        print(f"  {os.path.basename(a)} {name}: max |1 rank - 2 ranks| / max|{'|'.join(group)}| = {worst:.3e}")
+        # external_work (and so total) integrates the reaction forces: it inherits their round-off.
+        allowed = force_tol if name in ("fx", "fy", "moment", "external_work", "total") else tol
+        if worst > allowed:
+            fail(f"{name} differs by {worst:.3e} relative (allowed {allowed})")
+
+
+def main():
+    exe, scene, outdir = sys.argv[1:4]
+    mode = sys.argv[4] if len(sys.argv) > 4 else ""
+    shutil.rmtree(outdir, ignore_errors=True)
+    if mode == "--bad":
+        with open(scene) as f:
+            expects = re.findall(r"<!--\s*expect:\s*(.*?)\s*-->", f.read())
+        if not expects:
+            fail("bad scene without '<!-- expect: ... -->'")
+        code, out = run([exe, scene, "--output", outdir])
+        print(out)
+        if code != 2:
+            fail(f"exit code {code}, expected 2")
+        for e in expects:
+            if e not in out:
+                fail(f"message does not contain {e!r}")
+        if os.path.exists(outdir) and os.listdir(outdir):
+            fail(f"a refused scene left output in {outdir}: {os.listdir(outdir)}")
+    elif mode == "--ranks-agree":
+        mpiexec = sys.argv[5]
+        dirs = []
+        for np in (1, 2):
+            d = f"{outdir}/np{np}"
+            code, out = run([mpiexec, "-np", str(np), "--oversubscribe", exe, scene, "--output", d])
+            if code != 0:
+                print(out)
+                fail(f"{np} rank(s): exit code {code}")
+            check_outputs(d)
+            dirs.append(d)
+        force_tol = float(sys.argv[6]) if len(sys.argv) > 6 else 1e-12
+        for name in ("particles.csv", "energy.csv"):
+            compare(os.path.join(dirs[0], name), os.path.join(dirs[1], name), 1e-12, force_tol)
+    else:
+        code, out = run([exe, scene, "--output", outdir])
+        print(out)
+        if code != 0:
+            fail(f"exit code {code}")
+        check_outputs(outdir)
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
