@@ -4,7 +4,10 @@
 // Runs on 1 and 2 ranks (every helper replicates dense results on all ranks).
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <random>
+
+#include <Teuchos_XMLParameterListHelpers.hpp>
 
 #include "BeamTestSupport.hpp"
 #include "grainbridge/core/Errors.hpp"
@@ -268,8 +271,10 @@ TEST(MicropolarModel, MassMatricesHaveTheBeamsMass) {
 }
 
 // The same scene on all ranks of the run and on one rank (a split communicator) gives the same
-// nodal solution to 1e-12 relative (the issue's 1-vs-2-rank requirement; in the np2 run the
-// partition is real, in the serial run the comparison is trivial).
+// nodal solution to 1e-12 relative with the same solver (the issue's 1-vs-2-rank requirement; in
+// the np2 run the partition is real, in the serial run the comparison is trivial): dense LAPACK
+// solves of the gathered K, and SolverFactory / NOX with Amesos2. Between the two solvers
+// (different factorizations) the difference is round-off times cond(K) ~ 1e5: 1e-9 relative.
 TEST(MicropolarModel, SameSolutionOnAllRanksAndOnOneRank) {
   auto comm = Tpetra::getDefaultComm();
   auto self = comm->split(comm->getRank(), 0);
@@ -278,19 +283,19 @@ TEST(MicropolarModel, SameSolutionOnAllRanksAndOnOneRank) {
   p.sublist("Mesh").set("Number of Elements", 33);
   auto all = makeModel(p, comm);
   auto one = makeModel(p, self);
-  const auto qd = nodalDofs(*all, solveStaticDense(*all));
-  const auto qo = nodalDofs(*one, solveStaticDense(*one));
-  for (size_t i = 0; i < qo.size(); ++i) EXPECT_NEAR(qd[i], qo[i], 1e-12 * maxAbs(qo)) << "dense, dof " << i;
-  const auto qn = nodalDofs(*one, solveStaticNox(one));
-  for (size_t i = 0; i < qo.size(); ++i) EXPECT_NEAR(qn[i], qo[i], 1e-12 * maxAbs(qo)) << "nox one, dof " << i;
-  const auto qa = nodalDofs(*all, solveStaticNox(all));
-  ASSERT_EQ(qa.size(), qo.size());
-  const double scale = maxAbs(qo);
-  for (size_t i = 0; i < qa.size(); ++i) EXPECT_NEAR(qa[i], qo[i], 1e-12 * scale) << "dof " << i;
-  // and the Jacobian is the same matrix
+  auto compare = [](const std::vector<double>& a, const std::vector<double>& b, double tol,
+                    const std::string& what) {
+    ASSERT_EQ(a.size(), b.size()) << what;
+    const double scale = maxAbs(b);
+    for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], tol * scale) << what << ", dof " << i;
+  };
   const auto Ka = denseW(*all, 1.0, 0.0), Ko = denseW(*one, 1.0, 0.0);
-  EXPECT_LE(maxAbs([&] { auto d = Ka; for (size_t i = 0; i < d.size(); ++i) d[i] -= Ko[i]; return d; }()),
-            1e-15 * maxAbs(Ko));
+  compare(Ka, Ko, 1e-15, "K");
+  const auto denseOne = nodalDofs(*one, solveStaticDense(*one));
+  compare(nodalDofs(*all, solveStaticDense(*all)), denseOne, 1e-12, "dense solve, all ranks vs one");
+  const auto noxOne = nodalDofs(*one, solveStaticNox(one));
+  compare(noxOne, denseOne, 1e-9, "NOX vs dense on one rank");
+  compare(nodalDofs(*all, solveStaticNox(all)), noxOne, 1e-12, "NOX, all ranks vs one");
 }
 
 namespace {
@@ -357,4 +362,29 @@ TEST(MicropolarModel, BadInputNamesTheParameter) {
                                                      << "\" does not name " << c.expect;
   }
   EXPECT_EQ(inputErrorOf(base), "");  // and the base scene itself is valid
+}
+
+// The shipped scene input/fe_cantilever_tip_load.xml: its "Micropolar Continuum" and "Piro" lists
+// run through MicropolarBeamModel and SolverFactory give the closed-form tip values its comment
+// states (1e-10 relative: the Interdependent element is nodally exact, see CantileverTipLoadIsNodallyExact).
+TEST(MicropolarModel, CantileverSceneFileGivesTheClosedFormTip) {
+  auto scene = Teuchos::getParametersFromXmlFile(GB_SOURCE_DIR "/input/fe_cantilever_tip_load.xml");
+  Teuchos::ParameterList& mp = scene->sublist("Micropolar Continuum");
+  auto model = Teuchos::rcp(new MicropolarBeamModel(mp, Tpetra::getDefaultComm()));
+  auto piro = Teuchos::sublist(scene, "Piro");
+  piro->sublist("Newton").set("Print Iterations", false);
+  auto solver = solvers::SolverFactory().createSolver(piro, model, Teuchos::null);
+  auto in = solver->createInArgs();
+  auto out = solver->createOutArgs();
+  auto x = Thyra::createMember(model->get_x_space());
+  out.set_g(0, x);
+  solver->evalModel(in, out);
+  const auto q = nodalDofs(*model, gather(*x));
+  const size_t N = q.size() / 3 - 1;
+  const double EI = 3.596e10 * 1e-12 / 12.0 + 2900.0 * 1e-6, GA = 1.276e10 * 1e-6;
+  const auto exact = timoshenkoCantilever(-0.1, 1e-2, EI, GA);
+  EXPECT_NEAR(q[3 * N + 1], exact.deflection, 1e-10 * std::abs(exact.deflection));
+  EXPECT_NEAR(q[3 * N + 2], exact.rotation, 1e-10 * std::abs(exact.rotation));
+  EXPECT_NEAR(exact.deflection, -5.73128e-6, 1e-11);  // the value quoted in the scene's comment
+  EXPECT_NEAR(exact.rotation, -8.47937e-4, 1e-9);
 }

@@ -134,11 +134,15 @@ const double kGaussW[6] = {0.1713244923791704, 0.3607615730481386, 0.46791393457
 
 /// L2 errors of (u, v, theta) on N elements, the consistent nodal loads int N_a p dx applied as
 /// nodal Force conditions (the model's own f_ext path).
-std::array<double, 3> manufacturedErrors(const std::string& shear, int N, double h) {
+/// \p generic: T = 0.6 V k (the shear strain is 40 % of the slope, with a distributed couple m);
+/// otherwise the physical solution of a sinusoidal transverse load alone (m = 0):
+/// T = GA V k / (GA + EI k^2), whose shear strain is O((h/L)^2) of the slope, as in a real thin beam.
+std::array<double, 3> manufacturedErrors(const std::string& shear, int N, double h, bool generic) {
   auto p = beamList(1.0, N, h);
   p.set("Shear Formulation", shear);
   Manufactured ms{1.0, 1e-4, 1e-3, 0.0, beamOf(p)};
-  ms.T = 0.6 * ms.V * ms.k();  // gamma = 0.4 V k cos: shear deformation is 40 % of the slope
+  const double k = ms.k();
+  ms.T = generic ? 0.6 * ms.V * k : ms.b.GA * ms.V * k / (ms.b.GA + ms.b.EI * k * k);
   const double dx = 1.0 / N;
   std::vector<std::array<double, 3>> f(N + 1, {0.0, 0.0, 0.0});
   for (int e = 0; e < N; ++e)
@@ -178,21 +182,26 @@ std::array<double, 3> manufacturedErrors(const std::string& shear, int N, double
 
 // L2 errors of linear u, v, theta converge at rate 2 (the interpolation order of linear elements;
 // the one-point shear rule does not reduce it, and the element is locking-free so the rate holds for
-// slender beams too). Asserted for every refinement 4 -> 8 -> ... -> 256: |rate - 2| <= 0.1.
+// slender beams too). Two problems: the generic manufactured solution with 40 % shear strain on a
+// thick beam (L/h = 10), and the physical thin-beam solution (L/h = 1000, m = 0). Asserted on the
+// asymptotic range, the refinements 16 -> 32 -> ... -> 256: |rate - 2| <= 0.1. The coarse meshes
+// (4, 8 elements, i.e. 2-4 elements per half wave) are pre-asymptotic; their rates are recorded.
 TEST(MicropolarVerification, L2ErrorsConvergeAtRateTwo) {
   for (const std::string shear : {"Interdependent", "Reduced Integration"}) {
-    for (const double h : {0.1, 0.001}) {
+    for (const bool generic : {true, false}) {
+      const double h = generic ? 0.1 : 0.001;
       std::array<std::vector<double>, 3> e;
       for (int N = 4; N <= 256; N *= 2) {
-        const auto err = manufacturedErrors(shear, N, h);
+        const auto err = manufacturedErrors(shear, N, h, generic);
         for (int c = 0; c < 3; ++c) e[c].push_back(err[c]);
       }
       const char* names[3] = {"u", "v", "theta"};
       for (int c = 0; c < 3; ++c) {
         const auto r = rates(e[c]);
-        std::cout << "[verification] L2 " << shear << ", L/h = " << 1.0 / h << ", " << names[c]
-                  << ": errors (N = 4..256) " << list(e[c], 3) << "; rates " << list(r) << "\n";
-        for (size_t k = 0; k < r.size(); ++k)
+        std::cout << "[verification] L2 " << shear << ", " << (generic ? "generic" : "physical")
+                  << ", L/h = " << 1.0 / h << ", " << names[c] << ": relative errors (N = 4..256) "
+                  << list(e[c], 3) << "; rates " << list(r) << "\n";
+        for (size_t k = 2; k < r.size(); ++k)
           EXPECT_NEAR(r[k], 2.0, 0.1) << shear << ", L/h = " << 1.0 / h << ", " << names[c]
                                       << ", refinement " << k;
       }
@@ -203,8 +212,11 @@ TEST(MicropolarVerification, L2ErrorsConvergeAtRateTwo) {
 // Classical limit: with kappa = eps mu and gamma = eps mu h^2 the model must approach the classical
 // Timoshenko beam with E_c = lambda + 2 mu (constrained modulus of eq. 15), G A = mu A, E_c I, and
 // the difference must vanish linearly in eps; at eps = 0 it is the classical beam to 1e-10 (the
-// element is nodally exact). Asserted: |v(eps) - v_classical| / |v_classical| <= 2 eps (the first-
-// order coefficient is kappa/mu for the shear part plus 12 gamma/(E_c h^2) for bending, both O(1)).
+// element is nodally exact). The relative deviation of the tip deflection is first order (the first-
+// order coefficient is a weighted sum of kappa/mu for the shear part and
+// (kappa + 12 gamma/h^2)/E_c = (1/3 + 4) eps for bending, here dominated by bending: about 4.3 eps).
+// Asserted: eps <= deviation <= 5 eps, and linearity: deviation/eps agrees at eps = 1e-4 and 1e-6
+// to 1e-3 relative (the O(eps^2) term is ~4 eps relative).
 TEST(MicropolarVerification, ClassicalLimitKappaGammaToZero) {
   const double h = 0.1, mu = 1.16e10, lambda = 1.16e10, P = -1.0e-3 * mu * h * h * h;
   const double b = 0.5 * h, A = b * h, I = b * h * h * h / 12.0;
@@ -220,10 +232,11 @@ TEST(MicropolarVerification, ClassicalLimitKappaGammaToZero) {
       EXPECT_LE(d, 1e-10);
       EXPECT_LE(dr, 1e-10);
     } else {
-      EXPECT_LE(d, 2.0 * eps) << "eps " << eps;
-      EXPECT_GE(d, 0.1 * eps) << "eps " << eps;  // the micropolar terms do act
+      EXPECT_LE(d, 5.0 * eps) << "eps " << eps;
+      EXPECT_GE(d, 1.0 * eps) << "eps " << eps;  // the micropolar terms do act
     }
   }
+  EXPECT_NEAR(dev[4] / 1e-6, dev[3] / 1e-4, 1e-3 * dev[3] / 1e-4);
   std::cout << "[verification] classical limit: |v - v_Timoshenko| / |v_Timoshenko| at eps = 1e-1, "
                "1e-2, 1e-3, 1e-4, 1e-6, 0: "
             << list(dev, 3) << "\n";
