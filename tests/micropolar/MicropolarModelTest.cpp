@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <iostream>
 #include <random>
 
 #include <Teuchos_XMLParameterListHelpers.hpp>
@@ -118,6 +119,8 @@ TEST(MicropolarModel, JacobianAndMassMatchCentralDifferences) {
       sM = std::max(sM, std::abs(Mfd[i]));
       dW = std::max(dW, std::abs(W[i] - 2.0 * K[i] - 3.0 * M[i]));
     }
+    std::cout << "[verification] FD Jacobian, " << shear << ": max |K - K_fd| / max |K| = " << dK / sK
+              << ", mass " << dM / sM << "\n";
     EXPECT_LE(dK / sK, 1e-8) << shear;
     EXPECT_LE(dM / sM, 1e-8) << shear;
     EXPECT_LE(dW / (2.0 * sK), 1e-14) << shear;  // W = beta K + coeff M, assembled in one pass
@@ -150,6 +153,8 @@ TEST(MicropolarModel, InternalForceIsTheEnergyGradient) {
     xm[j] -= h;
     d = std::max(d, std::abs((energy(xp) - energy(xm)) / (2.0 * h) - f[j]));
   }
+  std::cout << "[verification] energy: |U - q^T K q / 2| / U = " << std::abs(energy(x) - quad) / quad
+            << ", max |dU/dq_fd - f_int| / max |f_int| = " << d / maxAbs(f) << "\n";
   EXPECT_LE(d / maxAbs(f), 1e-6);
 }
 
@@ -174,12 +179,16 @@ TEST(MicropolarModel, AxialPatchTestIsExact) {
     auto model = makeModel(p);
     const auto q = nodalDofs(*model, solveStaticDense(*model));
     const double scale = variant == 0 ? P * L / k.EA : delta;
+    double worst = 0.0;
     for (size_t i = 0; i < xs.size(); ++i) {
       const double exact = variant == 0 ? P * xs[i] / k.EA : delta * xs[i] / L;
+      worst = std::max(worst, std::abs(q[3 * i] - exact) / scale);
       EXPECT_NEAR(q[3 * i], exact, 1e-12 * scale) << "node " << i;
       EXPECT_NEAR(q[3 * i + 1], 0.0, 1e-12 * scale) << "node " << i;
       EXPECT_NEAR(q[3 * i + 2], 0.0, 1e-12 * scale / L) << "node " << i;
     }
+    std::cout << "[verification] axial patch test (" << (variant == 0 ? "tip force" : "end displacement")
+              << "): max |u - u_exact| / u(L) = " << worst << "\n";
   }
 }
 
@@ -202,6 +211,8 @@ TEST(MicropolarModel, RigidBodyMotionHasNoInternalForce) {
     }
     const auto f = residual(*model, x);
     const double Knorm = maxAbs(denseW(*model, 1.0, 0.0));
+    std::cout << "[verification] rigid body, " << shear << ": max |f_int| / (max |K| max |q|) = "
+              << maxAbs(f) / (Knorm * maxAbs(x)) << "\n";
     EXPECT_LE(maxAbs(f), 1e-13 * Knorm * maxAbs(x)) << shear;
     const double U = model->evaluateFields(*freeVector(*model, x), nullptr, nullptr, 1.0).energies.potential;
     EXPECT_LE(std::abs(U), 1e-13 * Knorm * maxAbs(x) * maxAbs(x)) << shear;
@@ -226,6 +237,9 @@ TEST(MicropolarModel, CantileverTipLoadIsNodallyExact) {
     const auto q = nodalDofs(*model, solveStaticNox(model));
     const auto exact = timoshenkoCantilever(P, 1.0, k.EI, k.GA);
     const long long N = model->mesh().numElements();
+    std::cout << "[verification] cantilever, Interdependent, graded 6 elements, L/h = " << 1 / h
+              << ": tip deflection rel. error " << std::abs(q[3 * N + 1] / exact.deflection - 1)
+              << ", tip rotation rel. error " << std::abs(q[3 * N + 2] / exact.rotation - 1) << "\n";
     EXPECT_NEAR(q[3 * N + 1], exact.deflection, 1e-10 * std::abs(exact.deflection)) << "L/h " << 1 / h;
     EXPECT_NEAR(q[3 * N + 2], exact.rotation, 1e-10 * std::abs(exact.rotation)) << "L/h " << 1 / h;
     for (long long i = 0; i <= N; ++i) {  // v(x) = P (x^2/2 - x^3/6)/EI + P x/GA (L = 1), theta = P (x - x^2/2)/EI
