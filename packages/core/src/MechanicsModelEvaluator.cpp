@@ -103,6 +103,11 @@ MechanicsModelEvaluator::MechanicsModelEvaluator(const RCP<const ChainTopology>&
   g0Names_ = {"kinetic energy", "potential energy"};
   g1Names_ = {"reaction x", "reaction y", "reaction rotation"};
 
+  work_.q = rcp(new Vector(topo.ownedDofMap()));
+  work_.force = rcp(new Vector(topo.ownedDofMap()));
+  work_.overlap = rcp(new Vector(topo.overlapDofMap()));
+  for (auto* c : prescribedBy_) hasPrescribedDofs_ = hasPrescribedDofs_ || c != nullptr;
+
   pointMass_.assign(static_cast<size_t>(nOwned), 0.0);
   for (long long p = topo.firstOwnedPoint(); p < topo.firstOwnedPoint() + topo.numOwnedPoints(); ++p)
     kernel_->pointMass(p, &pointMass_[topo.ownedDof(p, 0)]);
@@ -248,7 +253,7 @@ void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint,
                                                CrsMatrix* W, double beta,
                                                double massCoeff) const {
   const ChainTopology& topo = *topology_;
-  Vector qOv(topo.overlapDofMap());
+  Vector& qOv = *work_.overlap;
   qOv.doImport(qAll, *topo.overlapImporter(), Tpetra::INSERT);
   auto q = qOv.getLocalViewHost(Tpetra::Access::ReadOnly);
   constexpr int n = CellKernel::kCellDofs;
@@ -326,7 +331,7 @@ void MechanicsModelEvaluator::applyMass(const Vector& aAll, Vector& inertia) con
     for (size_t i = 0; i < pointMass_.size(); ++i) m(i, 0) = pointMass_[i] * a(i, 0);
   }
   if (!kernel_->hasCellMass()) return;
-  Vector aOv(topo.overlapDofMap());
+  Vector& aOv = *work_.overlap;
   aOv.doImport(aAll, *topo.overlapImporter(), Tpetra::INSERT);
   auto a = aOv.getLocalViewHost(Tpetra::Access::ReadOnly);
   auto m = inertia.getLocalViewHost(Tpetra::Access::ReadWrite);
@@ -355,17 +360,17 @@ void MechanicsModelEvaluator::assembleExternal(double t, double lambda, Vector& 
   for (const auto& [lid, c] : loads_) f(lid, 0) += lambda * c->function->value(t);
 }
 
-void MechanicsModelEvaluator::checkFinite(const Vector& v, double t, const char* what) const {
+long long MechanicsModelEvaluator::firstNonFinite(const Vector& v) {
   auto a = v.getLocalViewHost(Tpetra::Access::ReadOnly);
-  const auto& map = *v.getMap();
-  long long bad = std::numeric_limits<long long>::max();
   for (size_t i = 0; i < a.extent(0); ++i)
-    if (!std::isfinite(a(i, 0))) {
-      bad = map.getGlobalElement(static_cast<LO>(i));
-      break;
-    }
+    if (!std::isfinite(a(i, 0))) return v.getMap()->getGlobalElement(static_cast<LO>(i));
+  return std::numeric_limits<long long>::max();
+}
+
+void MechanicsModelEvaluator::checkFinite(long long localBadAllDof, double t, const char* what) const {
   long long firstBad = 0;
-  Teuchos::reduceAll<int, long long>(*topology_->comm(), Teuchos::REDUCE_MIN, bad, Teuchos::outArg(firstBad));
+  Teuchos::reduceAll<int, long long>(*topology_->comm(), Teuchos::REDUCE_MIN, localBadAllDof,
+                                     Teuchos::outArg(firstBad));
   if (firstBad != std::numeric_limits<long long>::max()) {
     std::ostringstream os;
     os << moduleName_ << ": non-finite " << what << " at dof " << componentName(firstBad % kDofsPerPoint)
@@ -377,7 +382,6 @@ void MechanicsModelEvaluator::checkFinite(const Vector& v, double t, const char*
 void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
                                             const MEB::OutArgs<double>& out) const {
   const ChainTopology& topo = *topology_;
-  const auto allMap = topo.ownedDofMap();
   const double t = in.get_t();
   const double lambda = nonnull(in.get_p(0)) ? Thyra::get_ele(*in.get_p(0), 0) : 1.0;
 
@@ -387,13 +391,17 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
   TEUCHOS_TEST_FOR_EXCEPTION(is_null(in.get_x()), std::invalid_argument,
                              moduleName_ << ": evalModel needs x");
   const RCP<const Vector> x = tpetraOf(*in.get_x());
-  checkFinite(*x, t, "displacement");
 
-  Vector qAll(allMap);
+  // The state: free dofs from x, prescribed dofs lambda g(t); a non-finite one stops the run
+  // naming its dof before any physics sees it.
+  const long long badFree = firstNonFinite(*x);
+  checkFinite(badFree == std::numeric_limits<long long>::max() ? badFree : allDofOfFree(badFree), t,
+              "displacement");
+  Vector& qAll = *work_.q;
   assembleAllDofs(x.get(), t, lambda, 0, qAll);
 
   const bool needForces = nonnull(fOut) || nonnull(g1);
-  Vector fint(allMap);
+  Vector& r = *work_.force;
   double potential = 0.0;
   RCP<CrsMatrix> W;
   if (nonnull(WOut)) {
@@ -404,24 +412,23 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
     ++numW_;
   }
   if (needForces || nonnull(g0) || nonnull(W))
-    assembleInternal(qAll, needForces ? &fint : nullptr, nonnull(g0) ? &potential : nullptr, W.get(),
+    assembleInternal(qAll, needForces ? &r : nullptr, nonnull(g0) ? &potential : nullptr, W.get(),
                      in.get_beta(), in.get_W_x_dot_dot_coeff());
 
   if (needForces) {
     ++numF_;
-    Vector aAll(allMap), inertia(allMap), fext(allMap);
+    // r = M a + f_int - f_ext (seed eq. 2 / 20), accumulated in place in r.
     RCP<const Vector> xdd = nonnull(in.get_x_dot_dot()) ? tpetraOf(*in.get_x_dot_dot()) : Teuchos::null;
-    assembleAllDofs(xdd.get(), t, lambda, 2, aAll);
-    applyMass(aAll, inertia);
-    assembleExternal(t, lambda, fext);
-    // r = M a + f_int - f_ext (seed eq. 2 / 20)
-    Vector r(allMap);
-    r.update(1.0, inertia, 1.0, fint, 0.0);
-    r.update(-1.0, fext, 1.0);
+    addInertia(xdd.get(), t, lambda, r);
+    {
+      auto rv = r.getLocalViewHost(Tpetra::Access::ReadWrite);
+      for (const auto& [lid, c] : loads_) rv(lid, 0) -= lambda * c->function->value(t);
+    }
     if (nonnull(fOut)) {
       const RCP<Vector> f = Extract::getTpetraVector(fOut);
       split_->gatherFree(r, *f);
-      checkFinite(*f, t, "residual");
+      const long long bad = firstNonFinite(*f);
+      checkFinite(bad == std::numeric_limits<long long>::max() ? bad : allDofOfFree(bad), t, "residual");
     }
     if (nonnull(g1)) {
       double local[kDofsPerPoint] = {0, 0, 0}, global[kDofsPerPoint];
@@ -433,13 +440,44 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
     }
   }
   if (nonnull(g0)) {
-    Vector vAll(allMap), mv(allMap);
+    Vector& vAll = *work_.q;  // the state is no longer needed
+    Vector& mv = *work_.force;
     RCP<const Vector> xd = nonnull(in.get_x_dot()) ? tpetraOf(*in.get_x_dot()) : Teuchos::null;
     assembleAllDofs(xd.get(), t, lambda, 1, vAll);
     applyMass(vAll, mv);
     Thyra::set_ele(0, 0.5 * vAll.dot(mv), g0.ptr());
     Thyra::set_ele(1, potential, g0.ptr());
   }
+}
+
+GO MechanicsModelEvaluator::allDofOfFree(GO freeGid) const {
+  const LO freeLid = split_->freeMap()->getLocalElement(freeGid);
+  for (size_t i = 0; i < prescribedBy_.size(); ++i)
+    if (!prescribedBy_[i] && split_->splitLid(static_cast<LO>(i)) == freeLid)
+      return topology_->ownedDofMap()->getGlobalElement(static_cast<LO>(i));
+  return freeGid;
+}
+
+void MechanicsModelEvaluator::addInertia(const Vector* xdd, double t, double lambda, Vector& r) const {
+  const bool prescribedMotion = hasPrescribedDofs_;
+  if (!kernel_->hasCellMass()) {
+    // Diagonal mass: r_i += m_i a_i, with a_i = x''_free or lambda g''(t); no vector needed.
+    auto rv = r.getLocalViewHost(Tpetra::Access::ReadWrite);
+    if (xdd) {
+      auto a = xdd->getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (size_t i = 0; i < prescribedBy_.size(); ++i)
+        if (!prescribedBy_[i]) rv(i, 0) += pointMass_[i] * a(split_->splitLid(static_cast<LO>(i)), 0);
+    }
+    if (prescribedMotion)
+      for (size_t i = 0; i < prescribedBy_.size(); ++i)
+        if (prescribedBy_[i]) rv(i, 0) += pointMass_[i] * lambda * prescribedBy_[i]->function->acceleration(t);
+    return;
+  }
+  Vector& aAll = *work_.q;  // the state has been used; reuse its storage
+  assembleAllDofs(xdd, t, lambda, 2, aAll);
+  Vector inertia(r.getMap());
+  applyMass(aAll, inertia);
+  r.update(1.0, inertia, 1.0);
 }
 
 ChainFields MechanicsModelEvaluator::evaluateFields(const Thyra::VectorBase<double>& x,

@@ -81,6 +81,10 @@ ParticleChain::ParticleChain(Teuchos::ParameterList& de) {
   for (int i = 0; i + 1 < n; ++i) x0_[i + 1] = x0_[i] + radius_[i] + radius_[i + 1] - delta0;
 
   for (int i = 0; i + 1 < n; ++i) {
+    // Lever arms to the plane of the circle in which the spheres intersect (radical plane).
+    const double d = x0_[i + 1] - x0_[i], Ra = radius_[i], Rb = radius_[i + 1];
+    leverA_.push_back((d * d + Ra * Ra - Rb * Rb) / (2.0 * d));
+    leverB_.push_back(d - leverA_.back());
     if (law == "Linear") {
       bonds_.push_back(std::make_shared<LinearBond>(getPositive(bl, "Normal Stiffness"),
                                                     getPositive(bl, "Tangential Stiffness"),
@@ -94,11 +98,5 @@ ParticleChain::ParticleChain(Teuchos::ParameterList& de) {
   }
 }
 
-void ParticleChain::leverArms(long long b, double& la, double& lb) const {
-  const double d = x0_[b + 1] - x0_[b];
-  const double Ra = radius_[b], Rb = radius_[b + 1];
-  la = (d * d + Ra * Ra - Rb * Rb) / (2.0 * d);
-  lb = d - la;
-}
 
 }  // namespace grainbridge::dem

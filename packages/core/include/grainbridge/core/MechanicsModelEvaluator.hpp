@@ -104,8 +104,15 @@ class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double
   /// inertia = M a on owned dofs.
   void applyMass(const Vector& aAll, Vector& inertia) const;
   void assembleExternal(double t, double lambda, Vector& fext) const;
-  /// Stops the run (RunError on every rank) if any entry of \p v is NaN or Inf.
-  void checkFinite(const Vector& v, double t, const char* what) const;
+  /// Global id of the first non-finite entry of \p v on this rank, or LLONG_MAX.
+  static long long firstNonFinite(const Vector& v);
+  /// Stops the run (RunError on every rank, naming the dof) if any rank found a non-finite
+  /// entry; \p localBadAllDof is this rank's first bad all-dof global id or LLONG_MAX.
+  void checkFinite(long long localBadAllDof, double t, const char* what) const;
+  /// All-dof global id of a locally owned free dof.
+  GO allDofOfFree(GO freeGid) const;
+  /// r += M a with a = [x''; lambda g''(t)].
+  void addInertia(const Vector* xdd, double t, double lambda, Vector& r) const;
 
   RCP<const ChainTopology> topology_;
   std::shared_ptr<const CellKernel> kernel_;
@@ -120,6 +127,13 @@ class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double
   /// (owned all-dof lid, condition) of every Force condition on an owned dof.
   std::vector<std::pair<LO, const DofCondition*>> loads_;
   std::vector<double> pointMass_;  ///< lumped mass of owned points, kDofsPerPoint each
+  bool hasPrescribedDofs_ = false;  ///< does this rank own a prescribed dof?
+  /// Work vectors reused by every evaluation (no allocation per call).
+  struct Work {
+    RCP<Vector> q, force;  ///< owned all-dof map
+    RCP<Vector> overlap;   ///< overlap all-dof map
+  };
+  Work work_;
   std::vector<std::string> g0Names_, g1Names_;
   mutable long long numF_ = 0, numW_ = 0;
 };

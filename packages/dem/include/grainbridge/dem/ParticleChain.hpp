@@ -31,12 +31,15 @@ class ParticleChain {
   /// Lever arms from the centres of particles i and i+1 to their contact plane: the plane of the
   /// circle in which the two spheres intersect, so that l_alpha + l_beta equals the centre distance
   /// and a rigid rotation produces no tangential slip (docs/theory/dem-bonds.md).
-  void leverArms(long long bond, double& la, double& lb) const;
+  void leverArms(long long bond, double& la, double& lb) const {
+    la = leverA_[bond];
+    lb = leverB_[bond];
+  }
   const BondLaw& bond(long long i) const { return *bonds_[i]; }
   double density() const { return density_; }
 
  private:
-  std::vector<double> radius_, x0_, mass_;
+  std::vector<double> radius_, x0_, mass_, leverA_, leverB_;
   std::vector<std::shared_ptr<const BondLaw>> bonds_;
   double density_ = 0.0;
 };
