@@ -12,6 +12,7 @@
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/dem/ParticleChainModel.hpp"
+#include "grainbridge/micropolar/MicropolarBeamModel.hpp"
 #include "grainbridge/io/ChainOutputObserver.hpp"
 #include "grainbridge/io/RunSummary.hpp"
 #include "grainbridge/solvers/PiroStyleSolver.hpp"
@@ -25,7 +26,8 @@ std::string SceneRunner::usage() {
          "       grainbridge --help\n\n"
          "Runs the scene SCENE.xml (a Teuchos XML ParameterList, see input/ and docs/scenes.md).\n"
          "Outputs go to DIR, else to the scene's Output -> Directory, else to out/<scene name>:\n"
-         "  particles.csv  step,time,id,x0,qx,qy,omega,fx,fy,moment,role\n"
+         "  particles.csv  step,time,id,x0,qx,qy,omega,fx,fy,moment,role   (Discrete Elements)\n"
+         "  nodes.csv      step,time,id,x0,u,v,theta,fu,fv,ftheta,role     (Micropolar Continuum)\n"
          "  energy.csv     step,time,kinetic,potential,external_work,total\n"
          "  summary.json   scene, solver, dofs, steps, Newton iterations, wall time, status\n"
          "Exit codes: 0 done, 2 bad input (message names the parameter), 3 run stopped.\n"
@@ -36,6 +38,8 @@ Teuchos::RCP<const Teuchos::ParameterList> SceneRunner::getValidParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("grainbridge"));
   valid->set("Title", "", "One line saying what the scene models");
   valid->sublist("Discrete Elements", false, "The DE chain module (see ParticleChain)")
+      .disableRecursiveValidation();
+  valid->sublist("Micropolar Continuum", false, "The micropolar FE module (see MicropolarBeamModel)")
       .disableRecursiveValidation();
   valid->sublist("Piro", false, "The solver (see SolverFactory)").disableRecursiveValidation();
   Teuchos::ParameterList& out = valid->sublist("Output", false, "Where and how often to write");
@@ -92,7 +96,8 @@ int SceneRunner::main(int argc, char** argv) {
 
   // ---- Input: everything is validated before anything is written.
   Teuchos::RCP<Teuchos::ParameterList> scene;
-  Teuchos::RCP<dem::ParticleChainModel> model;
+  Teuchos::RCP<MechanicsModelEvaluator> model;
+  std::string pointsKey = "particles", tableName;
   Teuchos::RCP<io::ChainOutputObserver> observer;
   Teuchos::RCP<Thyra::ResponseOnlyModelEvaluatorBase<double>> solver;
   std::string outDir;
@@ -107,13 +112,29 @@ int SceneRunner::main(int argc, char** argv) {
     scene->setName("grainbridge");
     validateAndSetDefaults(*scene, *getValidParameters());
     const int interval = getIntInRange(scene->sublist("Output"), "Interval", 1, 1 << 30);
-    if (!scene->isSublist("Discrete Elements") || scene->sublist("Discrete Elements").numParams() == 0)
-      throw InputError("the scene has no module: add a \"Discrete Elements\" sublist");
-    model = Teuchos::rcp(new dem::ParticleChainModel(scene->sublist("Discrete Elements"), comm));
+    auto present = [&](const char* name) {
+      return scene->isSublist(name) && scene->sublist(name).numParams() > 0;
+    };
+    const bool de = present("Discrete Elements"), fe = present("Micropolar Continuum");
+    if (!de && !fe)
+      throw InputError("the scene has no module: add a \"Discrete Elements\" or a "
+                       "\"Micropolar Continuum\" sublist");
+    if (de && fe)
+      throw InputError("the scene has both \"Discrete Elements\" and \"Micropolar Continuum\": "
+                       "coupling them needs a \"Coupling\" module, which is not available yet (issue 4)");
+    io::PointTableLayout layout;
+    if (de) {
+      model = Teuchos::rcp(new dem::ParticleChainModel(scene->sublist("Discrete Elements"), comm));
+      layout = {"particles.csv", {"qx", "qy", "omega"}, {"fx", "fy", "moment"}};
+    } else {
+      model = Teuchos::rcp(new micropolar::MicropolarBeamModel(scene->sublist("Micropolar Continuum"), comm));
+      layout = {"nodes.csv", {"u", "v", "theta"}, {"fu", "fv", "ftheta"}};
+      pointsKey = "nodes";
+    }
+    tableName = layout.fileName;
     outDir = !args.output.empty() ? args.output : scene->sublist("Output").get<std::string>("Directory");
     if (outDir.empty()) outDir = "out/" + fs::path(args.scene).stem().string();
-    observer = Teuchos::rcp(new io::ChainOutputObserver(
-        model, outDir, {"particles.csv", {"qx", "qy", "omega"}, {"fx", "fy", "moment"}}, interval));
+    observer = Teuchos::rcp(new io::ChainOutputObserver(model, outDir, layout, interval));
     auto piro = Teuchos::sublist(scene, "Piro");
     solver = solvers::SolverFactory().createSolver(piro, model, observer);
     if (root && !fs::exists(outDir)) {
@@ -136,7 +157,7 @@ int SceneRunner::main(int argc, char** argv) {
   summary.set("solver", solverType);
   summary.set("solver_origin", own ? own->statistics().origin : std::string("Piro"));
   summary.set("ranks", static_cast<long long>(comm->getSize()));
-  summary.set("particles", model->topology().numPoints());
+  summary.set(pointsKey, model->topology().numPoints());
   summary.set("dofs", static_cast<long long>(model->topology().numPoints() * kDofsPerPoint));
   summary.set("free_dofs", static_cast<long long>(model->dofSplit().numGlobalFree()));
   summary.set("prescribed_dofs", static_cast<long long>(model->dofSplit().numGlobalPrescribed()));
@@ -189,7 +210,7 @@ int SceneRunner::main(int argc, char** argv) {
     std::ostream& os = code == kExitSuccess ? std::cout : std::cerr;
     os << "grainbridge: " << scene->get<std::string>("Title") << "\n"
        << "  module  " << model->moduleName() << ": " << model->topology().numPoints()
-       << " particles, " << model->dofSplit().numGlobalFree() << " free and "
+       << " " << pointsKey << ", " << model->dofSplit().numGlobalFree() << " free and "
        << model->dofSplit().numGlobalPrescribed() << " prescribed dofs, " << comm->getSize()
        << " rank(s)\n"
        << "  solver  " << solverType << " (" << (own ? own->statistics().origin : "Piro") << ")";
@@ -203,7 +224,7 @@ int SceneRunner::main(int argc, char** argv) {
     }
     os << "\n  energy  |T + U - W_ext - E_0| / max(T + U) = " << std::setprecision(3)
        << observer->maxRelativeEnergyError() << "\n"
-       << "  outputs " << outDir << "/{particles.csv, energy.csv, summary.json}\n";
+       << "  outputs " << outDir << "/{" << tableName << ", energy.csv, summary.json}\n";
     if (code != kExitSuccess) os << "grainbridge: run stopped: " << message << "\n";
   }
   return code;

@@ -3,7 +3,7 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 set(GB_RUN_SCENE ${CMAKE_CURRENT_SOURCE_DIR}/run_scene.py)
 set(GB_OUT ${CMAKE_BINARY_DIR}/test-output)
 
-file(GLOB GB_SCENES ${PROJECT_SOURCE_DIR}/input/dem_*.xml)
+file(GLOB GB_SCENES ${PROJECT_SOURCE_DIR}/input/*.xml)
 foreach(scene IN LISTS GB_SCENES)
   get_filename_component(name ${scene} NAME_WE)
   add_test(NAME scene_${name}
@@ -17,7 +17,8 @@ endforeach()
 # forces carry eps * 1e-7 / 4e-14 ~ 5e-10 relative round-off on any number of ranks (measured
 # 3.2e-10); that test allows 1e-9 on the force columns and on external_work and total, which
 # integrate the reactions (measured 2.2e-10).
-foreach(case "dem_axial_compression;1e-12" "dem_transverse_shear;1e-9" "dem_axial_pulse;1e-12")
+foreach(case "dem_axial_compression;1e-12" "dem_transverse_shear;1e-9" "dem_axial_pulse;1e-12"
+             "fe_cantilever_tip_load;1e-12")
   list(GET case 0 name)
   list(GET case 1 force_tol)
   add_test(NAME ranks_agree_${name}

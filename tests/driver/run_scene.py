@@ -25,6 +25,7 @@ import subprocess
 import sys
 
 PARTICLES_HEADER = "step,time,id,x0,qx,qy,omega,fx,fy,moment,role"
+NODES_HEADER = "step,time,id,x0,u,v,theta,fu,fv,ftheta,role"
 ENERGY_HEADER = "step,time,kinetic,potential,external_work,total"
 
 
@@ -39,8 +40,16 @@ def run(cmd):
     return p.returncode, p.stdout + p.stderr
 
 
+def point_table(outdir):
+    """The module's point table: particles.csv (DE) or nodes.csv (FE)."""
+    for name, header in (("particles.csv", PARTICLES_HEADER), ("nodes.csv", NODES_HEADER)):
+        if os.path.exists(os.path.join(outdir, name)):
+            return name, header
+    fail(f"{outdir} holds neither particles.csv nor nodes.csv")
+
+
 def check_outputs(outdir):
-    for name, header in (("particles.csv", PARTICLES_HEADER), ("energy.csv", ENERGY_HEADER)):
+    for name, header in (point_table(outdir), ("energy.csv", ENERGY_HEADER)):
         path = os.path.join(outdir, name)
         if not os.path.exists(path):
             fail(f"{path} missing")
@@ -73,7 +82,7 @@ def table(path):
     return rows[0], rows[1:]
 
 
-GROUPS = [("qx", "qy"), ("fx", "fy"), ("kinetic", "potential", "external_work", "total")]
+GROUPS = [("qx", "qy"), ("fx", "fy"), ("u", "v"), ("fu", "fv"), ("kinetic", "potential", "external_work", "total")]
 
 
 def compare(a, b, tol, force_tol):
@@ -99,7 +108,7 @@ def compare(a, b, tol, force_tol):
         worst = max(abs(x - y) for x, y in zip(col_a, col_b)) / scale
         print(f"  {os.path.basename(a)} {name}: max |1 rank - 2 ranks| / max|{'|'.join(group)}| = {worst:.3e}")
         # external_work (and so total) integrates the reaction forces: it inherits their round-off.
-        allowed = force_tol if name in ("fx", "fy", "moment", "external_work", "total") else tol
+        allowed = force_tol if name in ("fx", "fy", "moment", "fu", "fv", "ftheta", "external_work", "total") else tol
         if worst > allowed:
             fail(f"{name} differs by {worst:.3e} relative (allowed {allowed})")
 
@@ -134,7 +143,7 @@ def main():
             check_outputs(d)
             dirs.append(d)
         force_tol = float(sys.argv[6]) if len(sys.argv) > 6 else 1e-12
-        for name in ("particles.csv", "energy.csv"):
+        for name in (point_table(dirs[0])[0], "energy.csv"):
             compare(os.path.join(dirs[0], name), os.path.join(dirs[1], name), 1e-12, force_tol)
     else:
         code, out = run([exe, scene, "--output", outdir])
