@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 
 #include <Thyra_VectorStdOps.hpp>
@@ -62,7 +63,9 @@ void checkJacobian(const std::string& law) {
     for (double sc : scale) h.push_back(1e-6 * sc);
     const auto J = test::finiteDifferenceJacobian(*model, s, h);
     // Central differences: truncation O(h^2) ~ 1e-12 and round-off ~ eps/1e-6 ~ 1e-10 relative.
-    EXPECT_LT(test::maxRelativeDifference(W, J), 1e-6) << law << " seed " << seed;
+    const double err = test::maxRelativeDifference(W, J);
+    if (seed == 1u) std::cout << "[verification] DE Jacobian vs central differences, " << law << ": " << err << "\n";
+    EXPECT_LT(err, 1e-6) << law << " seed " << seed;
     const int n = static_cast<int>(s.x.size());
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < i; ++j) EXPECT_NEAR(W[i * n + j], W[j * n + i], 1e-12 * std::abs(W[i * n + i]));

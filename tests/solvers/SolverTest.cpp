@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
 #include <Piro_InvertMassMatrixDecorator.hpp>
@@ -135,7 +136,14 @@ TEST(LoadSteppingSolver, LinearCantileverMatchesTheClosedFormDiscreteSolution) {
     scale[1] = std::max(scale[1], std::abs(qy[i]));
     scale[2] = std::max(scale[2], std::abs(w[i]));
   }
-  // One direct (KLU2) solve of a well-conditioned 15x15 system: round-off ~ cond * eps ~ 1e-12.
+  // Newton on a linear problem with a preconditioned GMRES (tolerance 1e-14) linear solve:
+  // round-off ~ cond * eps ~ 1e-12 for this 15x15 system.
+  double worst = 0.0;
+  for (int i = 1; i < N; ++i)
+    worst = std::max({worst, std::abs(x[3 * (i - 1)] - qx[i]) / scale[0],
+                      std::abs(x[3 * (i - 1) + 1] - qy[i]) / scale[1],
+                      std::abs(x[3 * (i - 1) + 2] - w[i]) / scale[2]});
+  std::cout << "[verification] linear cantilever: max relative error vs closed form " << worst << "\n";
   for (int i = 1; i < N; ++i) {
     EXPECT_NEAR(x[3 * (i - 1) + 0], qx[i], 1e-10 * scale[0]) << "particle " << i;
     EXPECT_NEAR(x[3 * (i - 1) + 1], qy[i], 1e-10 * scale[1]) << "particle " << i;
@@ -167,6 +175,9 @@ TEST(LoadSteppingSolver, NewtonConvergesQuadraticallyOnHertzMindlinBonds) {
     ++checked;
   }
   ASSERT_GE(checked, 1) << "too few iterations above round-off to measure the order";
+  std::cout << "[verification] Hertz Newton: " << st.newtonIterations << " iterations, residuals";
+  for (double v : r) std::cout << " " << v;
+  std::cout << ", last order " << lastOrder << "\n";
   EXPECT_GT(lastOrder, 1.8) << [&] { std::string s; for (double v : r) s += (std::ostringstream() << v).str() + " "; return s; }();
   EXPECT_LE(st.newtonIterations, 8);
 }
@@ -187,6 +198,8 @@ TEST(CriticalTimeStep, MatchesTheSpectrumOfAFixedFreeSpringChain) {
     auto in = model->getNominalValues();
     solvers::MassMatrixInverse Minv(*model, in, Teuchos::null);
     const double lambda = solvers::maxSquaredFrequency(*model, in, *Minv.diagonal());
+    std::cout << "[verification] critical step, " << N << " particles: |lambda - analytic| / analytic = "
+              << std::abs(lambda - omega2) / omega2 << "\n";
     EXPECT_NEAR(lambda, omega2, (N < 100 ? 1e-12 : 1e-8) * omega2) << N << " particles";
     EXPECT_NEAR(criticalStep(*model), 2.0 / std::sqrt(omega2), 1e-8 * 2.0 / std::sqrt(omega2));
   }
@@ -211,9 +224,12 @@ TEST(CentralDifferenceSolver, ConservesItsDiscreteEnergyOver10000Steps) {
     EXPECT_EQ(st.steps, 10000);
     EXPECT_NEAR(st.timeStep, dt, 1e-12 * dt);
     ASSERT_EQ(rec->shadow.size(), 10001u);
-    // Linear: H is an exact invariant of the scheme, only round-off remains. Hertz-Mindlin at
-    // amplitudes 1e-4 of the overlap: the nonlinear part of the energy is ~1e-4 of U, so the
-    // non-invariant part of H is far below 1e-6.
+    // Linear: H is an exact invariant of the scheme, only round-off remains (measured 3e-14).
+    // Hertz-Mindlin: H is the invariant of the linearised scheme; at displacements ~1e-4 of the
+    // overlap the nonlinear part of the energy is ~1e-4 of U and its O((omega dt)^2) error stays
+    // bounded, measured 2.8e-7 over the 10^4 steps.
+    std::cout << "[verification] central difference, " << law << ", 10^4 steps at dt_crit/2: max |H - H0|/H0 = "
+              << maxDeviation(rec->shadow) << ", max |(T+U) - (T+U)_0| / (T+U)_0 = " << maxDeviation(rec->mechanical) << "\n";
     EXPECT_LT(maxDeviation(rec->shadow), 1e-6) << law;
     // The plain T + U oscillates at O((omega dt)^2): the invariant is what the test measures.
     EXPECT_GT(maxDeviation(rec->mechanical), 10 * maxDeviation(rec->shadow)) << law;
@@ -263,6 +279,8 @@ TEST(NewmarkSolver, AverageAccelerationConservesEnergyOfALinearChain) {
   EXPECT_EQ(st.steps, 400);
   // The trapezoidal rule conserves T + U of a linear undamped system exactly; what remains is
   // the Newton tolerance (1e-13 of the step residual) accumulated over 400 steps.
+  std::cout << "[verification] Newmark average acceleration, 400 steps at 5 dt_crit: max |E - E0|/E0 = "
+            << maxDeviation(rec->mechanical) << ", max Newton iterations per step " << st.maxNewtonIterations << "\n";
   EXPECT_LT(maxDeviation(rec->mechanical), 1e-9);
   // Linear problem: Newton converges in one iteration per step (plus at most one check).
   EXPECT_LE(st.maxNewtonIterations, 2);
