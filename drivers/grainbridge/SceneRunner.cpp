@@ -50,6 +50,15 @@ Teuchos::RCP<const Teuchos::ParameterList> SceneRunner::getValidParameters() {
 
 namespace {
 
+/// Names every sublist by its full path from "grainbridge", so that messages say
+/// "grainbridge->Discrete Elements->Radius" (the XML reader names them "ANONYMOUS->...").
+void nameByPath(Teuchos::ParameterList& list, const std::string& path) {
+  list.setName(path);
+  for (auto it = list.begin(); it != list.end(); ++it)
+    if (list.isSublist(list.name(it)))
+      nameByPath(list.sublist(list.name(it)), path + "->" + list.name(it));
+}
+
 struct Arguments {
   std::string scene, output;
   bool help = false;
@@ -109,7 +118,7 @@ int SceneRunner::main(int argc, char** argv) {
     } catch (const std::exception& e) {
       throw InputError("cannot read scene " + args.scene + " as a Teuchos XML ParameterList:\n" + e.what());
     }
-    scene->setName("grainbridge");
+    nameByPath(*scene, "grainbridge");
     validateAndSetDefaults(*scene, *getValidParameters());
     const int interval = getIntInRange(scene->sublist("Output"), "Interval", 1, 1 << 30);
     auto present = [&](const char* name) {

@@ -1,9 +1,18 @@
 // grainbridge: concurrent DE / micropolar FE multiscale simulation driver.
+#include <cstring>
+#include <iostream>
+
 #include <Tpetra_Core.hpp>
 
 #include "SceneRunner.hpp"
 
 int main(int argc, char** argv) {
+  // Answer --help before Kokkos sees the command line (it would print its own help first).
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::cout << grainbridge::app::SceneRunner::usage();
+      return 0;
+    }
   Tpetra::ScopeGuard mpi(&argc, &argv);
   return grainbridge::app::SceneRunner::main(argc, argv);
 }

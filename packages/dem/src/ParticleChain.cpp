@@ -33,7 +33,7 @@ Teuchos::RCP<const Teuchos::ParameterList> ParticleChain::getValidParameters() {
       "Law", "Hertz-Mindlin", "Hertz-Mindlin (glued, nonlinear) or Linear (constant springs)",
       Teuchos::tuple<std::string>("Hertz-Mindlin", "Linear"), &bond);
   bond.set("Initial Overlap", 1.0e-6,
-           "Glued overlap delta0 in m: Hertz-Mindlin needs 0 < delta0 < min radius; Linear may use 0");
+           "Glued overlap delta0 in m: Hertz-Mindlin needs 0 < delta0 <= min radius / 2; Linear 0 <= delta0 <= min radius / 2");
   bond.set("Normal Stiffness", 1.0e7, "Linear: k_n in N/m (> 0)");
   bond.set("Tangential Stiffness", 1.0e7, "Linear: k_t in N/m (> 0)");
   bond.set("Bending Stiffness", 1.0, "Linear: k_b in N m/rad (> 0)");
@@ -61,8 +61,9 @@ ParticleChain::ParticleChain(Teuchos::ParameterList& de) {
   density_ = getPositive(de, "Density");
   const double E = getPositive(de, "Young's Modulus");
   const double nu = de.get<double>("Poisson's Ratio");
-  requireInRange(de, "Poisson's Ratio", nu, -1.0, 0.5);
-  if (nu == 0.5) requireInRange(de, "Poisson's Ratio", nu, -1.0, 0.4999999);
+  if (!(nu > -1.0 && nu < 0.5))
+    throw InputError("parameter \"" + parameterPath(de, "Poisson's Ratio") + "\" = " +
+                     std::to_string(nu) + " is out of range: allowed (-1, 0.5)");
 
   Teuchos::ParameterList& bl = de.sublist("Bond");
   const std::string law = bl.get<std::string>("Law");

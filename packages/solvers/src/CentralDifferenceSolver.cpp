@@ -17,14 +17,12 @@ using MEB = Thyra::ModelEvaluatorBase;
 
 Teuchos::RCP<const Teuchos::ParameterList> CentralDifferenceSolver::getValidParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Central Difference"));
-  valid->set("Initial Time", 0.0, "t_0 in s");
-  valid->set("Final Time", 1.0e-3, "t_end in s (> Initial Time)");
+  addTimeWindowParameters(*valid);
   valid->set("Time Step", 0.0,
              "dt in s; 0 means Critical Step Fraction * dt_crit. Shrunk to fit t_end exactly");
   valid->set("Critical Step Fraction", 0.5, "dt / dt_crit when Time Step is 0 (> 0)");
   valid->set("Allow Unstable Time Step", false,
              "Run even if dt > dt_crit (the run then stops at the first non-finite state)");
-  valid->set("Maximum Steps", 10000000, "Refuse runs that would need more steps (>= 1)");
   return valid;
 }
 
@@ -34,12 +32,9 @@ CentralDifferenceSolver::CentralDifferenceSolver(
     const Teuchos::RCP<Piro::ObserverBase<double>>& observer, const std::string& solverType)
     : PiroStyleSolver(model, observer, solverType), lows_(lows) {
   validateAndSetDefaults(params, *getValidParameters());
-  const double t0 = params.get<double>("Initial Time");
-  requireInRange(params, "Final Time", params.get<double>("Final Time"), t0,
-                 std::numeric_limits<double>::max());
+  checkTimeWindow(params);
   getNonNegative(params, "Time Step");
   getPositive(params, "Critical Step Fraction");
-  getIntInRange(params, "Maximum Steps", 1, std::numeric_limits<int>::max());
   params_ = params;
 }
 

@@ -15,6 +15,7 @@
 
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/Types.hpp"
+#include "grainbridge/solvers/PiroStyleSolver.hpp"
 
 namespace grainbridge::solvers {
 
@@ -82,15 +83,7 @@ double krylovLargestEigenvalue(const RCP<CrsMatrix>& A) {
 double maxSquaredFrequency(const Thyra::ModelEvaluator<double>& model,
                            const Thyra::ModelEvaluatorBase::InArgs<double>& point,
                            const Thyra::VectorBase<double>& massDiagonal) {
-  auto in = model.createInArgs();
-  in.setArgs(point, true);
-  in.set_alpha(0.0);
-  in.set_beta(1.0);
-  in.set_W_x_dot_dot_coeff(0.0);
-  auto out = model.createOutArgs();
-  auto Kop = model.create_W_op();
-  out.set_W_op(Kop);
-  model.evalModel(in, out);
+  auto Kop = evaluateW(model, point, 0.0, 1.0, 0.0);  // W = K
   auto K = Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(Kop), true);
 
   const RCP<const Vector> d = Extract::getConstTpetraVector(Teuchos::rcpFromRef(massDiagonal));

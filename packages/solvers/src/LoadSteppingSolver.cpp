@@ -88,11 +88,7 @@ void LoadSteppingSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
       throw RunError(os.str());
     }
     x = xNew;
-    stats_.steps = k;
-    stats_.finalTime = t;
-    stats_.newtonIterations += log->iterations();
-    stats_.maxNewtonIterations = std::max<long long>(stats_.maxNewtonIterations, log->iterations());
-    stats_.lastResidualHistory = log->history();
+    recordNewtonStep(k, t, *log);
     observe(*x, *zero, *zero, t);
   }
   returnFinalState(outArgs, *x);

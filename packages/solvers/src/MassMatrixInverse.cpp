@@ -9,6 +9,7 @@
 
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/Types.hpp"
+#include "grainbridge/solvers/PiroStyleSolver.hpp"
 
 namespace grainbridge::solvers {
 
@@ -41,15 +42,7 @@ bool isDiagonalMatrix(const CrsMatrix& M) {
 MassMatrixInverse::MassMatrixInverse(
     const Thyra::ModelEvaluator<double>& model, const Thyra::ModelEvaluatorBase::InArgs<double>& point,
     const Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>>& lowsFactory) {
-  auto in = model.createInArgs();
-  in.setArgs(point, true);
-  in.set_alpha(0.0);
-  in.set_beta(0.0);
-  in.set_W_x_dot_dot_coeff(1.0);
-  auto out = model.createOutArgs();
-  auto Mop = model.create_W_op();
-  out.set_W_op(Mop);
-  model.evalModel(in, out);
+  auto Mop = evaluateW(model, point, 0.0, 0.0, 1.0);  // W = M
 
   auto tpetraOp = Extract::getConstTpetraOperator(Mop);
   auto M = Teuchos::rcp_dynamic_cast<const CrsMatrix>(tpetraOp);

@@ -21,12 +21,10 @@ using MEB = Thyra::ModelEvaluatorBase;
 
 Teuchos::RCP<const Teuchos::ParameterList> NewmarkSolver::getValidParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Newmark"));
-  valid->set("Initial Time", 0.0, "t_0 in s");
-  valid->set("Final Time", 1.0e-3, "t_end in s (> Initial Time)");
+  addTimeWindowParameters(*valid);
   valid->set("Time Step", 1.0e-5, "dt in s (> 0); shrunk to fit t_end exactly");
   valid->set("Beta", 0.25, "Newmark beta, in (0, 0.5]");
   valid->set("Gamma", 0.5, "Newmark gamma, in [0.5, 1]");
-  valid->set("Maximum Steps", 10000000, "Refuse runs that would need more steps (>= 1)");
   return valid;
 }
 
@@ -38,9 +36,8 @@ NewmarkSolver::NewmarkSolver(Teuchos::ParameterList& params, Teuchos::ParameterL
                              const std::string& solverType)
     : PiroStyleSolver(model, observer, solverType), nox_(noxParams), newton_(newtonParams), lows_(lows) {
   validateAndSetDefaults(params, *getValidParameters());
+  checkTimeWindow(params);
   const double t0 = params.get<double>("Initial Time");
-  requireInRange(params, "Final Time", params.get<double>("Final Time"), t0,
-                 std::numeric_limits<double>::max());
   getPositive(params, "Time Step");
   requireInRange(params, "Beta", params.get<double>("Beta"), 0.0, 0.5);
   requireInRange(params, "Gamma", params.get<double>("Gamma"), 0.5, 1.0, true);
@@ -48,7 +45,7 @@ NewmarkSolver::NewmarkSolver(Teuchos::ParameterList& params, Teuchos::ParameterL
     throw InputError("\"" + params.name() + "\": the Trapezoid Rule is Newmark with Beta = 0.25 and Gamma = 0.5; use Solver Type Newmark for other values");
   double dt = 0.0;
   const long long n = stepsToReach(t0, params.get<double>("Final Time"), params.get<double>("Time Step"), dt);
-  if (n > getIntInRange(params, "Maximum Steps", 1, std::numeric_limits<int>::max())) {
+  if (n > params.get<int>("Maximum Steps")) {
     std::ostringstream os;
     os << solverType << " would need " << n << " steps, more than \"" << parameterPath(params, "Maximum Steps") << "\"";
     throw InputError(os.str());
@@ -124,11 +121,7 @@ void NewmarkSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
     }
     Thyra::V_V(x.ptr(), *guess);
     step->completeStep(*x, *a, *v);
-    stats_.steps = k;
-    stats_.finalTime = t;
-    stats_.newtonIterations += log->iterations();
-    stats_.maxNewtonIterations = std::max<long long>(stats_.maxNewtonIterations, log->iterations());
-    stats_.lastResidualHistory = log->history();
+    recordNewtonStep(k, t, *log);
     observe(*x, *v, *a, t);
   }
   returnFinalState(outArgs, *x);

@@ -8,9 +8,9 @@ namespace grainbridge::solvers {
 
 Teuchos::RCP<const Teuchos::ParameterList> NewtonConvergenceTest::getValidParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Newton"));
-  valid->set("Relative Tolerance", 1.0e-10, "Converged when ||F|| <= this * ||F_0|| (in (0, 1))");
+  valid->set("Relative Tolerance", 1.0e-10, "Converged when ||F|| <= this * ||F_0|| (in (0, 1])");
   valid->set("Step Tolerance", 1.0e-13,
-             "Converged when the Newton update is below this * ||x|| (round-off; in (0, 1))");
+             "Converged when the Newton update is below this * ||x|| (round-off; in (0, 1])");
   valid->set("Maximum Iterations", 25, "Newton iterations before the solve fails (>= 1)");
   valid->set("Print Iterations", false, "Print ||F|| of every Newton iteration");
   return valid;

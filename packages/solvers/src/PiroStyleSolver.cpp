@@ -2,7 +2,12 @@
 
 #include <cmath>
 
+#include <limits>
+
 #include <Thyra_VectorStdOps.hpp>
+
+#include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/solvers/NewtonLog.hpp"
 
 namespace grainbridge::solvers {
 
@@ -58,6 +63,41 @@ void PiroStyleSolver::returnFinalState(const MEB::OutArgs<double>& out,
 void PiroStyleSolver::observe(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
                               const Thyra::VectorBase<double>& a, double t) const {
   if (nonnull(observer_)) observer_->observeSolution(x, v, a, t);
+}
+
+void PiroStyleSolver::recordNewtonStep(long long step, double t, const NewtonLog& log) const {
+  stats_.steps = step;
+  stats_.finalTime = t;
+  stats_.newtonIterations += log.iterations();
+  stats_.maxNewtonIterations = std::max<long long>(stats_.maxNewtonIterations, log.iterations());
+  stats_.lastResidualHistory = log.history();
+}
+
+void addTimeWindowParameters(Teuchos::ParameterList& valid) {
+  valid.set("Initial Time", 0.0, "t_0 in s");
+  valid.set("Final Time", 1.0e-3, "t_end in s (> Initial Time)");
+  valid.set("Maximum Steps", 10000000, "Refuse runs that would need more steps (>= 1)");
+}
+
+void checkTimeWindow(const Teuchos::ParameterList& params) {
+  requireInRange(params, "Final Time", params.get<double>("Final Time"),
+                 params.get<double>("Initial Time"), std::numeric_limits<double>::max());
+  getIntInRange(params, "Maximum Steps", 1, std::numeric_limits<int>::max());
+}
+
+Teuchos::RCP<Thyra::LinearOpBase<double>> evaluateW(
+    const Thyra::ModelEvaluator<double>& model, const MEB::InArgs<double>& point, double alpha,
+    double beta, double xddCoeff) {
+  auto in = model.createInArgs();
+  in.setArgs(point, true);
+  in.set_alpha(alpha);
+  in.set_beta(beta);
+  in.set_W_x_dot_dot_coeff(xddCoeff);
+  auto out = model.createOutArgs();
+  auto W = model.create_W_op();
+  out.set_W_op(W);
+  model.evalModel(in, out);
+  return W;
 }
 
 long long stepsToReach(double t0, double t1, double dt, double& fittedDt) {

@@ -36,6 +36,8 @@ class PiroStyleSolver : public Thyra::ResponseOnlyModelEvaluatorBase<double> {
                         const Thyra::VectorBase<double>& x) const;
   void observe(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
                const Thyra::VectorBase<double>& a, double t) const;
+  /// Records a converged Newton solve of step \p step at time \p t in the statistics.
+  void recordNewtonStep(long long step, double t, const class NewtonLog& log) const;
 
   Teuchos::RCP<Thyra::ModelEvaluator<double>> model_;
   Teuchos::RCP<Piro::ObserverBase<double>> observer_;
@@ -47,5 +49,16 @@ class PiroStyleSolver : public Thyra::ResponseOnlyModelEvaluatorBase<double> {
 
 /// Number of steps of size <= dt from t0 to t1 (at least 1), and the step that fits exactly.
 long long stepsToReach(double t0, double t1, double dt, double& fittedDt);
+
+/// Adds the time window of a transient solver to its valid parameters: Initial Time, Final Time,
+/// Maximum Steps.
+void addTimeWindowParameters(Teuchos::ParameterList& valid);
+/// Validates the time window (Final Time > Initial Time, Maximum Steps >= 1), InputError otherwise.
+void checkTimeWindow(const Teuchos::ParameterList& params);
+
+/// W = alpha df/dx' + beta df/dx + xddCoeff df/dx'' of \p model at \p point, in a new W_op.
+Teuchos::RCP<Thyra::LinearOpBase<double>> evaluateW(
+    const Thyra::ModelEvaluator<double>& model, const Thyra::ModelEvaluatorBase::InArgs<double>& point,
+    double alpha, double beta, double xddCoeff);
 
 }  // namespace grainbridge::solvers
