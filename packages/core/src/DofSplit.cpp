@@ -23,7 +23,10 @@ DofSplit::DofSplit(const RCP<const Map>& allMap, const RCP<const Map>& overlapMa
 
   splitLid_.resize(n);
   LO iFree = 0, iPresc = 0;
-  for (size_t i = 0; i < n; ++i) splitLid_[i] = prescribed[i] ? iPresc++ : iFree++;
+  for (size_t i = 0; i < n; ++i) {
+    splitLid_[i] = prescribed[i] ? iPresc++ : iFree++;
+    (prescribed[i] ? prescribedToAll_ : freeToAll_).push_back(static_cast<LO>(i));
+  }
 
   // Free global id of every overlap dof: owners fill an owned vector, the importer spreads it.
   // Global ids are below 2^53, so a double holds them exactly.
@@ -44,22 +47,20 @@ void DofSplit::scatter(const Vector& free, const Vector& prescribed, Vector& all
   auto f = free.getLocalViewHost(Tpetra::Access::ReadOnly);
   auto p = prescribed.getLocalViewHost(Tpetra::Access::ReadOnly);
   auto a = all.getLocalViewHost(Tpetra::Access::OverwriteAll);
-  for (size_t i = 0; i < prescribed_.size(); ++i)
-    a(i, 0) = prescribed_[i] ? p(splitLid_[i], 0) : f(splitLid_[i], 0);
+  for (size_t j = 0; j < freeToAll_.size(); ++j) a(freeToAll_[j], 0) = f(j, 0);
+  for (size_t j = 0; j < prescribedToAll_.size(); ++j) a(prescribedToAll_[j], 0) = p(j, 0);
 }
 
 void DofSplit::gatherFree(const Vector& all, Vector& free) const {
   auto a = all.getLocalViewHost(Tpetra::Access::ReadOnly);
   auto f = free.getLocalViewHost(Tpetra::Access::OverwriteAll);
-  for (size_t i = 0; i < prescribed_.size(); ++i)
-    if (!prescribed_[i]) f(splitLid_[i], 0) = a(i, 0);
+  for (size_t j = 0; j < freeToAll_.size(); ++j) f(j, 0) = a(freeToAll_[j], 0);
 }
 
 void DofSplit::gatherPrescribed(const Vector& all, Vector& prescribed) const {
   auto a = all.getLocalViewHost(Tpetra::Access::ReadOnly);
   auto p = prescribed.getLocalViewHost(Tpetra::Access::OverwriteAll);
-  for (size_t i = 0; i < prescribed_.size(); ++i)
-    if (prescribed_[i]) p(splitLid_[i], 0) = a(i, 0);
+  for (size_t j = 0; j < prescribedToAll_.size(); ++j) p(j, 0) = a(prescribedToAll_[j], 0);
 }
 
 }  // namespace grainbridge

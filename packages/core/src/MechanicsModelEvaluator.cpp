@@ -231,19 +231,15 @@ bool MechanicsModelEvaluator::pointHasPrescribedDof(long long point) const {
 void MechanicsModelEvaluator::assembleAllDofs(const Vector* free, double t, double lambda,
                                               int derivative, Vector& all) const {
   auto a = all.getLocalViewHost(Tpetra::Access::OverwriteAll);
-  const size_t n = prescribedBy_.size();
+  const auto& freeToAll = split_->freeToAll();
   if (free) {
     auto f = free->getLocalViewHost(Tpetra::Access::ReadOnly);
-    for (size_t i = 0; i < n; ++i)
-      if (!prescribedBy_[i]) a(i, 0) = f(split_->splitLid(static_cast<LO>(i)), 0);
+    for (size_t j = 0; j < freeToAll.size(); ++j) a(freeToAll[j], 0) = f(j, 0);
   } else {
-    for (size_t i = 0; i < n; ++i)
-      if (!prescribedBy_[i]) a(i, 0) = 0.0;
+    for (size_t j = 0; j < freeToAll.size(); ++j) a(freeToAll[j], 0) = 0.0;
   }
-  for (size_t i = 0; i < n; ++i) {
-    const DofCondition* c = prescribedBy_[i];
-    if (!c) continue;
-    const TimeFunction& g = *c->function;
+  for (LO i : split_->prescribedToAll()) {
+    const TimeFunction& g = *prescribedBy_[i]->function;
     a(i, 0) = lambda * (derivative == 0 ? g.value(t) : derivative == 1 ? g.rate(t)
                                                                        : g.acceleration(t));
   }
@@ -272,7 +268,32 @@ void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint,
     const bool cellMass = W && massCoeff != 0.0 && kernel_->hasCellMass();
     decltype(W->getLocalMatrixHost()) Wlocal;
     if (W) Wlocal = W->getLocalMatrixHost();
-    for (long long c = topo.firstCell(); c < topo.firstCell() + topo.numLocalCells(); ++c) {
+    const long long firstCell = topo.firstCell(), endCell = firstCell + topo.numLocalCells();
+    if (!W && fint && !energy) {
+      // Residual only (the explicit-dynamics hot path): the two points of a cell are adjacent in
+      // the overlap map, so the cell's state is a contiguous slice; no gather, no Jacobian work.
+      const double* qp = q.data();
+      double* fp = f.data();
+      const long long firstOv = topo.firstOverlapPoint(), firstOwn = topo.firstOwnedPoint(),
+                      endOwn = firstOwn + topo.numOwnedPoints();
+      for (long long c = firstCell; c < endCell; ++c) {
+        try {
+          kernel_->evaluateCell(c, qp + (c - firstOv) * kDofsPerPoint, nullptr, grad, nullptr);
+        } catch (const RunError& err) {
+          failure = err.what();
+          break;
+        }
+        if (c >= firstOwn) {
+          double* fa = fp + (c - firstOwn) * kDofsPerPoint;
+          for (int i = 0; i < kDofsPerPoint; ++i) fa[i] += grad[i];
+        }
+        if (c + 1 < endOwn) {
+          double* fb = fp + (c + 1 - firstOwn) * kDofsPerPoint;
+          for (int i = 0; i < kDofsPerPoint; ++i) fb[i] += grad[kDofsPerPoint + i];
+        }
+      }
+    }
+    for (long long c = firstCell; c < endCell && (W || !fint || energy); ++c) {
       for (int k = 0; k < kDofsPerPoint; ++k) {
         qc[k] = q(topo.overlapDof(c, k), 0);
         qc[kDofsPerPoint + k] = q(topo.overlapDof(c + 1, k), 0);
@@ -465,12 +486,15 @@ void MechanicsModelEvaluator::addInertia(const Vector* xdd, double t, double lam
     auto rv = r.getLocalViewHost(Tpetra::Access::ReadWrite);
     if (xdd) {
       auto a = xdd->getLocalViewHost(Tpetra::Access::ReadOnly);
-      for (size_t i = 0; i < prescribedBy_.size(); ++i)
-        if (!prescribedBy_[i]) rv(i, 0) += pointMass_[i] * a(split_->splitLid(static_cast<LO>(i)), 0);
+      const auto& freeToAll = split_->freeToAll();
+      for (size_t j = 0; j < freeToAll.size(); ++j) {
+        const LO i = freeToAll[j];
+        rv(i, 0) += pointMass_[i] * a(j, 0);
+      }
     }
     if (prescribedMotion)
-      for (size_t i = 0; i < prescribedBy_.size(); ++i)
-        if (prescribedBy_[i]) rv(i, 0) += pointMass_[i] * lambda * prescribedBy_[i]->function->acceleration(t);
+      for (LO i : split_->prescribedToAll())
+        rv(i, 0) += pointMass_[i] * lambda * prescribedBy_[i]->function->acceleration(t);
     return;
   }
   Vector& aAll = *work_.q;  // the state has been used; reuse its storage

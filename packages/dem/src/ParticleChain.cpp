@@ -81,21 +81,28 @@ ParticleChain::ParticleChain(Teuchos::ParameterList& de) {
   x0_[0] = de.get<double>("Origin");
   for (int i = 0; i + 1 < n; ++i) x0_[i + 1] = x0_[i] + radius_[i] + radius_[i + 1] - delta0;
 
+  // Bonds with the same law and parameters share one law object (a uniform chain has one), which
+  // keeps memory per particle small and the bond loop in cache.
+  std::shared_ptr<const BondLaw> shared;
+  double sharedRstar = -1.0;
   for (int i = 0; i + 1 < n; ++i) {
     // Lever arms to the plane of the circle in which the spheres intersect (radical plane).
     const double d = x0_[i + 1] - x0_[i], Ra = radius_[i], Rb = radius_[i + 1];
     leverA_.push_back((d * d + Ra * Ra - Rb * Rb) / (2.0 * d));
     leverB_.push_back(d - leverA_.back());
-    if (law == "Linear") {
-      bonds_.push_back(std::make_shared<LinearBond>(getPositive(bl, "Normal Stiffness"),
-                                                    getPositive(bl, "Tangential Stiffness"),
-                                                    getPositive(bl, "Bending Stiffness")));
-    } else {
-      bonds_.push_back(std::make_shared<HertzMindlinBond>(
-          HertzMindlinBond::effectiveModulus(E, nu, E, nu),
-          HertzMindlinBond::effectiveShearModulus(E, nu, E, nu),
-          HertzMindlinBond::effectiveRadius(radius_[i], radius_[i + 1]), delta0));
+    const double Rstar = HertzMindlinBond::effectiveRadius(Ra, Rb);
+    if (!shared || (law != "Linear" && Rstar != sharedRstar)) {
+      if (law == "Linear")
+        shared = std::make_shared<LinearBond>(getPositive(bl, "Normal Stiffness"),
+                                              getPositive(bl, "Tangential Stiffness"),
+                                              getPositive(bl, "Bending Stiffness"));
+      else
+        shared = std::make_shared<HertzMindlinBond>(
+            HertzMindlinBond::effectiveModulus(E, nu, E, nu),
+            HertzMindlinBond::effectiveShearModulus(E, nu, E, nu), Rstar, delta0);
+      sharedRstar = Rstar;
     }
+    bonds_.push_back(shared);
   }
 }
 

@@ -41,6 +41,10 @@ class DofSplit {
     return overlapFreeGid_[static_cast<size_t>(overlapLid)];
   }
 
+  /// Owned all-dof local id of each free dof (in free local order), and of each prescribed dof.
+  const std::vector<LO>& freeToAll() const { return freeToAll_; }
+  const std::vector<LO>& prescribedToAll() const { return prescribedToAll_; }
+
   /// all = [free; prescribed] in all-dof numbering (local, no communication).
   void scatter(const Vector& free, const Vector& prescribed, Vector& all) const;
   /// free = all restricted to free dofs.
@@ -51,7 +55,7 @@ class DofSplit {
  private:
   RCP<const Map> allMap_, freeMap_, prescribedMap_;
   std::vector<bool> prescribed_;
-  std::vector<LO> splitLid_;
+  std::vector<LO> splitLid_, freeToAll_, prescribedToAll_;
   std::vector<GO> overlapFreeGid_;
 };
 

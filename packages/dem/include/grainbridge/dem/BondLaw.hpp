@@ -26,6 +26,14 @@ class BondLaw {
   virtual ~BondLaw() = default;
   /// Evaluates the law; returns false if the state is inadmissible (a separated Hertz contact).
   virtual bool evaluate(double dn, double dt, double dw, Response& r) const = 0;
+  /// Only the gradient dU/d(dn, dt, dw) (explicit dynamics needs no energy or Hessian);
+  /// returns false for an inadmissible state. The default evaluates everything.
+  virtual bool evaluateGradient(double dn, double dt, double dw, double gradient[3]) const {
+    Response r;
+    if (!evaluate(dn, dt, dw, r)) return false;
+    for (int i = 0; i < 3; ++i) gradient[i] = r.gradient[i];
+    return true;
+  }
   /// Small-displacement stiffnesses (k_n, k_t, k_b) at the reference state.
   virtual void referenceStiffness(double k[3]) const = 0;
   virtual std::string name() const = 0;

@@ -13,6 +13,12 @@ class LinearBond final : public BondLaw {
  public:
   LinearBond(double kn, double kt, double kb) : k_{kn, kt, kb} {}
   bool evaluate(double dn, double dt, double dw, Response& r) const override;
+  bool evaluateGradient(double dn, double dt, double dw, double g[3]) const override {
+    g[0] = k_[0] * dn;
+    g[1] = k_[1] * dt;
+    g[2] = k_[2] * dw;
+    return true;
+  }
   void referenceStiffness(double k[3]) const override {
     for (int i = 0; i < 3; ++i) k[i] = k_[i];
   }
