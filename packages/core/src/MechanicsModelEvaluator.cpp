@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-#include <set>
 #include <sstream>
 
 #include <Teuchos_CommHelpers.hpp>
@@ -112,32 +111,27 @@ MechanicsModelEvaluator::MechanicsModelEvaluator(const RCP<const ChainTopology>&
   for (long long p = topo.firstOwnedPoint(); p < topo.firstOwnedPoint() + topo.numOwnedPoints(); ++p)
     kernel_->pointMass(p, &pointMass_[topo.ownedDof(p, 0)]);
 
-  // Graph of W on the free dofs: every dof couples to the dofs of the cells around its point.
-  std::vector<std::set<GO>> rows(split_->freeMap()->getNodeNumElements());
-  for (long long c = topo.firstCell(); c < topo.firstCell() + topo.numLocalCells(); ++c) {
-    for (long long pr : {c, c + 1}) {
-      if (!topo.ownsPoint(pr)) continue;
+  // Graph of W on the free dofs: every dof couples to the free dofs of its own point and of the
+  // points it shares a cell with (at most 3 points of a chain), built row by row without
+  // intermediate sets (they would dominate the memory peak of large chains).
+  auto graph = rcp(new CrsGraph(split_->freeMap(), 3 * kDofsPerPoint));
+  {
+    std::vector<GO> cols;
+    const long long firstOwn = topo.firstOwnedPoint();
+    for (long long p = firstOwn; p < firstOwn + topo.numOwnedPoints(); ++p) {
+      cols.clear();
+      for (long long pc = std::max(0LL, p - 1); pc <= std::min(topo.numPoints() - 1, p + 1); ++pc)
+        for (int j = 0; j < kDofsPerPoint; ++j) {
+          const GO col = split_->freeGidOfOverlapDof(topo.overlapDof(pc, j));
+          if (col >= 0) cols.push_back(col);
+        }
       for (int i = 0; i < kDofsPerPoint; ++i) {
-        const LO rl = topo.ownedDof(pr, i);
+        const LO rl = topo.ownedDof(p, i);
         if (split_->isPrescribed(rl)) continue;
-        auto& row = rows[split_->splitLid(rl)];
-        for (long long pc : {c, c + 1})
-          for (int j = 0; j < kDofsPerPoint; ++j) {
-            const GO col = split_->freeGidOfOverlapDof(topo.overlapDof(pc, j));
-            if (col >= 0) row.insert(col);
-          }
+        graph->insertGlobalIndices(split_->freeMap()->getGlobalElement(split_->splitLid(rl)),
+                                   Teuchos::ArrayView<const GO>(cols.data(), cols.size()));
       }
     }
-  }
-  // A point without cells (a one-particle chain) still has its diagonal (mass).
-  for (size_t r = 0; r < rows.size(); ++r) rows[r].insert(split_->freeMap()->getGlobalElement(r));
-  size_t maxPerRow = 1;
-  for (const auto& r : rows) maxPerRow = std::max(maxPerRow, r.size());
-  auto graph = rcp(new CrsGraph(split_->freeMap(), maxPerRow));
-  for (size_t r = 0; r < rows.size(); ++r) {
-    std::vector<GO> cols(rows[r].begin(), rows[r].end());
-    graph->insertGlobalIndices(split_->freeMap()->getGlobalElement(r),
-                               Teuchos::ArrayView<const GO>(cols.data(), cols.size()));
   }
   graph->fillComplete(split_->freeMap(), split_->freeMap());
   graph_ = graph;
