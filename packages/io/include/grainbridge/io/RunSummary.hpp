@@ -2,7 +2,6 @@
 /// \file RunSummary.hpp
 /// \brief summary.json: what ran, how big it was, how it ended.
 
-#include <map>
 #include <string>
 #include <vector>
 
