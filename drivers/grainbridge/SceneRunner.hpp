@@ -21,6 +21,11 @@ class SceneRunner {
   static int main(int argc, char** argv);
   /// Usage text of `grainbridge --help`.
   static std::string usage();
+  /// Every valid parameter of every module and solver, as one tree.
+  static Teuchos::RCP<const Teuchos::ParameterList> getAllValidParameters();
+  /// The scene reference (Markdown) generated from the validators: `grainbridge --print-parameters`
+  /// writes it, docs/input-reference.md is its committed copy, a test keeps them equal.
+  static void printReference(std::ostream& os);
 };
 
 }  // namespace grainbridge::app

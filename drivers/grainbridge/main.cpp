@@ -13,6 +13,11 @@ int main(int argc, char** argv) {
       std::cout << grainbridge::app::SceneRunner::usage();
       return 0;
     }
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--print-parameters")) {
+      grainbridge::app::SceneRunner::printReference(std::cout);
+      return 0;
+    }
   Tpetra::ScopeGuard mpi(&argc, &argv);
   return grainbridge::app::SceneRunner::main(argc, argv);
 }

@@ -40,3 +40,8 @@ add_test(NAME driver_help COMMAND grainbridge --help)
 set_tests_properties(driver_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: grainbridge SCENE.xml")
 add_test(NAME driver_without_scene COMMAND grainbridge)
 set_tests_properties(driver_without_scene PROPERTIES WILL_FAIL TRUE)
+
+# The committed scene reference is generated from the validators and must not drift from them.
+add_test(NAME input_reference_is_current
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_reference.py $<TARGET_FILE:grainbridge>
+          ${PROJECT_SOURCE_DIR}/docs/input-reference.md)

@@ -1,6 +1,9 @@
 #include "grainbridge/core/ParameterChecks.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <vector>
 #include <limits>
 #include <sstream>
 
@@ -10,7 +13,55 @@
 
 namespace grainbridge {
 
+namespace {
+
+/// Levenshtein distance, case-insensitive.
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+/// Throws InputError for the first entry of \p list (recursively, where \p valid describes the
+/// sublist) that \p valid does not know, suggesting the closest valid name.
+void rejectUnknownNames(const Teuchos::ParameterList& list, const Teuchos::ParameterList& valid) {
+  for (auto it = list.begin(); it != list.end(); ++it) {
+    const std::string& name = list.name(it);
+    if (!valid.isParameter(name)) {
+      std::string best;
+      size_t bestDistance = std::string::npos;
+      std::vector<std::string> names;
+      for (auto v = valid.begin(); v != valid.end(); ++v) {
+        names.push_back(valid.name(v));
+        const size_t d = editDistance(name, valid.name(v));
+        if (d < bestDistance) bestDistance = d, best = valid.name(v);
+      }
+      std::ostringstream os;
+      os << "unknown parameter \"" << parameterPath(list, name) << "\"";
+      if (!best.empty() && bestDistance <= std::max<size_t>(2, name.size() / 3))
+        os << ": did you mean \"" << best << "\"?";
+      os << "\nvalid entries of \"" << list.name() << "\":";
+      for (const auto& n : names) os << " \"" << n << "\"";
+      throw InputError(os.str());
+    }
+    if (list.isSublist(name) && valid.isSublist(name) && valid.sublist(name).numParams() > 0)
+      rejectUnknownNames(list.sublist(name), valid.sublist(name));
+  }
+}
+
+}  // namespace
+
 void validateAndSetDefaults(Teuchos::ParameterList& list, const Teuchos::ParameterList& valid) {
+  rejectUnknownNames(list, valid);
   try {
     list.validateParametersAndSetDefaults(valid);
   } catch (const Teuchos::Exceptions::InvalidParameter& e) {

@@ -1,4 +1,5 @@
 <!-- expect: Raduis -->
+<!-- expect: did you mean "Radius"? -->
 <!-- expect: Discrete Elements -->
 <ParameterList name="grainbridge">
   <ParameterList name="Discrete Elements">
