@@ -11,7 +11,13 @@
 #include <Thyra_LinearOpBase.hpp>
 #include <Thyra_ModelEvaluator.hpp>
 #include <Thyra_VectorBase.hpp>
+#include <Teuchos_CommHelpers.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
 #include <Thyra_VectorStdOps.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "grainbridge/core/Types.hpp"
 
 namespace grainbridge::test {
 
@@ -19,17 +25,30 @@ inline Teuchos::RCP<Teuchos::ParameterList> parseXml(const std::string& xml) {
   return Teuchos::getParametersFromXmlString(xml);
 }
 
-/// All entries of a (distributed) Thyra vector, on every rank.
-inline std::vector<double> gatherAll(const Thyra::VectorBase<double>& v) {
-  const int n = v.space()->dim();
-  std::vector<double> out(n);
-  for (int i = 0; i < n; ++i) out[i] = Thyra::get_ele(v, i);
-  return out;
+using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>;
+
+/// A distributed Tpetra vector as a full std::vector on every rank (one reduction).
+inline std::vector<double> gatherAll(const Vector& v) {
+  const auto& map = *v.getMap();
+  std::vector<double> local(map.getGlobalNumElements(), 0.0), all(local.size());
+  auto a = v.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t i = 0; i < a.extent(0); ++i) local[map.getGlobalElement(static_cast<LO>(i))] = a(i, 0);
+  Teuchos::reduceAll<int, double>(*map.getComm(), Teuchos::REDUCE_SUM, static_cast<int>(local.size()),
+                                  local.data(), all.data());
+  return all;
 }
 
-/// Sets a Thyra vector from a full std::vector (each rank sets its part).
+/// All entries of a (distributed, Tpetra-backed) Thyra vector, on every rank.
+inline std::vector<double> gatherAll(const Thyra::VectorBase<double>& v) {
+  return gatherAll(*Extract::getConstTpetraVector(Teuchos::rcpFromRef(v)));
+}
+
+/// Sets a Thyra vector from a full std::vector (each rank sets its part; empty means zero).
 inline void scatterAll(const std::vector<double>& a, Thyra::VectorBase<double>& v) {
-  for (int i = 0; i < static_cast<int>(a.size()); ++i) Thyra::set_ele(i, a[i], Teuchos::ptrFromRef(v));
+  auto t = Extract::getTpetraVector(Teuchos::rcpFromRef(v));
+  auto view = t->getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (size_t i = 0; i < view.extent(0); ++i)
+    view(i, 0) = a.empty() ? 0.0 : a[t->getMap()->getGlobalElement(static_cast<LO>(i))];
 }
 
 /// Evaluation point helper of a second-order model.
@@ -72,16 +91,21 @@ inline std::vector<double> denseW(const Thyra::ModelEvaluator<double>& model, co
   auto out = model.createOutArgs();
   out.set_W_op(W);
   model.evalModel(in, out);
+  auto op = Extract::getConstTpetraOperator(W);
   const int n = model.get_x_space()->dim();
-  std::vector<double> dense(n * n);
-  auto e = Thyra::createMember(model.get_x_space());
-  auto y = Thyra::createMember(model.get_f_space());
+  std::vector<double> local(static_cast<size_t>(n) * n, 0.0), dense(local.size());
+  Vector e(op->getDomainMap()), y(op->getRangeMap());
   for (int j = 0; j < n; ++j) {
-    Thyra::assign(e.ptr(), 0.0);
-    Thyra::set_ele(j, 1.0, e.ptr());
-    Thyra::apply(*W, Thyra::NOTRANS, *e, y.ptr());
-    for (int i = 0; i < n; ++i) dense[i * n + j] = Thyra::get_ele(*y, i);
+    e.putScalar(0.0);
+    const LO lj = e.getMap()->getLocalElement(j);
+    if (lj != Teuchos::OrdinalTraits<LO>::invalid()) e.replaceLocalValue(lj, 1.0);
+    op->apply(e, y);
+    auto a = y.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (size_t i = 0; i < a.extent(0); ++i)
+      local[static_cast<size_t>(y.getMap()->getGlobalElement(static_cast<LO>(i))) * n + j] = a(i, 0);
   }
+  Teuchos::reduceAll<int, double>(*e.getMap()->getComm(), Teuchos::REDUCE_SUM,
+                                  static_cast<int>(local.size()), local.data(), dense.data());
   return dense;
 }
 

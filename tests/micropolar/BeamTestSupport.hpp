@@ -18,13 +18,14 @@
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include "ModelTesting.hpp"
 #include "grainbridge/micropolar/MicropolarBeamModel.hpp"
 #include "grainbridge/solvers/SolverFactory.hpp"
 
 namespace grainbridge::mptest {
 
 using micropolar::MicropolarBeamModel;
-using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>;
+using test::Extract;
 constexpr double kPi = 3.14159265358979323846;
 
 /// Quartz-like micropolar material and a rectangular b x h section on a uniform mesh of
@@ -82,77 +83,39 @@ inline Teuchos::RCP<MicropolarBeamModel> makeModel(Teuchos::ParameterList p,
   return Teuchos::rcp(new MicropolarBeamModel(p, comm));
 }
 
-/// A distributed Tpetra vector as a full std::vector on every rank.
-inline std::vector<double> gather(const Vector& v) {
-  const auto& map = *v.getMap();
-  std::vector<double> local(map.getGlobalNumElements(), 0.0), all(local.size());
-  auto a = v.getLocalViewHost(Tpetra::Access::ReadOnly);
-  for (size_t i = 0; i < a.extent(0); ++i) local[map.getGlobalElement(static_cast<LO>(i))] = a(i, 0);
-  Teuchos::reduceAll<int, double>(*map.getComm(), Teuchos::REDUCE_SUM, static_cast<int>(local.size()),
-                                  local.data(), all.data());
-  return all;
-}
-inline std::vector<double> gather(const Thyra::VectorBase<double>& v) {
-  return gather(*Extract::getConstTpetraVector(Teuchos::rcpFromRef(v)));
-}
+/// A distributed vector as a full std::vector on every rank (tests/common/ModelTesting.hpp).
+using test::gatherAll;
+inline std::vector<double> gather(const Vector& v) { return gatherAll(v); }
+inline std::vector<double> gather(const Thyra::VectorBase<double>& v) { return gatherAll(v); }
 
-/// A Thyra vector of the model's free space from a full std::vector.
+/// A Thyra vector of the model's free space from a full std::vector (empty: zero).
 inline RCP<Thyra::VectorBase<double>> freeVector(const MechanicsModelEvaluator& model,
                                                  const std::vector<double>& x) {
   auto v = Thyra::createMember(model.get_x_space());
-  auto t = Extract::getTpetraVector(v);
-  auto a = t->getLocalViewHost(Tpetra::Access::OverwriteAll);
-  for (size_t i = 0; i < a.extent(0); ++i)
-    a(i, 0) = x.empty() ? 0.0 : x[t->getMap()->getGlobalElement(static_cast<LO>(i))];
+  test::scatterAll(x, *v);
   return v;
 }
 
 inline int numFree(const MechanicsModelEvaluator& model) { return model.get_x_space()->dim(); }
 
-/// f(x, x'' = a, t) on the free dofs.
+/// f(x, x'' = a, t) on the free dofs (x empty: zero).
 inline std::vector<double> residual(const MechanicsModelEvaluator& model, const std::vector<double>& x,
                                     const std::vector<double>& a = {}, double t = 1.0) {
-  auto in = model.createInArgs();
-  in.set_x(freeVector(model, x));
-  if (!a.empty()) in.set_x_dot_dot(freeVector(model, a));
-  in.set_t(t);
-  auto f = Thyra::createMember(model.get_f_space());
-  auto out = model.createOutArgs();
-  out.set_f(f);
-  model.evalModel(in, out);
-  return gather(*f);
+  test::State s;
+  s.x = x.empty() ? std::vector<double>(model.get_x_space()->dim(), 0.0) : x;
+  s.xDotDot = a;
+  s.t = t;
+  return test::residual(model, s);
 }
 
 /// W = beta K + coeff M on the free dofs as a dense row-major matrix (the model is linear, so x
 /// does not matter; it is passed to exercise the assembly).
 inline std::vector<double> denseW(const MechanicsModelEvaluator& model, double beta, double coeff,
                                   const std::vector<double>& x = {}) {
-  auto in = model.createInArgs();
-  in.set_x(freeVector(model, x));
-  in.set_t(1.0);
-  in.set_beta(beta);
-  in.set_alpha(0.0);
-  in.set_W_x_dot_dot_coeff(coeff);
-  auto W = model.create_W_op();
-  auto out = model.createOutArgs();
-  out.set_W_op(W);
-  model.evalModel(in, out);
-  auto op = Extract::getConstTpetraOperator(W);
-  const int n = numFree(model);
-  std::vector<double> local(static_cast<size_t>(n) * n, 0.0), dense(local.size());
-  Vector e(op->getDomainMap()), y(op->getRangeMap());
-  for (int j = 0; j < n; ++j) {
-    e.putScalar(0.0);
-    const LO lj = e.getMap()->getLocalElement(j);
-    if (lj != Teuchos::OrdinalTraits<LO>::invalid()) e.replaceLocalValue(lj, 1.0);
-    op->apply(e, y);
-    auto a = y.getLocalViewHost(Tpetra::Access::ReadOnly);
-    for (size_t i = 0; i < a.extent(0); ++i)
-      local[static_cast<size_t>(y.getMap()->getGlobalElement(static_cast<LO>(i))) * n + j] = a(i, 0);
-  }
-  Teuchos::reduceAll<int, double>(*model.topology().comm(), Teuchos::REDUCE_SUM,
-                                  static_cast<int>(local.size()), local.data(), dense.data());
-  return dense;
+  test::State s;
+  s.x = x.empty() ? std::vector<double>(model.get_x_space()->dim(), 0.0) : x;
+  s.t = 1.0;
+  return test::denseW(model, s, beta, coeff);
 }
 
 /// Solves A x = b (dense, row-major A) by LU; A is copied.
