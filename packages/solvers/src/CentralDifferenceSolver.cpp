@@ -41,12 +41,7 @@ CentralDifferenceSolver::CentralDifferenceSolver(
 void CentralDifferenceSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
                                             const MEB::OutArgs<double>& outArgs) const {
   const double t0 = params_.get<double>("Initial Time"), t1 = params_.get<double>("Final Time");
-  const auto nominal = model_->getNominalValues();
-  auto x = nominal.get_x()->clone_v();
-  auto v = nominal.get_x_dot()->clone_v();
-  auto a = Thyra::createMember(model_->get_x_space());
-  auto r = Thyra::createMember(model_->get_f_space());
-  Thyra::assign(a.ptr(), 0.0);
+  const auto [x, v, a, r] = initialState();
 
   auto in = model_->createInArgs();
   in.set_p(0, loadFactor(inArgs));

@@ -64,12 +64,7 @@ void NewmarkSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
   stats_.newtonIterations = 0;
   stats_.maxNewtonIterations = 0;
 
-  const auto nominal = model_->getNominalValues();
-  auto x = nominal.get_x()->clone_v();
-  auto v = nominal.get_x_dot()->clone_v();
-  auto a = Thyra::createMember(model_->get_x_space());
-  auto r = Thyra::createMember(model_->get_f_space());
-  Thyra::assign(a.ptr(), 0.0);
+  const auto [x, v, a, r] = initialState();
   const auto p = loadFactor(inArgs);
 
   // Initial acceleration: M a_0 = -f(x'' = 0, x_0, t_0).
