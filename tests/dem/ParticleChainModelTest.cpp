@@ -193,6 +193,7 @@ TEST(ParticleChainModel, SeparatedHertzBondStopsWithItsName) {
     FAIL() << "expected a RunError";
   } catch (const RunError& e) {
     EXPECT_NE(std::string(e.what()).find("bond 2 between particles 2 and 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at t = 0"), std::string::npos) << e.what();
   }
 }
 

@@ -36,6 +36,14 @@ foreach(scene IN LISTS GB_BAD_SCENES)
   set_tests_properties(bad_scene_${name} PROPERTIES LABELS "regression")
 endforeach()
 
+file(GLOB GB_STOPPING_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/stopping_scenes/*.xml)
+foreach(scene IN LISTS GB_STOPPING_SCENES)
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME stopping_scene_${name}
+    COMMAND ${Python3_EXECUTABLE} ${GB_RUN_SCENE} $<TARGET_FILE:grainbridge> ${scene} ${GB_OUT}/stop_${name} --stops)
+  set_tests_properties(stopping_scene_${name} PROPERTIES LABELS "regression")
+endforeach()
+
 add_test(NAME driver_help COMMAND grainbridge --help)
 set_tests_properties(driver_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: grainbridge SCENE.xml")
 add_test(NAME driver_without_scene COMMAND grainbridge)

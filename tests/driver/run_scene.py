@@ -4,6 +4,10 @@
   run_scene.py EXE SCENE OUTDIR            the scene runs (exit 0) and writes complete outputs
   run_scene.py EXE SCENE OUTDIR --bad      the scene is refused: exit 2, a message containing
                                            every '<!-- expect: TEXT -->' of the scene, no outputs
+  run_scene.py EXE SCENE OUTDIR --stops     the run starts and stops: exit 3, a message containing
+                                           every '<!-- expect: TEXT -->', summary.json status
+                                           "stopped" with that message, and the steps before it
+                                           written (finite values, headers as for a complete run)
   run_scene.py EXE SCENE OUTDIR --ranks-agree MPIEXEC [FORCE_TOL]
                                            1 and 2 ranks give the same particles.csv and
                                            energy.csv to 1e-12, norm-wise: the largest difference
@@ -48,7 +52,7 @@ def point_table(outdir):
     fail(f"{outdir} holds neither particles.csv nor nodes.csv")
 
 
-def check_outputs(outdir):
+def check_outputs(outdir, status="completed"):
     for name, header in (point_table(outdir), ("energy.csv", ENERGY_HEADER)):
         path = os.path.join(outdir, name)
         if not os.path.exists(path):
@@ -71,7 +75,7 @@ def check_outputs(outdir):
     for key in ("scene", "solver", "dofs", "steps", "newton_iterations", "wall_time_s", "status"):
         if key not in s:
             fail(f"summary.json lacks {key}")
-    if s["status"] != "completed":
+    if s["status"] != status:
         fail(f"summary.json status {s['status']}")
     return s
 
@@ -117,11 +121,22 @@ def main():
     exe, scene, outdir = sys.argv[1:4]
     mode = sys.argv[4] if len(sys.argv) > 4 else ""
     shutil.rmtree(outdir, ignore_errors=True)
-    if mode == "--bad":
-        with open(scene) as f:
-            expects = re.findall(r"<!--\s*expect:\s*(.*?)\s*-->", f.read())
-        if not expects:
-            fail("bad scene without '<!-- expect: ... -->'")
+    with open(scene) as f:
+        expects = re.findall(r"<!--\s*expect:\s*(.*?)\s*-->", f.read())
+    if mode in ("--bad", "--stops") and not expects:
+        fail("scene without '<!-- expect: ... -->'")
+    if mode == "--stops":
+        code, out = run([exe, scene, "--output", outdir])
+        print(out)
+        if code != 3:
+            fail(f"exit code {code}, expected 3")
+        s = check_outputs(outdir, status="stopped")
+        for e in expects:
+            if e not in out or e not in s.get("message", ""):
+                fail(f"message (output and summary.json) does not contain {e!r}")
+        if s["steps"] < 1:
+            fail("no step before the stop was written")
+    elif mode == "--bad":
         code, out = run([exe, scene, "--output", outdir])
         print(out)
         if code != 2:

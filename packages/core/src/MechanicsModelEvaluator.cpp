@@ -240,8 +240,8 @@ void MechanicsModelEvaluator::assembleAllDofs(const Vector* free, double t, doub
 }
 
 void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint, double* energy,
-                                               CrsMatrix* W, double beta,
-                                               double massCoeff) const {
+                                               CrsMatrix* W, double beta, double massCoeff,
+                                               double t) const {
   const ChainTopology& topo = *topology_;
   Vector& qOv = *work_.overlap;
   qOv.doImport(qAll, *topo.overlapImporter(), Tpetra::INSERT);
@@ -325,7 +325,11 @@ void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint,
     }
   }
   failure = agreeOnFailure(*topo.comm(), failure);
-  if (!failure.empty()) throw RunError(moduleName_ + ": " + failure);
+  if (!failure.empty()) {
+    std::ostringstream os;
+    os << moduleName_ << " at t = " << t << ": " << failure;
+    throw RunError(os.str());
+  }
   if (energy) Teuchos::reduceAll<int, double>(*topo.comm(), Teuchos::REDUCE_SUM, localEnergy, Teuchos::ptr(energy));
   if (W && massCoeff != 0.0) {
     for (size_t i = 0; i < pointMass_.size(); ++i) {
@@ -428,7 +432,7 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
   }
   if (needForces || nonnull(g0) || nonnull(W))
     assembleInternal(qAll, needForces ? &r : nullptr, nonnull(g0) ? &potential : nullptr, W.get(),
-                     in.get_beta(), in.get_W_x_dot_dot_coeff());
+                     in.get_beta(), in.get_W_x_dot_dot_coeff(), t);
 
   if (needForces) {
     ++numF_;
@@ -513,7 +517,7 @@ ChainFields MechanicsModelEvaluator::evaluateFields(const Thyra::VectorBase<doub
   assembleAllDofs(tpetraOf(x).get(), t, lambda, 0, *fields.q);
   assembleAllDofs(xDot ? tpetraOf(*xDot).get() : nullptr, t, lambda, 1, *fields.v);
   assembleAllDofs(xDotDot ? tpetraOf(*xDotDot).get() : nullptr, t, lambda, 2, *fields.a);
-  assembleInternal(*fields.q, fields.internal.get(), &fields.energies.potential, nullptr, 0.0, 0.0);
+  assembleInternal(*fields.q, fields.internal.get(), &fields.energies.potential, nullptr, 0.0, 0.0, t);
   assembleExternal(t, lambda, *fields.external);
   applyMass(*fields.a, *fields.inertia);
   Vector mv(allMap);

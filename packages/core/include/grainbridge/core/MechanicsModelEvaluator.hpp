@@ -100,7 +100,7 @@ class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double
   /// f_int on owned dofs (and the energy of owned cells); optionally adds beta*K + coeff*M
   /// into the free-dof matrix W.
   void assembleInternal(const Vector& qAll, Vector* fint, double* energy, CrsMatrix* W,
-                        double beta, double massCoeff) const;
+                        double beta, double massCoeff, double t) const;
   /// inertia = M a on owned dofs.
   void applyMass(const Vector& aAll, Vector& inertia) const;
   void assembleExternal(double t, double lambda, Vector& fext) const;
