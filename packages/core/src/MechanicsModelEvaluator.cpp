@@ -44,8 +44,9 @@ std::string agreeOnFailure(const Comm& comm, const std::string& local) {
 
 /// Adds vals into the locally owned row \p row of a fill-complete matrix at global columns
 /// \p cols, writing into its local storage. Tpetra 13.2 only allows sumInto* while fill is
-/// active, and a resumeFill / fillComplete cycle per evaluation leaves Amesos2's redistributed copy
-/// of the matrix stale on more than one rank (Newton then diverges), so values change in place.
+/// active; writing in place avoids a resumeFill / fillComplete cycle (and its re-checks of the
+/// graph) on every evaluation. (This did not cure Amesos2's wrong solves on several ranks:
+/// docs/solvers.md.)
 template <class LocalMatrix>
 void sumIntoRow(const LocalMatrix& A, const Map& colMap, LO row, int n, const GO* cols,
                 const double* vals) {
@@ -425,8 +426,7 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
   RCP<CrsMatrix> W;
   if (nonnull(WOut)) {
     W = Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(WOut), true);
-    // Values change in place on the fill-complete matrix (static graph): a resumeFill /
-    // fillComplete cycle would make Amesos2's redistributed copy stale on more than one rank.
+    // Values change in place on the fill-complete matrix (static graph, see sumIntoRow).
     Kokkos::deep_copy(W->getLocalMatrixHost().values, 0.0);
     ++numW_;
   }
