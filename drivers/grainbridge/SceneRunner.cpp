@@ -5,6 +5,9 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <vector>
+
+#include <Teuchos_Array.hpp>
 
 #include <Teuchos_XMLParameterListHelpers.hpp>
 #include <Tpetra_Core.hpp>
@@ -23,7 +26,7 @@ namespace grainbridge::app {
 namespace fs = std::filesystem;
 
 std::string SceneRunner::usage() {
-  return "usage: grainbridge SCENE.xml [--output DIR]\n"
+  return "usage: grainbridge SCENE.xml [--output DIR] [--set PATH=VALUE]...\n"
          "       grainbridge --help\n"
          "       grainbridge --print-parameters   (the scene reference, docs/input-reference.md)\n\n"
          "Runs the scene SCENE.xml (a Teuchos XML ParameterList, see input/ and docs/scenes.md).\n"
@@ -32,6 +35,10 @@ std::string SceneRunner::usage() {
          "  nodes.csv      step,time,id,x0,u,v,theta,fu,fv,ftheta,role     (Micropolar Continuum)\n"
          "  energy.csv     step,time,kinetic,potential,external_work,total\n"
          "  summary.json   scene, solver, dofs, steps, Newton iterations, wall time, status\n"
+         "--set PATH=VALUE overrides one scene parameter, e.g.\n"
+         "  --set \"Discrete Elements/Bond/Initial Overlap=1e-6\" --set \"Piro/Load Stepping/Number of Steps=10\"\n"
+         "  (PATH from the top of the scene with '/' between sublists; the value is parsed with the\n"
+         "  parameter's type and validated like the file).\n"
          "Exit codes: 0 done, 2 bad input (message names the parameter), 3 run stopped.\n"
          "Run in parallel with: mpirun -np N grainbridge SCENE.xml\n";
 }
@@ -127,8 +134,71 @@ void nameByPath(Teuchos::ParameterList& list, const std::string& path) {
 
 struct Arguments {
   std::string scene, output;
+  std::vector<std::string> overrides;  ///< PATH=VALUE of every --set
   bool help = false;
 };
+
+/// Applies one --set PATH=VALUE to the scene. The value is parsed with the type of the entry the
+/// scene already has, else of the valid parameter at that path; validation happens afterwards,
+/// as for the file.
+void applyOverride(Teuchos::ParameterList& scene, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set expects PATH=VALUE, got \"" + assignment + "\"");
+  const std::string path = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  std::vector<std::string> parts;
+  for (size_t start = 0;;) {
+    const size_t slash = path.find('/', start);
+    parts.push_back(path.substr(start, slash == std::string::npos ? std::string::npos : slash - start));
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  Teuchos::ParameterList* list = &scene;
+  const auto allValid = SceneRunner::getAllValidParameters();  // keeps the tree alive
+  const Teuchos::ParameterList* valid = allValid.get();
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (list->isParameter(parts[i]) && !list->isSublist(parts[i]))
+      throw InputError("--set " + path + ": \"" + parts[i] + "\" is a parameter, not a sublist");
+    list = &list->sublist(parts[i]);
+    valid = valid && valid->isSublist(parts[i]) ? &valid->sublist(parts[i]) : nullptr;
+  }
+  const std::string& name = parts.back();
+  const Teuchos::ParameterEntry* typed =
+      list->isParameter(name) ? list->getEntryPtr(name)
+      : (valid && valid->isParameter(name) ? valid->getEntryPtr(name) : nullptr);
+  if (!typed || typed->isList())
+    throw InputError("--set " + path + ": no parameter of that name in the scene or in the valid "
+                     "parameters (see grainbridge --print-parameters)");
+  const std::string type = typed->getAny(false).typeName();
+  try {
+    if (type == "double") {
+      size_t used = 0;
+      const double v = std::stod(value, &used);
+      if (used != value.size()) throw std::invalid_argument("trailing characters");
+      list->set(name, v);
+    } else if (type == "int") {
+      size_t used = 0;
+      const int v = std::stoi(value, &used);
+      if (used != value.size()) throw std::invalid_argument("trailing characters");
+      list->set(name, v);
+    } else if (type == "bool") {
+      if (value != "true" && value != "false") throw std::invalid_argument("not true or false");
+      list->set(name, value == "true");
+    } else if (type == "string") {
+      list->set(name, value);
+    } else if (type == "Array(int)") {
+      list->set(name, Teuchos::fromStringToArray<int>(value));
+    } else if (type == "Array(double)") {
+      list->set(name, Teuchos::fromStringToArray<double>(value));
+    } else if (type == "Array(string)") {
+      list->set(name, Teuchos::fromStringToArray<std::string>(value));
+    } else {
+      throw std::invalid_argument("type " + type + " cannot be set from the command line");
+    }
+  } catch (const std::exception& e) {
+    throw InputError("--set " + path + "=" + value + ": not a valid " + type + " (" + e.what() + ")");
+  }
+}
 
 Arguments parse(int argc, char** argv) {
   Arguments a;
@@ -136,6 +206,9 @@ Arguments parse(int argc, char** argv) {
     const std::string s = argv[i];
     if (s == "--help" || s == "-h") {
       a.help = true;
+    } else if (s == "--set") {
+      if (i + 1 >= argc) throw InputError("--set needs PATH=VALUE");
+      a.overrides.push_back(argv[++i]);
     } else if (s == "--output" || s == "-o") {
       if (i + 1 >= argc) throw InputError("--output needs a directory");
       a.output = argv[++i];
@@ -184,6 +257,7 @@ int SceneRunner::main(int argc, char** argv) {
     } catch (const std::exception& e) {
       throw InputError("cannot read scene " + args.scene + " as a Teuchos XML ParameterList:\n" + e.what());
     }
+    for (const auto& o : args.overrides) applyOverride(*scene, o);
     nameByPath(*scene, "grainbridge");
     validateAndSetDefaults(*scene, *getValidParameters());
     const int interval = getIntInRange(scene->sublist("Output"), "Interval", 1, 1 << 30);

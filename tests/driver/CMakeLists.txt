@@ -53,3 +53,17 @@ set_tests_properties(driver_without_scene PROPERTIES WILL_FAIL TRUE)
 add_test(NAME input_reference_is_current
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_reference.py $<TARGET_FILE:grainbridge>
           ${PROJECT_SOURCE_DIR}/docs/input-reference.md)
+
+# --set PATH=VALUE overrides one scene parameter, typed and validated like the file.
+add_test(NAME driver_set_override
+  COMMAND grainbridge ${PROJECT_SOURCE_DIR}/input/dem_axial_compression.xml --output ${GB_OUT}/set_override
+          --set "Piro/Load Stepping/Number of Steps=2" --set "Piro/Newton/Print Iterations=false")
+set_tests_properties(driver_set_override PROPERTIES PASS_REGULAR_EXPRESSION "2 steps")
+add_test(NAME driver_set_unknown_path
+  COMMAND grainbridge ${PROJECT_SOURCE_DIR}/input/dem_axial_compression.xml --output ${GB_OUT}/set_unknown
+          --set "Discrete Elements/Raduis=1e-3")
+set_tests_properties(driver_set_unknown_path PROPERTIES PASS_REGULAR_EXPRESSION "no parameter of that name")
+add_test(NAME driver_set_bad_value
+  COMMAND grainbridge ${PROJECT_SOURCE_DIR}/input/dem_axial_compression.xml --output ${GB_OUT}/set_bad
+          --set "Discrete Elements/Radius=abc")
+set_tests_properties(driver_set_bad_value PROPERTIES PASS_REGULAR_EXPRESSION "not a valid double")
