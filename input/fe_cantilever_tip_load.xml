@@ -7,6 +7,8 @@
        EI = (lambda + 2 mu + kappa) I + gamma A = 2.9967e-3 + 2.9e-3 = 5.8967e-3 N m^2.
      Closed-form Timoshenko tip values, which the Interdependent element reproduces at the nodes:
        v(L) = P L^3 / (3 EI) + P L / GA = -5.73128e-6 m,  theta(L) = P L^2 / (2 EI) = -8.47937e-4 rad. -->
+<!-- Linear statics: the stored energy equals the work of the ramped load (trapezoidal rule, exact). -->
+<!-- check: max_relative_energy_error < 1e-10 -->
 <ParameterList name="grainbridge">
   <Parameter name="Title" type="string" value="Micropolar cantilever under a tip force (FE only)"/>
 

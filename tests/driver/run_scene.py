@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Regression checks that run the real grainbridge executable on input decks (stdlib only).
 
-  run_scene.py EXE SCENE OUTDIR            the scene runs (exit 0) and writes complete outputs
+  run_scene.py EXE SCENE OUTDIR            the scene runs (exit 0) and writes complete outputs, and
+                                           every '<!-- check: KEY < VALUE -->' of the scene holds
+                                           for summary.json (a physics expectation of the scene)
   run_scene.py EXE SCENE OUTDIR --bad      the scene is refused: exit 2, a message containing
                                            every '<!-- expect: TEXT -->' of the scene, no outputs
   run_scene.py EXE SCENE OUTDIR --stops     the run starts and stops: exit 3, a message containing
@@ -165,7 +167,13 @@ def main():
         print(out)
         if code != 0:
             fail(f"exit code {code}")
-        check_outputs(outdir)
+        summary = check_outputs(outdir)
+        with open(scene) as f:
+            for key, bound in re.findall(r"<!--\s*check:\s*(\w+)\s*<\s*([0-9.eE+-]+)\s*-->", f.read()):
+                value = summary[key]
+                print(f"  check {key} = {value} < {bound}")
+                if not value < float(bound):
+                    fail(f"{key} = {value} is not below {bound}")
     print("PASS")
 
 
