@@ -2,5 +2,6 @@
 add_subdirectory(core)
 add_subdirectory(dem)
 add_subdirectory(micropolar)
+add_subdirectory(coupling)
 add_subdirectory(io)
 add_subdirectory(solvers)

@@ -7,5 +7,6 @@ target_include_directories(grainbridge_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_D
 add_subdirectory(core)
 add_subdirectory(dem)
 add_subdirectory(micropolar)
+add_subdirectory(coupling)
 add_subdirectory(solvers)
 add_subdirectory(driver)
