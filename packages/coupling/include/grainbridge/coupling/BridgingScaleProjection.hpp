@@ -1,0 +1,53 @@
+#pragma once
+/// \file BridgingScaleProjection.hpp
+/// \brief The prescribed FE nodes of the overlap as a function of the free particles:
+/// D-hat = P Q, a mass-weighted least-squares projection of the particle motion onto the FE
+/// shape functions (the bridging-scale projection).
+
+#include <vector>
+
+#include "grainbridge/core/Types.hpp"
+
+namespace grainbridge::coupling {
+
+/// \brief P such that D-hat = P Q.
+///
+/// For each dof component k (u/q_x, v/q_y, theta/omega) the nodal values d_k(a) of the
+/// prescribed nodes a in A minimise the kinetic-energy-weighted misfit over the projection
+/// particles S,
+///
+///   J_k = sum_{alpha in S} m_k(alpha) (q_k(alpha) - sum_{a in A} N_a(x_alpha) d_k(a))^2,
+///
+/// (m_x = m_y = m, m_rotation = m_omega), so that (N^T M N) d = N^T M q and P = (N^T M N)^-1 N^T M.
+/// N_a are the linear hat functions; a particle contributes only to the prescribed nodes of the
+/// element containing it. The normal matrix is solved densely once (the overlap is small) and P is
+/// stored as a Tpetra CrsMatrix: rows the prescribed nodes' dofs (distributed like the FE module),
+/// domain the DE chain's owned all-dof map. If the particles do not determine every prescribed
+/// node (a node without a particle in its elements, or a single particle position for two
+/// unknowns) the projection is refused with an InputError naming the node.
+class BridgingScaleProjection {
+ public:
+  /// \param prescribedNodes the nodes A (FE indices, the same list on every rank);
+  /// \param particles the projection particles S (DE indices);
+  /// \param particlePositions, \param particleMasses reference x and (m, m, m_omega) of every
+  /// particle (3 entries per particle); \param particleDofMap, \param nodeDofMap the owned
+  /// all-dof maps of the two modules; \param nodes the FE node coordinates.
+  BridgingScaleProjection(const std::vector<long long>& prescribedNodes,
+                          const std::vector<long long>& particles,
+                          const std::vector<double>& particlePositions,
+                          const std::vector<double>& particleMasses,
+                          const RCP<const Map>& particleDofMap, const std::vector<double>& nodes,
+                          const RCP<const Map>& nodeDofMap);
+
+  /// dhat = P q: \p q on the DE owned all-dof map, \p dhat on rowMap().
+  void apply(const Vector& q, Vector& dhat) const;
+  /// The prescribed nodes' dofs this rank owns (a subset of the FE owned all-dof map).
+  const RCP<const Map>& rowMap() const { return rowMap_; }
+  const RCP<const CrsMatrix>& matrix() const { return P_; }
+
+ private:
+  RCP<const Map> rowMap_;
+  RCP<const CrsMatrix> P_;
+};
+
+}  // namespace grainbridge::coupling

@@ -1,0 +1,122 @@
+// Bridging-scale projection D-hat = P Q: recovers any FE field exactly, satisfies the
+// mass-weighted normal equations for fields outside the FE space (checked independently here),
+// and refuses prescribed nodes the particles cannot determine; on 1 and 2 ranks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <Tpetra_Core.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "ModelTesting.hpp"
+#include "grainbridge/core/ChainTopology.hpp"
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/coupling/BridgingScaleProjection.hpp"
+#include "grainbridge/coupling/GhostParticleInterpolation.hpp"
+
+using namespace grainbridge;
+using coupling::BridgingScaleProjection;
+
+namespace {
+
+/// 12 particles of unequal masses at x_i = 1 mm * i; 6 nodes with uneven spacing; nodes 0-2 are
+/// prescribed, particles 0-6 (x in [0, 6 mm]) lie in their elements [0, 2.5 mm] and [2.5, 6 mm].
+struct OverlapFixture {
+  std::vector<double> particles, masses, nodes = {0.0, 2.5e-3, 6e-3, 8e-3, 9.5e-3, 11e-3};
+  std::vector<long long> prescribed = {0, 1, 2}, projection = {0, 1, 2, 3, 4, 5, 6};
+  OverlapFixture() {
+    for (int i = 0; i < 12; ++i) {
+      particles.push_back(1e-3 * i);
+      const double m = 1e-6 * (1.0 + 0.3 * i);  // unequal, so the weighting matters
+      masses.insert(masses.end(), {m, m, 0.1 * m * 2.5e-7});
+    }
+  }
+};
+
+double hat(const std::vector<double>& nodes, long long a, double x) {
+  long long e;
+  double wl, wr;
+  if (!coupling::GhostParticleInterpolation::locate(nodes, x, e, wl, wr)) return 0.0;
+  return e == a ? wl : (e + 1 == a ? wr : 0.0);
+}
+
+/// Particle dofs q_k(alpha) = f_k(x_alpha) as a DE all-dof vector.
+template <class F>
+Vector particleField(const ChainTopology& de, const OverlapFixture& s, F f) {
+  Vector q(de.ownedDofMap());
+  auto v = q.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (size_t i = 0; i < v.extent(0); ++i) {
+    const GO g = de.ownedDofMap()->getGlobalElement(static_cast<LO>(i));
+    v(i, 0) = f(static_cast<int>(g % 3), s.particles[g / 3]);
+  }
+  return q;
+}
+
+}  // namespace
+
+TEST(BridgingScaleProjection, RecoversAnyFieldOfTheFiniteElementSpace) {
+  auto comm = Tpetra::getDefaultComm();
+  OverlapFixture s;
+  ChainTopology de(12, comm), fe(6, comm);
+  BridgingScaleProjection P(s.prescribed, s.projection, s.particles, s.masses, de.ownedDofMap(), s.nodes,
+                            fe.ownedDofMap());
+  // Nodal values of a field in the FE space (any values; here an arbitrary pattern).
+  auto nodal = [](int k, long long a) { return (k + 1) * 1e-6 * std::cos(1.0 + a + 2.0 * k); };
+  Vector q = particleField(de, s, [&](int k, double x) {
+    double v = 0.0;
+    for (long long a = 0; a < 6; ++a) v += hat(s.nodes, a, x) * nodal(k, a);
+    return v;
+  });
+  Vector d(P.rowMap());
+  P.apply(q, d);
+  auto all = test::gatherAll(d);
+  EXPECT_EQ(all.size(), 9u);
+  auto v = d.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t i = 0; i < v.extent(0); ++i) {
+    const GO g = P.rowMap()->getGlobalElement(static_cast<LO>(i));
+    // A dense Cholesky solve of a 3x3 normal matrix: round-off ~ cond * eps.
+    EXPECT_NEAR(v(i, 0), nodal(g % 3, g / 3), 1e-12 * 3e-6) << "dof " << g;
+  }
+}
+
+TEST(BridgingScaleProjection, SatisfiesTheMassWeightedNormalEquations) {
+  auto comm = Tpetra::getDefaultComm();
+  OverlapFixture s;
+  ChainTopology de(12, comm), fe(6, comm);
+  BridgingScaleProjection P(s.prescribed, s.projection, s.particles, s.masses, de.ownedDofMap(), s.nodes,
+                            fe.ownedDofMap());
+  // A quadratic field is not in the FE space: the projection is its weighted best fit.
+  auto f = [](int k, double x) { return (1.0 + k) * (2e-6 + 3e-4 * x + 0.05 * x * x); };
+  Vector q = particleField(de, s, f);
+  Vector d(P.rowMap());
+  P.apply(q, d);
+  const auto dAll = test::gatherAll(d);  // ordered by row gid: 3 a + k for a = 0, 1, 2
+  for (int k = 0; k < 3; ++k)
+    for (long long a : s.prescribed) {
+      // sum_s m_s N_a(x_s) (q_s - sum_b N_b(x_s) d_b) = 0, evaluated here independently.
+      double r = 0.0, scale = 0.0;
+      for (long long p : s.projection) {
+        const double x = s.particles[p], m = s.masses[3 * p + k];
+        double fit = 0.0;
+        for (long long b : s.prescribed) fit += hat(s.nodes, b, x) * dAll[3 * b + k];
+        r += m * hat(s.nodes, a, x) * (f(k, x) - fit);
+        scale += m * hat(s.nodes, a, x) * std::abs(f(k, x));
+      }
+      EXPECT_NEAR(r, 0.0, 1e-12 * scale) << "component " << k << " node " << a;
+    }
+}
+
+TEST(BridgingScaleProjection, RefusesANodeTheParticlesCannotDetermine) {
+  auto comm = Tpetra::getDefaultComm();
+  OverlapFixture s;
+  ChainTopology de(12, comm), fe(6, comm);
+  // Node 3 (x = 8 mm) is prescribed, but no projection particle lies in its elements.
+  const std::vector<long long> prescribed = {0, 1, 2, 3};
+  try {
+    BridgingScaleProjection P(prescribed, s.projection, s.particles, s.masses, de.ownedDofMap(), s.nodes,
+                              fe.ownedDofMap());
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("prescribed node 3"), std::string::npos) << e.what();
+  }
+}
