@@ -2,4 +2,5 @@ gb_add_package(NAME coupling
   SOURCES
     src/BridgingScaleProjection.cpp
     src/GhostParticleInterpolation.cpp
+    src/OverlapRegions.cpp
   DEPENDS grainbridge::core)

@@ -1,0 +1,72 @@
+// The regions of Fig. 4: roles of particles and nodes for the seed's layout (11 particles, 4
+// elements), and refusal of inconsistent layouts with messages naming the culprit.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/coupling/OverlapRegions.hpp"
+
+using namespace grainbridge;
+using coupling::OverlapRegions;
+
+namespace {
+
+OverlapRegions regions(double a, double b, double c) {
+  Teuchos::ParameterList pl("Regions");
+  pl.set("Prescribed Overlap Start", a);
+  pl.set("Ghost Overlap Start", b);
+  pl.set("Ghost Overlap End", c);
+  return OverlapRegions(pl);
+}
+
+std::vector<double> seedParticles() {
+  std::vector<double> x;
+  for (int i = 0; i <= 10; ++i) x.push_back(1e-3 * i);  // 11 particles, 1 mm apart
+  return x;
+}
+
+const std::vector<double> kSeedNodes = {4e-3, 6e-3, 8e-3, 10e-3, 12e-3};  // 4 elements
+
+void expectInputError(const std::function<void()>& f, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "expected an InputError mentioning " << needle;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(OverlapRegions, SeedLayoutOfFigure4) {
+  const auto r = regions(4e-3, 6e-3, 10e-3).classify(seedParticles(), kSeedNodes);
+  EXPECT_EQ(r.freeParticles, (std::vector<long long>{0, 1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(r.projectionParticles, (std::vector<long long>{4, 5, 6}));
+  EXPECT_EQ(r.ghostParticles, (std::vector<long long>{7, 8, 9, 10}));
+  EXPECT_EQ(r.prescribedNodes, (std::vector<long long>{0, 1}));
+  EXPECT_EQ(r.freeNodes, (std::vector<long long>{2, 3, 4}));
+}
+
+TEST(OverlapRegions, EmptyPrescribedOverlapLeavesEveryNodeFree) {
+  const auto r = regions(4e-3, 4e-3, 10e-3).classify(seedParticles(), kSeedNodes);
+  EXPECT_TRUE(r.prescribedNodes.empty());
+  EXPECT_TRUE(r.projectionParticles.empty());
+  EXPECT_EQ(r.freeNodes.size(), 5u);
+  EXPECT_EQ(r.ghostParticles, (std::vector<long long>{5, 6, 7, 8, 9, 10}));
+}
+
+TEST(OverlapRegions, RefusesInconsistentLayouts) {
+  expectInputError([] { regions(6e-3, 4e-3, 10e-3); }, "Ghost Overlap Start");
+  expectInputError([] { regions(4e-3, 6e-3, 5e-3); }, "Ghost Overlap End");
+  expectInputError([] { regions(4e-3, 6e-3, 8e-3).classify(seedParticles(), kSeedNodes); },
+                   "particle 9");  // x = 9 mm > c: the chain reaches into B-bar
+  expectInputError([] { regions(3e-3, 6e-3, 10e-3).classify(seedParticles(), kSeedNodes); },
+                   "mesh must start at a");
+  expectInputError([] { regions(4e-3, 7e-3, 10e-3).classify(seedParticles(), kSeedNodes); },
+                   "must start and end on FE nodes");
+  expectInputError([] { regions(4e-3, 6e-3, 13e-3).classify(seedParticles(), kSeedNodes); },
+                   "right of the last node");
+  expectInputError([] { regions(5e-3, 6e-3, 10e-3).classify(seedParticles(), {4e-3, 6e-3, 8e-3, 10e-3}); },
+                   "node 0");  // x = 4 mm < a: a node in the pure particle region
+}
