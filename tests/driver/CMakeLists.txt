@@ -28,21 +28,19 @@ foreach(case "dem_axial_compression;1e-12" "dem_transverse_shear;1e-9" "dem_axia
   set_tests_properties(ranks_agree_${name} PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
 endforeach()
 
-file(GLOB GB_BAD_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes/*.xml)
-foreach(scene IN LISTS GB_BAD_SCENES)
-  get_filename_component(name ${scene} NAME_WE)
-  add_test(NAME bad_scene_${name}
-    COMMAND ${Python3_EXECUTABLE} ${GB_RUN_SCENE} $<TARGET_FILE:grainbridge> ${scene} ${GB_OUT}/bad_${name} --bad)
-  set_tests_properties(bad_scene_${name} PROPERTIES LABELS "regression")
-endforeach()
-
-file(GLOB GB_STOPPING_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/stopping_scenes/*.xml)
-foreach(scene IN LISTS GB_STOPPING_SCENES)
-  get_filename_component(name ${scene} NAME_WE)
-  add_test(NAME stopping_scene_${name}
-    COMMAND ${Python3_EXECUTABLE} ${GB_RUN_SCENE} $<TARGET_FILE:grainbridge> ${scene} ${GB_OUT}/stop_${name} --stops)
-  set_tests_properties(stopping_scene_${name} PROPERTIES LABELS "regression")
-endforeach()
+# Scene families: every XML of a folder runs through run_scene.py in one mode.
+function(gb_scene_family folder prefix mode)
+  file(GLOB scenes ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.xml)
+  foreach(scene IN LISTS scenes)
+    get_filename_component(name ${scene} NAME_WE)
+    add_test(NAME ${prefix}_${name}
+      COMMAND ${Python3_EXECUTABLE} ${GB_RUN_SCENE} $<TARGET_FILE:grainbridge> ${scene}
+              ${GB_OUT}/${prefix}_${name} ${mode})
+    set_tests_properties(${prefix}_${name} PROPERTIES LABELS "regression")
+  endforeach()
+endfunction()
+gb_scene_family(bad_scenes bad_scene --bad)            # exit 2, expected message, no output
+gb_scene_family(stopping_scenes stopping_scene --stops)  # exit 3, last good state, summary says why
 
 add_test(NAME driver_help COMMAND grainbridge --help)
 set_tests_properties(driver_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: grainbridge SCENE.xml")

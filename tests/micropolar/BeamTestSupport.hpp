@@ -19,6 +19,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "ModelTesting.hpp"
+#include "SolverTesting.hpp"
 #include "grainbridge/micropolar/MicropolarBeamModel.hpp"
 #include "grainbridge/solvers/SolverFactory.hpp"
 
@@ -145,13 +146,7 @@ inline std::vector<double> solveStaticNox(const Teuchos::RCP<MicropolarBeamModel
   piro->set("Solver Type", "NOX");
   piro->sublist("Load Stepping").set("Number of Steps", 1);
   piro->sublist("Newton").set("Relative Tolerance", 1.0e-13);
-  auto solver = solvers::SolverFactory().createSolver(piro, model, Teuchos::null);
-  auto in = solver->createInArgs();
-  auto out = solver->createOutArgs();
-  auto x = Thyra::createMember(model->get_x_space());
-  out.set_g(0, x);
-  solver->evalModel(in, out);
-  return gather(*x);
+  return test::solveFinalState(model, *piro);
 }
 
 /// All nodal dofs (3 per node: u, v, theta) of free state \p x at t = 1, prescribed ones included.

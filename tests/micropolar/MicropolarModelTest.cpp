@@ -387,13 +387,7 @@ TEST(MicropolarModel, CantileverSceneFileGivesTheClosedFormTip) {
   auto model = Teuchos::rcp(new MicropolarBeamModel(mp, Tpetra::getDefaultComm()));
   auto piro = Teuchos::sublist(scene, "Piro");
   piro->sublist("Newton").set("Print Iterations", false);
-  auto solver = solvers::SolverFactory().createSolver(piro, model, Teuchos::null);
-  auto in = solver->createInArgs();
-  auto out = solver->createOutArgs();
-  auto x = Thyra::createMember(model->get_x_space());
-  out.set_g(0, x);
-  solver->evalModel(in, out);
-  const auto q = nodalDofs(*model, gather(*x));
+  const auto q = nodalDofs(*model, test::solveFinalState(model, *piro));
   const size_t N = q.size() / 3 - 1;
   const double EI = 3.596e10 * 1e-12 / 12.0 + 2900.0 * 1e-6, GA = 1.276e10 * 1e-6;
   const auto exact = timoshenkoCantilever(-0.1, 1e-2, EI, GA);

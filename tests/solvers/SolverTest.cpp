@@ -14,6 +14,7 @@
 
 #include "../dem/ChainFixtures.hpp"
 #include "ModelTesting.hpp"
+#include "SolverTesting.hpp"
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/dem/ParticleChainModel.hpp"
 #include "grainbridge/solvers/CriticalTimeStep.hpp"
@@ -33,17 +34,9 @@ Teuchos::RCP<dem::ParticleChainModel> makeModel(Teuchos::ParameterList de) {
 
 /// Runs the solver named in \p piro on \p model and returns the final free state.
 std::vector<double> solve(const Teuchos::RCP<dem::ParticleChainModel>& model,
-                          Teuchos::ParameterList piro, solvers::SolverStatistics* stats = nullptr,
+                          const Teuchos::ParameterList& piro, solvers::SolverStatistics* stats = nullptr,
                           const Teuchos::RCP<Piro::ObserverBase<double>>& observer = Teuchos::null) {
-  auto pl = Teuchos::rcp(new Teuchos::ParameterList(piro));
-  auto solver = solvers::SolverFactory().createSolver(pl, model, observer);
-  auto in = solver->createInArgs();
-  auto out = solver->createOutArgs();
-  auto x = Thyra::createMember(model->get_x_space());
-  out.set_g(0, x);
-  solver->evalModel(in, out);
-  if (stats) *stats = dynamic_cast<const solvers::PiroStyleSolver&>(*solver).statistics();
-  return test::gatherAll(*x);
+  return test::solveFinalState(model, piro, stats, observer);
 }
 
 Teuchos::ParameterList staticPiro(int steps, double relTol = 1e-12) {
