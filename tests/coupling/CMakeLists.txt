@@ -3,3 +3,4 @@ gb_add_unit_test(NAME coupling_ghost_interpolation_test SOURCES GhostParticleInt
 gb_add_unit_test(NAME coupling_projection_test SOURCES BridgingScaleProjectionTest.cpp
   DEPENDS grainbridge::coupling MPI_RANKS 1 2)
 gb_add_unit_test(NAME coupling_regions_test SOURCES OverlapRegionsTest.cpp DEPENDS grainbridge::coupling)
+gb_add_unit_test(NAME coupling_energy_partition_test SOURCES EnergyPartitionTest.cpp DEPENDS grainbridge::coupling)

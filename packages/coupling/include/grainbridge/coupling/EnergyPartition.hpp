@@ -1,0 +1,37 @@
+#pragma once
+/// \file EnergyPartition.hpp
+/// \brief The partition of unity w_DE(x) + w_FE(x) = 1 that weights the two models' energies in
+/// the overlap (seed eqs. 28-29).
+
+#include <Teuchos_ParameterList.hpp>
+
+namespace grainbridge::coupling {
+
+/// \brief Weight of the particle model across an overlap [x0, x1] with the particles on the left:
+/// w_DE = 1 for x <= x0, w_DE = 0 for x >= x1, and in between
+///   - "Constant": w_DE = Value (the seed's volume-fraction weighting; default 1/2);
+///   - "Linear":   w_DE = 1 - s,              s = (x - x0) / (x1 - x0);
+///   - "Cubic":    w_DE = 1 - 3 s^2 + 2 s^3   (C^1: no kink at the overlap ends).
+/// w_FE = 1 - w_DE everywhere. The coupling module weights each bond and element energy (and so
+/// its force and stiffness) by the weight at its midpoint.
+class EnergyPartition {
+ public:
+  enum class Ramp { Constant, Linear, Cubic };
+
+  EnergyPartition(Ramp ramp, double x0, double x1, double constant = 0.5);
+  /// Reads "Energy Partition": Ramp (Constant | Linear | Cubic) and, for Constant, Value in
+  /// [0, 1]; the overlap [x0, x1] comes from the regions. InputError on bad input.
+  static EnergyPartition create(Teuchos::ParameterList& list, double x0, double x1);
+  static Teuchos::RCP<const Teuchos::ParameterList> getValidParameters();
+
+  double particleWeight(double x) const;
+  double continuumWeight(double x) const { return 1.0 - particleWeight(x); }
+  /// d w_DE / dx (zero outside the overlap and for Constant).
+  double particleWeightSlope(double x) const;
+
+ private:
+  Ramp ramp_;
+  double x0_, x1_, constant_;
+};
+
+}  // namespace grainbridge::coupling
