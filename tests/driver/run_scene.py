@@ -54,6 +54,15 @@ def point_table(outdir):
     fail(f"{outdir} holds neither particles.csv nor nodes.csv")
 
 
+def run_expecting(exe, scene, outdir, expected_code):
+    """Runs the scene, prints what it said, fails unless it exits with expected_code."""
+    code, out = run([exe, scene, "--output", outdir])
+    print(out)
+    if code != expected_code:
+        fail(f"exit code {code}, expected {expected_code}")
+    return out
+
+
 def check_outputs(outdir, status="completed"):
     for name, header in (point_table(outdir), ("energy.csv", ENERGY_HEADER)):
         path = os.path.join(outdir, name)
@@ -128,10 +137,7 @@ def main():
     if mode in ("--bad", "--stops") and not expects:
         fail("scene without '<!-- expect: ... -->'")
     if mode == "--stops":
-        code, out = run([exe, scene, "--output", outdir])
-        print(out)
-        if code != 3:
-            fail(f"exit code {code}, expected 3")
+        out = run_expecting(exe, scene, outdir, 3)
         s = check_outputs(outdir, status="stopped")
         for e in expects:
             if e not in out or e not in s.get("message", ""):
@@ -139,10 +145,7 @@ def main():
         if s["steps"] < 1:
             fail("no step before the stop was written")
     elif mode == "--bad":
-        code, out = run([exe, scene, "--output", outdir])
-        print(out)
-        if code != 2:
-            fail(f"exit code {code}, expected 2")
+        out = run_expecting(exe, scene, outdir, 2)
         for e in expects:
             if e not in out:
                 fail(f"message does not contain {e!r}")
@@ -163,10 +166,7 @@ def main():
         for name in (point_table(dirs[0])[0], "energy.csv"):
             compare(os.path.join(dirs[0], name), os.path.join(dirs[1], name), 1e-12, force_tol)
     else:
-        code, out = run([exe, scene, "--output", outdir])
-        print(out)
-        if code != 0:
-            fail(f"exit code {code}")
+        run_expecting(exe, scene, outdir, 0)
         summary = check_outputs(outdir)
         with open(scene) as f:
             for key, bound in re.findall(r"<!--\s*check:\s*(\w+)\s*<\s*([0-9.eE+-]+)\s*-->", f.read()):

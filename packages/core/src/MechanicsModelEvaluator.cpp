@@ -217,12 +217,6 @@ void MechanicsModelEvaluator::setNominalState(const RCP<const Thyra::VectorBase<
   if (nonnull(xDot)) nominal_.set_x_dot(xDot->clone_v());
 }
 
-bool MechanicsModelEvaluator::pointHasPrescribedDof(long long point) const {
-  for (int k = 0; k < kDofsPerPoint; ++k)
-    if (split_->isPrescribed(topology_->ownedDof(point, k))) return true;
-  return false;
-}
-
 void MechanicsModelEvaluator::assembleAllDofs(const Vector* free, double t, double lambda,
                                               int derivative, Vector& all) const {
   auto a = all.getLocalViewHost(Tpetra::Access::OverwriteAll);
@@ -428,14 +422,12 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
     W = Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(WOut), true);
     // Values change in place on the fill-complete matrix (static graph, see sumIntoRow).
     Kokkos::deep_copy(W->getLocalMatrixHost().values, 0.0);
-    ++numW_;
   }
   if (needForces || nonnull(g0) || nonnull(W))
     assembleInternal(qAll, needForces ? &r : nullptr, nonnull(g0) ? &potential : nullptr, W.get(),
                      in.get_beta(), in.get_W_x_dot_dot_coeff(), t);
 
   if (needForces) {
-    ++numF_;
     // r = M a + f_int - f_ext (seed eq. 2 / 20), accumulated in place in r.
     RCP<const Vector> xdd = nonnull(in.get_x_dot_dot()) ? tpetraOf(*in.get_x_dot_dot()) : Teuchos::null;
     addInertia(xdd.get(), t, lambda, r);

@@ -81,13 +81,6 @@ class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double
   const DofSplit& dofSplit() const { return *split_; }
   const CellKernel& kernel() const { return *kernel_; }
   const std::string& moduleName() const { return moduleName_; }
-  /// Is any dof of owned point \p point prescribed?
-  bool pointHasPrescribedDof(long long point) const;
-  /// Thyra vector space of the free dofs built on a Tpetra map.
-  RCP<const Thyra::VectorSpaceBase<double>> freeSpace() const { return xSpace_; }
-  /// Number of evaluations of f and W so far (diagnostics).
-  long long numResidualEvaluations() const { return numF_; }
-  long long numJacobianEvaluations() const { return numW_; }
 
  private:
   Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override;
@@ -135,7 +128,6 @@ class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double
   };
   Work work_;
   std::vector<std::string> g0Names_, g1Names_;
-  mutable long long numF_ = 0, numW_ = 0;
 };
 
 }  // namespace grainbridge
