@@ -78,8 +78,12 @@ class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double
                              double loadFactor = 1.0) const;
 
   const ChainTopology& topology() const { return *topology_; }
+  const RCP<const ChainTopology>& topologyPointer() const { return topology_; }
   const DofSplit& dofSplit() const { return *split_; }
   const CellKernel& kernel() const { return *kernel_; }
+  const std::shared_ptr<const CellKernel>& kernelPointer() const { return kernel_; }
+  /// The module's boundary conditions (Displacement and Force).
+  const BoundaryConditionSet& conditions() const { return conditions_; }
   const std::string& moduleName() const { return moduleName_; }
 
  private:

@@ -1,0 +1,126 @@
+#pragma once
+/// \file CoupledModelEvaluator.hpp
+/// \brief The DE chain and the micropolar continuum coupled over an overlap, as one
+/// Thyra::ModelEvaluator (seed eqs. 23-29).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Teuchos_ParameterList.hpp>
+#include <Thyra_StateFuncModelEvaluatorBase.hpp>
+
+#include "grainbridge/core/MechanicsModelEvaluator.hpp"
+#include "grainbridge/coupling/CouplingStrategy.hpp"
+
+namespace grainbridge::coupling {
+
+/// \brief Monolithic model of the coupled system.
+///
+/// Unknowns x = [Q; D; Lambda]: the free particle dofs, the free node dofs and (Arlequin with
+/// Lagrange multipliers) the multipliers, on one Tpetra map whose blocks are contiguous on each
+/// rank (blocks()). Every dof of both modules is an affine function of x,
+///
+///   q = B_Q x + b_Q(t),   d = B_D x + b_D(t),
+///
+/// with B made of identities (free dofs), the bridging-scale projection (driven nodes, d-hat =
+/// P q), the ghost interpolation (ghost particles, q-hat = N d, eqs. 25-27, composed with P where
+/// a ghost sees a driven node) and zeros (dofs of Displacement conditions, whose values
+/// lambda g(t) make up b). The coupled energy is the weighted sum of the module energies
+/// (eqs. 28-29, WeightedCellKernel), so Lagrange's equations give
+///
+///   f(x'', x) = B_Q^T r_Q(q'', q) + B_D^T r_D(d'', d) [+ s C^T (C z + c) | + s C^T Lambda],
+///   r = M a + f_int - lambda f_ext   (each module's weighted residual on all of its dofs),
+///   W = B_Q^T (c_a M_Q + beta K_Q) B_Q + B_D^T (c_a M_D + beta K_D) B_D [+ beta s C^T C | KKT],
+///
+/// exact and symmetric (docs/theory/coupling.md). The modules are the ordinary
+/// MechanicsModelEvaluators of packages/core with every dof free and the strategy's weights.
+class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
+ public:
+  /// \param deList, feList the scene's module lists (validated here by the modules);
+  /// \param coupling the scene's Coupling list (validated here).
+  CoupledModelEvaluator(Teuchos::ParameterList& deList, Teuchos::ParameterList& feList,
+                        Teuchos::ParameterList& coupling, const RCP<const Comm>& comm);
+  /// The valid parameters of the Coupling list.
+  static Teuchos::RCP<const Teuchos::ParameterList> getValidParameters();
+
+  /// \name Thyra::ModelEvaluator
+  //@{
+  RCP<const Thyra::VectorSpaceBase<double>> get_x_space() const override { return xSpace_; }
+  RCP<const Thyra::VectorSpaceBase<double>> get_f_space() const override { return xSpace_; }
+  RCP<const Thyra::VectorSpaceBase<double>> get_p_space(int l) const override;
+  RCP<const Teuchos::Array<std::string>> get_p_names(int l) const override;
+  Thyra::ModelEvaluatorBase::InArgs<double> getNominalValues() const override { return nominal_; }
+  Thyra::ModelEvaluatorBase::InArgs<double> createInArgs() const override;
+  RCP<Thyra::LinearOpBase<double>> create_W_op() const override;
+  void reportFinalPoint(const Thyra::ModelEvaluatorBase::InArgs<double>&, bool) override {}
+  //@}
+
+  /// One module's state on its all-dof map: displacement, velocity, acceleration.
+  struct ModuleState {
+    RCP<Vector> q, v, a;
+  };
+  /// The states of both modules for the coupled state (x, x', x'') at t (null: zero).
+  void moduleStates(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>* xDot,
+                    const Thyra::VectorBase<double>* xDotDot, double t, double loadFactor,
+                    ModuleState& particles, ModuleState& nodes) const;
+
+  /// The weighted modules (every dof free): their evaluateFields() gives the point fields.
+  const MechanicsModelEvaluator& particleModule() const { return *de_.model; }
+  const MechanicsModelEvaluator& continuumModule() const { return *fe_.model; }
+  /// Per point: "free", "prescribed" (a Displacement condition or, for nodes, driven by the
+  /// particles) or "ghost" (particles driven by the continuum).
+  const std::vector<std::string>& particleRoles() const { return de_.roles; }
+  const std::vector<std::string>& nodeRoles() const { return fe_.roles; }
+  /// Is owned all-dof \p lid of the module held by a Displacement condition (reactions)?
+  bool particleDofHeld(LO lid) const { return de_.held[static_cast<size_t>(lid)] != nullptr; }
+  bool nodeDofHeld(LO lid) const { return fe_.held[static_cast<size_t>(lid)] != nullptr; }
+
+  /// Local indices of x in each block: 0 particles Q, 1 nodes D (and 2 multipliers, if any).
+  std::vector<std::vector<LO>> blocks() const;
+  const std::string& strategyName() const { return strategyName_; }
+  long long numFreeParticleDofs() const { return nQ_; }
+  long long numFreeNodeDofs() const { return nD_; }
+  long long numMultipliers() const { return nL_; }
+  const CouplingLayout& layout() const { return layout_; }
+
+ private:
+  Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override;
+  void evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<double>& inArgs,
+                     const Thyra::ModelEvaluatorBase::OutArgs<double>& outArgs) const override;
+
+  struct Module {
+    RCP<MechanicsModelEvaluator> model;  ///< weighted, every dof free
+    /// Per owned all-dof: the function g(t) of its Displacement condition (null if none).
+    std::vector<std::shared_ptr<const TimeFunction>> held;
+    std::vector<std::string> roles;                 ///< per point (all points)
+    RCP<CrsMatrix> B;                               ///< module dofs <- x
+  };
+  /// b^(k)(t) of both modules: the prescribed values (k = 0), rates (1), accelerations (2).
+  void prescribedValues(double t, double lambda, int derivative, Vector& bQ, Vector& bD) const;
+  /// z = B x + b for both modules (x null: zero).
+  void affineStates(const Vector* x, double t, double lambda, int derivative, Vector& q,
+                    Vector& d) const;
+  void buildMaps(const RCP<const Comm>& comm);
+  void buildOperators();
+  void buildJacobianGraph();
+  /// s C^T (the rows of the multipliers' columns) etc.: constraint matrix on x.
+  double stiffnessScale() const;
+
+  Module de_, fe_;
+  /// (module dof, x id) of the free dofs, from buildMaps() to buildOperators().
+  std::vector<std::pair<GO, GO>> deIdentity_, feIdentity_;
+  CouplingLayout layout_;
+  std::string strategyName_;
+  long long nQ_ = 0, nD_ = 0, nL_ = 0;
+  LO localQ_ = 0, localD_ = 0, localL_ = 0;
+  RCP<const Map> xMap_, lambdaMap_;
+  RCP<const Thyra::VectorSpaceBase<double>> xSpace_, pSpace_;
+  RCP<CrsMatrix> CB_;          ///< C B on x (rows: constraints); null without constraints
+  RCP<CrsMatrix> constraintJacobian_;  ///< s C^T C (penalty) or the KKT off-diagonal blocks
+  double scale_ = 1.0;         ///< s: penalty stiffness or multiplier scaling
+  RCP<const CrsGraph> graph_;
+  Thyra::ModelEvaluatorBase::InArgs<double> nominal_;
+};
+
+}  // namespace grainbridge::coupling

@@ -1,0 +1,45 @@
+#pragma once
+/// \file WeightedCellKernel.hpp
+/// \brief A module's cell kernel with the energy partition of the overlap applied: the weighted
+/// energies of seed eqs. (28)-(29).
+
+#include <memory>
+#include <vector>
+
+#include "grainbridge/core/CellKernel.hpp"
+
+namespace grainbridge::coupling {
+
+/// \brief Decorator of a CellKernel that multiplies the energy, force and stiffness of cell c by
+/// a weight w_c, the consistent cell mass by w_c and the lumped mass of point p by v_p.
+///
+/// With w the partition of unity w_DE + w_FE = 1 of the overlap (EnergyPartition), the coupled
+/// potential is U = sum_c w_DE,c U_c^Q + sum_e w_FE,e U_e^D (eq. 29) and the kinetic energy
+/// T = 1/2 sum_p v_p m_p qdot_p^2 + sum_e w_FE,e T_e (eq. 28). Energy, gradient and Hessian scale
+/// together, so forces stay the exact derivative of the weighted energy and the Jacobian stays
+/// symmetric. Weight 1 everywhere is the unweighted kernel.
+class WeightedCellKernel final : public CellKernel {
+ public:
+  /// \param cellWeights one weight per cell (>= 0); \param pointWeights one per point (>= 0).
+  WeightedCellKernel(std::shared_ptr<const CellKernel> kernel, std::vector<double> cellWeights,
+                     std::vector<double> pointWeights);
+
+  std::string pointWord() const override { return kernel_->pointWord(); }
+  std::string cellWord() const override { return kernel_->cellWord(); }
+  double pointPosition(long long point) const override { return kernel_->pointPosition(point); }
+  void evaluateCell(long long cell, const double* q, double* energy, double* gradient,
+                    double* hessian) const override;
+  void pointMass(long long point, double* m) const override;
+  bool hasCellMass() const override { return kernel_->hasCellMass(); }
+  void cellMass(long long cell, double* M) const override;
+
+  double cellWeight(long long cell) const { return cellWeights_[static_cast<size_t>(cell)]; }
+  double pointWeight(long long point) const { return pointWeights_[static_cast<size_t>(point)]; }
+  const CellKernel& unweighted() const { return *kernel_; }
+
+ private:
+  std::shared_ptr<const CellKernel> kernel_;
+  std::vector<double> cellWeights_, pointWeights_;
+};
+
+}  // namespace grainbridge::coupling

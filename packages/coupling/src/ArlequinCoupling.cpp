@@ -1,0 +1,111 @@
+#include "grainbridge/coupling/ArlequinCoupling.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Map.hpp>
+
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/coupling/GhostParticleInterpolation.hpp"
+#include "grainbridge/coupling/PartitionWeights.hpp"
+#include "grainbridge/coupling/SparseOperators.hpp"
+
+namespace grainbridge::coupling {
+
+Teuchos::RCP<const Teuchos::ParameterList> ArlequinCoupling::getValidParameters() {
+  auto valid = Teuchos::rcp(new Teuchos::ParameterList("Arlequin"));
+  valid->set("Overlap Start", 0.0, "s in m: both models live on [s, e]; the mesh starts at s");
+  valid->set("Overlap End", 0.0, "e in m (> s): the chain ends at or before e");
+  Teuchos::setStringToIntegralParameter<int>(
+      "Enforcement", "Lagrange Multipliers",
+      "How q_alpha = u^h(x_alpha) is imposed in the overlap",
+      Teuchos::tuple<std::string>("Lagrange Multipliers", "Penalty"), valid.get());
+  valid->set("Penalty Factor", 1.0e3,
+             "Penalty: constraint stiffness over the largest diagonal of the DE stiffness (> 0)");
+  return valid;
+}
+
+ArlequinCoupling::ArlequinCoupling(Teuchos::ParameterList& coupling)
+    : partition_(EnergyPartition::Ramp::Constant, 0.0, 1.0) {
+  Teuchos::ParameterList& list = coupling.sublist("Arlequin");
+  validateAndSetDefaults(list, *getValidParameters());
+  start_ = list.get<double>("Overlap Start");
+  end_ = list.get<double>("Overlap End");
+  if (!(end_ > start_)) {
+    std::ostringstream os;
+    os << parameterPath(list, "Overlap End") << " = " << end_ << " must be greater than "
+       << parameterPath(list, "Overlap Start") << " = " << start_;
+    throw InputError(os.str());
+  }
+  enforcement_ = list.get<std::string>("Enforcement") == "Penalty"
+                     ? CouplingLayout::Enforcement::Penalty
+                     : CouplingLayout::Enforcement::LagrangeMultipliers;
+  penaltyFactor_ = getPositive(list, "Penalty Factor");
+  partition_ = EnergyPartition::create(coupling.sublist("Energy Partition"), start_, end_);
+}
+
+CouplingLayout ArlequinCoupling::layout(const CoupledGeometry& g) const {
+  const double tol = 1e-9 * std::abs(end_ - start_);
+  std::ostringstream os;
+  if (g.nodeX.size() < 2 || std::abs(g.nodeX.front() - start_) > tol) {
+    os << "Coupling -> Arlequin -> Overlap Start = " << start_
+       << " m must be where the mesh starts (node 0 at x = "
+       << (g.nodeX.empty() ? 0.0 : g.nodeX.front()) << " m)";
+    throw InputError(os.str());
+  }
+  if (g.particleX.back() > end_ + tol) {
+    os << "Coupling -> Arlequin -> Overlap End = " << end_ << " m: particle "
+       << g.particleX.size() - 1 << " at x = " << g.particleX.back()
+       << " m lies beyond the overlap, in the pure continuum";
+    throw InputError(os.str());
+  }
+  if (g.nodeX.back() < end_ - tol) {
+    os << "Coupling -> Arlequin -> Overlap End = " << end_ << " m lies beyond the mesh (last node at x = "
+       << g.nodeX.back() << " m)";
+    throw InputError(os.str());
+  }
+  std::vector<long long> overlap;
+  for (size_t p = 0; p < g.particleX.size(); ++p)
+    if (g.particleX[p] >= start_ - tol) overlap.push_back(static_cast<long long>(p));
+  if (overlap.empty()) throw InputError("Coupling -> Arlequin: no particle lies in the overlap");
+
+  CouplingLayout layout;
+  layout.ghostParticle.assign(g.particleX.size(), 0);
+  layout.drivenNode.assign(g.nodeX.size(), 0);
+  // N at the overlap particles; the multipliers live on the nodes whose shape functions see them.
+  const RCP<const CrsMatrix> N =
+      GhostParticleInterpolation(overlap, g.particleX, g.particleDofMap, g.nodeX, g.nodeDofMap).matrix();
+  const RCP<CrsMatrix> Nt = transposeOf(*N);  // rows: FE dofs (owned), cols: particle dofs
+  std::vector<char> constrainedNode(g.nodeX.size(), 0);
+  for (long long p : overlap) {
+    long long e;
+    double wl, wr;
+    GhostParticleInterpolation::locate(g.nodeX, g.particleX[static_cast<size_t>(p)], e, wl, wr);
+    if (wl > 0.0) constrainedNode[static_cast<size_t>(e)] = 1;
+    if (wr > 0.0) constrainedNode[static_cast<size_t>(e + 1)] = 1;
+  }
+  const RCP<const Map> rows = selectedPointDofs(*g.nodeDofMap, constrainedNode);
+  // C_DE = N^T (restricted to the constrained nodes), C_FE = -N^T N.
+  layout.constraintParticles = restrictRows(*Nt, rows, g.particleDofMap);
+  const RCP<CrsMatrix> NtN = product(*N, true, *N);
+  NtN->resumeFill();
+  NtN->scale(-1.0);
+  NtN->fillComplete(NtN->getDomainMap(), NtN->getRangeMap());
+  layout.constraintNodes = restrictRows(*NtN, rows, g.nodeDofMap);
+  layout.enforcement = enforcement_;
+  layout.penaltyFactor = penaltyFactor_;
+
+  const PartitionWeights w = PartitionWeights::compute(partition_, g.particleX, g.nodeX);
+  layout.bondWeights = w.bonds;
+  layout.particleWeights = w.particles;
+  layout.elementWeights = w.elements;
+  layout.nodeWeights = w.nodes;
+  layout.overlapStart = start_;
+  layout.overlapEnd = end_;
+  return layout;
+}
+
+}  // namespace grainbridge::coupling

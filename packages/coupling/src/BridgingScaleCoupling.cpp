@@ -1,0 +1,43 @@
+#include "grainbridge/coupling/BridgingScaleCoupling.hpp"
+
+#include "grainbridge/coupling/BridgingScaleProjection.hpp"
+#include "grainbridge/coupling/GhostParticleInterpolation.hpp"
+#include "grainbridge/coupling/PartitionWeights.hpp"
+
+namespace grainbridge::coupling {
+
+BridgingScaleCoupling::BridgingScaleCoupling(Teuchos::ParameterList& coupling)
+    : regions_(coupling.sublist("Regions")),
+      partition_(EnergyPartition::create(coupling.sublist("Energy Partition"),
+                                         regions_.ghostStart(), regions_.ghostEnd())) {}
+
+CouplingLayout BridgingScaleCoupling::layout(const CoupledGeometry& g) const {
+  const OverlapRegions::Roles roles = regions_.classify(g.particleX, g.nodeX);
+  CouplingLayout layout;
+  layout.ghostParticle.assign(g.particleX.size(), 0);
+  layout.drivenNode.assign(g.nodeX.size(), 0);
+  for (long long p : roles.ghostParticles) layout.ghostParticle[static_cast<size_t>(p)] = 1;
+  for (long long a : roles.prescribedNodes) layout.drivenNode[static_cast<size_t>(a)] = 1;
+  // Eqs. (25)-(27): Q-hat = N_QD D + N_QD-hat D-hat, one operator on all FE dofs.
+  layout.ghostOperator =
+      GhostParticleInterpolation(roles.ghostParticles, g.particleX, g.particleDofMap, g.nodeX,
+                                 g.nodeDofMap)
+          .matrix();
+  if (!roles.prescribedNodes.empty())
+    layout.nodeOperator = BridgingScaleProjection(roles.prescribedNodes, roles.projectionParticles,
+                                                  g.particleX, g.particleMass, g.particleDofMap,
+                                                  g.nodeX, g.nodeDofMap)
+                              .matrix();
+  const PartitionWeights w = PartitionWeights::compute(partition_, g.particleX, g.nodeX);
+  layout.bondWeights = w.bonds;
+  layout.particleWeights = w.particles;
+  layout.elementWeights = w.elements;
+  layout.nodeWeights = w.nodes;
+  // The partition lives on (b, c]: B-hat^h (x <= b) is counted by the particles alone, its
+  // nodes following them.
+  layout.overlapStart = regions_.prescribedStart();
+  layout.overlapEnd = regions_.ghostEnd();
+  return layout;
+}
+
+}  // namespace grainbridge::coupling

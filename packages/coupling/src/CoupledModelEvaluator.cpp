@@ -1,0 +1,545 @@
+#include "grainbridge/coupling/CoupledModelEvaluator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+#include <Thyra_TpetraLinearOp.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Thyra_VectorStdOps.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/coupling/CouplingStrategyFactory.hpp"
+#include "grainbridge/coupling/EnergyPartition.hpp"
+#include "grainbridge/coupling/OverlapRegions.hpp"
+#include "grainbridge/coupling/ArlequinCoupling.hpp"
+#include "grainbridge/coupling/SparseOperators.hpp"
+#include "grainbridge/coupling/WeightedCellKernel.hpp"
+#include "grainbridge/dem/ParticleChainModel.hpp"
+#include "grainbridge/micropolar/MicropolarBeamModel.hpp"
+
+namespace grainbridge::coupling {
+namespace {
+
+using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>;
+using MEB = Thyra::ModelEvaluatorBase;
+
+RCP<const Thyra::VectorSpaceBase<double>> spaceOf(const RCP<const Map>& map) {
+  return Thyra::createVectorSpace<double, LO, GO, Node>(map);
+}
+
+RCP<Thyra::VectorBase<double>> thyraOf(const RCP<Vector>& v) {
+  return Thyra::createVector<double, LO, GO, Node>(v);
+}
+
+RCP<const Vector> tpetraOf(const Thyra::VectorBase<double>& v) {
+  return Extract::getConstTpetraVector(Teuchos::rcpFromRef(v));
+}
+
+BoundaryConditionSet forcesOf(const BoundaryConditionSet& all) {
+  BoundaryConditionSet forces;
+  for (const auto& c : all.conditions())
+    if (c.kind == DofCondition::Kind::Force) forces.add(c);
+  return forces;
+}
+
+/// Sums s * (every owned row of \p A) into the matching entries of \p target (fill active,
+/// static graph holding A's pattern).
+void sumRowsInto(const CrsMatrix& A, double s, CrsMatrix& target) {
+  const Map& rows = *A.getRowMap();
+  Teuchos::Array<GO> cols(A.getNodeMaxNumRowEntries());
+  Teuchos::Array<double> vals(A.getNodeMaxNumRowEntries());
+  for (size_t i = 0; i < rows.getNodeNumElements(); ++i) {
+    const GO g = rows.getGlobalElement(static_cast<LO>(i));
+    size_t n = 0;
+    A.getGlobalRowCopy(g, cols(), vals(), n);
+    if (n == 0) continue;
+    for (size_t k = 0; k < n; ++k) vals[k] *= s;
+    target.sumIntoGlobalValues(g, cols(0, n), vals(0, n));
+  }
+}
+
+}  // namespace
+
+Teuchos::RCP<const Teuchos::ParameterList> CoupledModelEvaluator::getValidParameters() {
+  auto valid = Teuchos::rcp(new Teuchos::ParameterList("Coupling"));
+  const auto names = CouplingStrategyFactory::names();
+  Teuchos::setStringToIntegralParameter<int>(
+      "Strategy", "Bridging Scale", "How the particles and the continuum are coupled",
+      Teuchos::Array<std::string>(names.begin(), names.end()), valid.get());
+  Teuchos::setStringToIntegralParameter<int>(
+      "Continuum Calibration", "None", "Which continuum parameters the coupled model uses",
+      Teuchos::tuple<std::string>("None", "Volume Fraction", "Homogenized"), valid.get());
+  Teuchos::setStringToIntegralParameter<int>(
+      "Solution", "Monolithic", "Solve both blocks together (NOX) or by block iterations",
+      Teuchos::tuple<std::string>("Monolithic", "Partitioned"), valid.get());
+  valid->sublist("Regions", false, "Bridging Scale: the regions of Fig. 4")
+      .setParameters(*OverlapRegions::getValidParameters());
+  valid->sublist("Energy Partition", false, "Bridging Scale, Arlequin: w_DE across the overlap")
+      .setParameters(*EnergyPartition::getValidParameters());
+  valid->sublist("Arlequin", false, "Arlequin: the overlap and the constraint")
+      .setParameters(*ArlequinCoupling::getValidParameters());
+  valid->sublist("Partitioned", false, "Solution = Partitioned: the block iteration (PartitionedSolver)")
+      .disableRecursiveValidation();
+  return valid;
+}
+
+CoupledModelEvaluator::CoupledModelEvaluator(Teuchos::ParameterList& deList,
+                                             Teuchos::ParameterList& feList,
+                                             Teuchos::ParameterList& coupling,
+                                             const RCP<const Comm>& comm) {
+  validateAndSetDefaults(coupling, *getValidParameters());
+  const dem::ParticleChainModel de0(deList, comm);
+  const micropolar::MicropolarBeamModel fe0(feList, comm);
+
+  CoupledGeometry g;
+  const long long np = de0.topology().numPoints(), nn = fe0.topology().numPoints();
+  for (long long p = 0; p < np; ++p) {
+    g.particleX.push_back(de0.kernel().pointPosition(p));
+    const double m = de0.chain().mass(p);
+    g.particleMass.insert(g.particleMass.end(), {m, m, de0.chain().rotationalInertia(p)});
+  }
+  for (long long a = 0; a < nn; ++a) g.nodeX.push_back(fe0.kernel().pointPosition(a));
+  g.particleDofMap = de0.topology().ownedDofMap();
+  g.nodeDofMap = fe0.topology().ownedDofMap();
+  g.comm = comm;
+
+  const auto strategy = CouplingStrategyFactory::create(coupling);
+  strategyName_ = strategy->name();
+  layout_ = strategy->layout(g);
+
+  // The modules with every dof free: the coupling decides what the unknowns are.
+  auto deKernel = std::make_shared<WeightedCellKernel>(de0.kernelPointer(), layout_.bondWeights,
+                                                       layout_.particleWeights);
+  auto feKernel = std::make_shared<WeightedCellKernel>(fe0.kernelPointer(), layout_.elementWeights,
+                                                       layout_.nodeWeights);
+  de_.model = rcp(new MechanicsModelEvaluator(de0.topologyPointer(), deKernel,
+                                              forcesOf(de0.conditions()), de0.moduleName()));
+  fe_.model = rcp(new MechanicsModelEvaluator(fe0.topologyPointer(), feKernel,
+                                              forcesOf(fe0.conditions()), fe0.moduleName()));
+
+  // Who holds each dof; a condition on a dof the other model drives is an input error.
+  auto classify = [&](Module& m, const MechanicsModelEvaluator& original,
+                      const std::vector<char>& driven, const char* drivenRole, const char* what,
+                      const char* listName) {
+    const ChainTopology& topo = original.topology();
+    m.held.assign(topo.ownedDofMap()->getNodeNumElements(), nullptr);
+    m.roles.assign(static_cast<size_t>(topo.numPoints()), "free");
+    for (const auto& c : original.conditions().conditions()) {
+      if (driven[static_cast<size_t>(c.point)]) {
+        std::ostringstream os;
+        os << listName << " -> Boundary Conditions -> " << c.name << ": " << what << " " << c.point
+           << " is driven by the coupling (" << drivenRole
+           << " of Coupling -> Strategy \"" << strategyName_ << "\") and cannot carry a condition";
+        throw InputError(os.str());
+      }
+      if (c.kind == DofCondition::Kind::Displacement) {
+        m.roles[static_cast<size_t>(c.point)] = "prescribed";
+        if (topo.ownsPoint(c.point)) m.held[topo.ownedDof(c.point, c.component)] = c.function;
+      }
+    }
+    for (size_t p = 0; p < driven.size(); ++p)
+      if (driven[p]) m.roles[p] = drivenRole;
+  };
+  classify(de_, de0, layout_.ghostParticle, "ghost", "particle", "Discrete Elements");
+  classify(fe_, fe0, layout_.drivenNode, "prescribed", "node", "Micropolar Continuum");
+  buildMaps(comm);
+  buildOperators();
+  buildJacobianGraph();
+
+  pSpace_ = spaceOf(rcp(new Map(1, 0, comm, Tpetra::LocallyReplicated)));
+  MEB::InArgs<double> nominal = createInArgs();
+  for (auto setter : {&MEB::InArgs<double>::set_x, &MEB::InArgs<double>::set_x_dot,
+                      &MEB::InArgs<double>::set_x_dot_dot}) {
+    auto v = Thyra::createMember(xSpace_);
+    Thyra::assign(v.ptr(), 0.0);
+    (nominal.*setter)(v);
+  }
+  auto p0 = Thyra::createMember(pSpace_);
+  Thyra::assign(p0.ptr(), 1.0);
+  nominal.set_p(0, p0);
+  nominal.set_t(0.0);
+  nominal.set_beta(1.0);
+  nominal.set_alpha(0.0);
+  nominal.set_W_x_dot_dot_coeff(0.0);
+  nominal_ = nominal;
+}
+
+void CoupledModelEvaluator::buildMaps(const RCP<const Comm>& comm) {
+  auto isUnknown = [](const Module& m, const std::vector<char>& driven, LO lid) {
+    const GO g = m.model->dofSplit().allMap()->getGlobalElement(lid);
+    return !m.held[static_cast<size_t>(lid)] && !driven[static_cast<size_t>(g / kDofsPerPoint)];
+  };
+  for (LO i = 0; i < static_cast<LO>(de_.held.size()); ++i)
+    if (isUnknown(de_, layout_.ghostParticle, i)) ++localQ_;
+  for (LO i = 0; i < static_cast<LO>(fe_.held.size()); ++i)
+    if (isUnknown(fe_, layout_.drivenNode, i)) ++localD_;
+  const bool lagrange = layout_.enforcement == CouplingLayout::Enforcement::LagrangeMultipliers &&
+                        nonnull(layout_.constraintParticles);
+  if (lagrange) localL_ = static_cast<LO>(layout_.constraintParticles->getRowMap()->getNodeNumElements());
+
+  // Block offsets: [Q of all ranks | D of all ranks | Lambda of all ranks], contiguous per rank.
+  long long local[3] = {localQ_, localD_, localL_}, before[3], total[3];
+  Teuchos::scan<int, long long>(*comm, Teuchos::REDUCE_SUM, 3, local, before);
+  Teuchos::reduceAll<int, long long>(*comm, Teuchos::REDUCE_SUM, 3, local, total);
+  nQ_ = total[0];
+  nD_ = total[1];
+  nL_ = total[2];
+  if (nQ_ == 0) throw InputError("the coupled scene has no free particle dof: nothing left of the DE region");
+  if (nD_ == 0) throw InputError("the coupled scene has no free node dof: nothing left of the continuum");
+  std::vector<GO> gids;
+  GO next = before[0] - local[0];
+  std::vector<GO> deCoupled(de_.held.size(), -1), feCoupled(fe_.held.size(), -1);
+  for (LO i = 0; i < static_cast<LO>(de_.held.size()); ++i)
+    if (isUnknown(de_, layout_.ghostParticle, i)) gids.push_back(deCoupled[i] = next++);
+  next = nQ_ + before[1] - local[1];
+  for (LO i = 0; i < static_cast<LO>(fe_.held.size()); ++i)
+    if (isUnknown(fe_, layout_.drivenNode, i)) gids.push_back(feCoupled[i] = next++);
+  next = nQ_ + nD_ + before[2] - local[2];
+  for (LO i = 0; i < localL_; ++i) gids.push_back(next++);
+  xMap_ = rcp(new Map(static_cast<Tpetra::global_size_t>(nQ_ + nD_ + nL_),
+                      Teuchos::ArrayView<const GO>(gids.data(), gids.size()), 0, comm));
+  xSpace_ = spaceOf(xMap_);
+
+  // Identity parts of B (the free dofs are unknowns themselves).
+  for (size_t i = 0; i < deCoupled.size(); ++i)
+    if (deCoupled[i] >= 0) deIdentity_.emplace_back(de_.model->dofSplit().freeMap()->getGlobalElement(static_cast<LO>(i)), deCoupled[i]);
+  for (size_t i = 0; i < feCoupled.size(); ++i)
+    if (feCoupled[i] >= 0) feIdentity_.emplace_back(fe_.model->dofSplit().freeMap()->getGlobalElement(static_cast<LO>(i)), feCoupled[i]);
+}
+
+void CoupledModelEvaluator::buildOperators() {
+  const RCP<const Map>& deRows = de_.model->dofSplit().freeMap();
+  const RCP<const Map>& feRows = fe_.model->dofSplit().freeMap();
+  MatrixBuilder bQ0, bD, bQ;
+  for (const auto& [row, col] : deIdentity_) bQ0.add(row, col, 1.0);
+  for (const auto& [row, col] : feIdentity_) bD.add(row, col, 1.0);
+  const RCP<CrsMatrix> BQ0 = bQ0.build(deRows, xMap_, deRows);
+  // B_D = I_D + P B_Q0 (driven nodes follow the particles, which are free or held).
+  if (nonnull(layout_.nodeOperator)) bD.addRows(*product(*layout_.nodeOperator, false, *BQ0));
+  fe_.B = bD.build(feRows, xMap_, feRows);
+  // B_Q = B_Q0 + N B_D (ghosts follow the continuum, eqs. 25-27, through driven nodes too).
+  de_.B = BQ0;
+  if (nonnull(layout_.ghostOperator)) {
+    bQ.addRows(*BQ0);
+    bQ.addRows(*product(*layout_.ghostOperator, false, *fe_.B));
+    de_.B = bQ.build(deRows, xMap_, deRows);
+  }
+  if (is_null(layout_.constraintParticles) || layout_.enforcement == CouplingLayout::Enforcement::None)
+    return;
+  // C B on x: rows the constraints, columns the primal unknowns.
+  lambdaMap_ = layout_.constraintParticles->getRowMap();
+  MatrixBuilder cb;
+  cb.addRows(*product(*layout_.constraintParticles, false, *de_.B));
+  cb.addRows(*product(*layout_.constraintNodes, false, *fe_.B));
+  CB_ = cb.build(lambdaMap_, xMap_, lambdaMap_);
+  scale_ = stiffnessScale();
+  if (layout_.enforcement == CouplingLayout::Enforcement::Penalty) {
+    scale_ *= layout_.penaltyFactor;
+    constraintJacobian_ = product(*CB_, true, *CB_);  // C^T C (times s beta at evaluation)
+    return;
+  }
+  // KKT off-diagonal blocks [0, C^T; C, 0] on x, multipliers numbered after Q and D.
+  MatrixBuilder K;
+  const RCP<CrsMatrix> CBt = transposeOf(*CB_);  // rows: x (primal), cols: constraint ids
+  auto lambdaGid = [&](GO constraintGid) {
+    return xMap_->getGlobalElement(localQ_ + localD_ + lambdaMap_->getLocalElement(constraintGid));
+  };
+  {
+    // Columns of C^T are constraint ids; translate them to the multipliers' ids in x. The
+    // multiplier of a constraint lives on the rank of the constraint row: gather their ids.
+    Vector ids(lambdaMap_);
+    {
+      auto v = ids.getLocalViewHost(Tpetra::Access::OverwriteAll);
+      for (size_t i = 0; i < lambdaMap_->getNodeNumElements(); ++i)
+        v(i, 0) = static_cast<double>(lambdaGid(lambdaMap_->getGlobalElement(static_cast<LO>(i))));
+    }
+    const RCP<const Map> colMap = CBt->getColMap();
+    Vector colIds(colMap);
+    Tpetra::Import<LO, GO, Node> importer(lambdaMap_, colMap);
+    colIds.doImport(ids, importer, Tpetra::INSERT);
+    auto cv = colIds.getLocalViewHost(Tpetra::Access::ReadOnly);
+    const Map& rows = *CBt->getRowMap();
+    for (size_t i = 0; i < rows.getNodeNumElements(); ++i) {
+      const GO row = rows.getGlobalElement(static_cast<LO>(i));
+      typename CrsMatrix::local_inds_host_view_type cols;
+      typename CrsMatrix::values_host_view_type vals;
+      CBt->getLocalRowView(static_cast<LO>(i), cols, vals);
+      for (size_t k = 0; k < cols.extent(0); ++k) {
+        const GO col = static_cast<GO>(cv(cols(k), 0));
+        const double v = vals(k);
+        K.add(row, col, v);
+      }
+    }
+    for (size_t i = 0; i < lambdaMap_->getNodeNumElements(); ++i) {
+      const GO row = lambdaGid(lambdaMap_->getGlobalElement(static_cast<LO>(i)));
+      typename CrsMatrix::local_inds_host_view_type cols;
+      typename CrsMatrix::values_host_view_type vals;
+      CB_->getLocalRowView(static_cast<LO>(i), cols, vals);
+      for (size_t k = 0; k < cols.extent(0); ++k) {
+        const GO col = CB_->getColMap()->getGlobalElement(cols(k));
+        const double v = vals(k);
+        K.add(row, col, v);
+      }
+    }
+  }
+  constraintJacobian_ = K.build(xMap_, xMap_, xMap_);
+}
+
+double CoupledModelEvaluator::stiffnessScale() const {
+  // The largest diagonal entry of the (weighted) DE stiffness at the reference state.
+  auto W = de_.model->create_W_op();
+  auto in = de_.model->createInArgs();
+  auto x = Thyra::createMember(de_.model->get_x_space());
+  Thyra::assign(x.ptr(), 0.0);
+  in.set_x(x);
+  in.set_beta(1.0);
+  in.set_W_x_dot_dot_coeff(0.0);
+  auto out = de_.model->createOutArgs();
+  out.set_W_op(W);
+  de_.model->evalModel(in, out);
+  auto K = Teuchos::rcp_dynamic_cast<const CrsMatrix>(Extract::getConstTpetraOperator(W), true);
+  Vector diag(K->getRowMap());
+  K->getLocalDiagCopy(diag);
+  return std::max(diag.normInf(), 1e-300);
+}
+
+namespace {
+
+/// The module's W = c_a M + beta K on all of its dofs at state q.
+RCP<CrsMatrix> moduleJacobian(const MechanicsModelEvaluator& m, const Vector& q, double t,
+                              double lambda, double beta, double massCoeff,
+                              const RCP<const Thyra::VectorBase<double>>& p) {
+  auto W = m.create_W_op();
+  auto in = m.createInArgs();
+  in.set_x(Thyra::createConstVector<double, LO, GO, Node>(Teuchos::rcpFromRef(q)));
+  in.set_t(t);
+  in.set_beta(beta);
+  in.set_W_x_dot_dot_coeff(massCoeff);
+  if (nonnull(p)) in.set_p(0, p);
+  (void)lambda;
+  auto out = m.createOutArgs();
+  out.set_W_op(W);
+  m.evalModel(in, out);
+  return Teuchos::rcp_const_cast<CrsMatrix>(
+      Teuchos::rcp_dynamic_cast<const CrsMatrix>(Extract::getConstTpetraOperator(W), true));
+}
+
+}  // namespace
+
+/// A copy of \p A with the same graph and |a_ij| (or 1) as values: products of such copies keep
+/// every structural entry (signed values could cancel to an exact zero and be lost).
+RCP<CrsMatrix> patternOf(const CrsMatrix& A, bool ones) {
+  auto P = rcp(new CrsMatrix(A.getCrsGraph()));
+  P->resumeFill();
+  auto dst = P->getLocalMatrixHost().values;
+  auto src = A.getLocalMatrixHost().values;
+  for (size_t k = 0; k < dst.extent(0); ++k) dst(k) = ones ? 1.0 : std::abs(src(k)) + 1.0;
+  P->fillComplete(A.getDomainMap(), A.getRangeMap());
+  return P;
+}
+
+void CoupledModelEvaluator::buildJacobianGraph() {
+  Vector q(de_.model->dofSplit().freeMap()), d(fe_.model->dofSplit().freeMap());
+  const auto WQ = patternOf(*moduleJacobian(*de_.model, q, 0.0, 1.0, 1.0, 1.0, Teuchos::null), true);
+  const auto WD = patternOf(*moduleJacobian(*fe_.model, d, 0.0, 1.0, 1.0, 1.0, Teuchos::null), true);
+  const auto BQ = patternOf(*de_.B, false), BD = patternOf(*fe_.B, false);
+  MatrixBuilder pattern;
+  pattern.addRows(*product(*BQ, true, *product(*WQ, false, *BQ)));
+  pattern.addRows(*product(*BD, true, *product(*WD, false, *BD)));
+  if (nonnull(constraintJacobian_)) pattern.addRows(*constraintJacobian_);
+  // Every row keeps its diagonal (zero for multipliers), so preconditioners find a slot.
+  for (size_t i = 0; i < xMap_->getNodeNumElements(); ++i) {
+    const GO g = xMap_->getGlobalElement(static_cast<LO>(i));
+    pattern.add(g, g, 0.0);
+  }
+  const RCP<CrsMatrix> W = pattern.build(xMap_, xMap_, xMap_);
+  graph_ = W->getCrsGraph();
+}
+
+RCP<Thyra::LinearOpBase<double>> CoupledModelEvaluator::create_W_op() const {
+  auto W = rcp(new CrsMatrix(graph_));
+  W->setAllToScalar(0.0);
+  W->fillComplete();
+  return Thyra::createLinearOp<double, LO, GO, Node>(
+      Teuchos::rcp_implicit_cast<Tpetra::Operator<double, LO, GO, Node>>(W), xSpace_, xSpace_);
+}
+
+RCP<const Thyra::VectorSpaceBase<double>> CoupledModelEvaluator::get_p_space(int l) const {
+  TEUCHOS_TEST_FOR_EXCEPTION(l != 0, std::out_of_range, "parameter index must be 0");
+  return pSpace_;
+}
+
+RCP<const Teuchos::Array<std::string>> CoupledModelEvaluator::get_p_names(int l) const {
+  TEUCHOS_TEST_FOR_EXCEPTION(l != 0, std::out_of_range, "parameter index must be 0");
+  return rcp(new Teuchos::Array<std::string>(1, "Load Factor"));
+}
+
+MEB::InArgs<double> CoupledModelEvaluator::createInArgs() const {
+  MEB::InArgsSetup<double> in;
+  in.setModelEvalDescription("Coupled (" + strategyName_ + ")");
+  in.set_Np(1);
+  in.setSupports(MEB::IN_ARG_x, true);
+  in.setSupports(MEB::IN_ARG_x_dot, true);
+  in.setSupports(MEB::IN_ARG_x_dot_dot, true);
+  in.setSupports(MEB::IN_ARG_t, true);
+  in.setSupports(MEB::IN_ARG_alpha, true);
+  in.setSupports(MEB::IN_ARG_beta, true);
+  in.setSupports(MEB::IN_ARG_W_x_dot_dot_coeff, true);
+  return in;
+}
+
+MEB::OutArgs<double> CoupledModelEvaluator::createOutArgsImpl() const {
+  MEB::OutArgsSetup<double> out;
+  out.setModelEvalDescription("Coupled (" + strategyName_ + ")");
+  out.set_Np_Ng(1, 0);
+  out.setSupports(MEB::OUT_ARG_f, true);
+  out.setSupports(MEB::OUT_ARG_W_op, true);
+  out.set_W_properties(MEB::DerivativeProperties(MEB::DERIV_LINEARITY_NONCONST, MEB::DERIV_RANK_FULL, true));
+  return out;
+}
+
+std::vector<std::vector<LO>> CoupledModelEvaluator::blocks() const {
+  std::vector<std::vector<LO>> b(localL_ > 0 || nL_ > 0 ? 3 : 2);
+  for (LO i = 0; i < localQ_; ++i) b[0].push_back(i);
+  for (LO i = 0; i < localD_; ++i) b[1].push_back(localQ_ + i);
+  for (LO i = 0; i < localL_; ++i) b[2].push_back(localQ_ + localD_ + i);
+  return b;
+}
+
+void CoupledModelEvaluator::prescribedValues(double t, double lambda, int derivative, Vector& bQ,
+                                             Vector& bD) const {
+  auto fill = [&](const Module& m, Vector& b) {
+    auto v = b.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t i = 0; i < m.held.size(); ++i) {
+      const TimeFunction* g = m.held[i].get();
+      v(i, 0) = !g ? 0.0
+                   : lambda * (derivative == 0 ? g->value(t)
+                               : derivative == 1 ? g->rate(t) : g->acceleration(t));
+    }
+  };
+  fill(de_, bQ);
+  fill(fe_, bD);
+  // Held particles reach driven nodes, held nodes reach ghosts: b_D += P b_Q, b_Q += N b_D.
+  if (nonnull(layout_.nodeOperator)) applyAdd(*layout_.nodeOperator, bQ, bD);
+  if (nonnull(layout_.ghostOperator)) applyAdd(*layout_.ghostOperator, bD, bQ);
+}
+
+void CoupledModelEvaluator::affineStates(const Vector* x, double t, double lambda, int derivative,
+                                         Vector& q, Vector& d) const {
+  Vector bQ(q.getMap()), bD(d.getMap());
+  prescribedValues(t, lambda, derivative, bQ, bD);
+  if (x) {
+    de_.B->apply(*x, q);
+    fe_.B->apply(*x, d);
+    q.update(1.0, bQ, 1.0);
+    d.update(1.0, bD, 1.0);
+  } else {
+    q = bQ;  // deep copy
+    d = bD;
+  }
+}
+
+void CoupledModelEvaluator::moduleStates(const Thyra::VectorBase<double>& x,
+                                         const Thyra::VectorBase<double>* xDot,
+                                         const Thyra::VectorBase<double>* xDotDot, double t,
+                                         double lambda, ModuleState& particles,
+                                         ModuleState& nodes) const {
+  for (auto* s : {&particles, &nodes}) {
+    const RCP<const Map>& map = (s == &particles ? de_ : fe_).model->dofSplit().freeMap();
+    s->q = rcp(new Vector(map));
+    s->v = rcp(new Vector(map));
+    s->a = rcp(new Vector(map));
+  }
+  affineStates(tpetraOf(x).get(), t, lambda, 0, *particles.q, *nodes.q);
+  affineStates(xDot ? tpetraOf(*xDot).get() : nullptr, t, lambda, 1, *particles.v, *nodes.v);
+  affineStates(xDotDot ? tpetraOf(*xDotDot).get() : nullptr, t, lambda, 2, *particles.a, *nodes.a);
+}
+
+void CoupledModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
+                                          const MEB::OutArgs<double>& out) const {
+  const double t = in.get_t();
+  const RCP<const Thyra::VectorBase<double>> p = in.get_p(0);
+  const double lambda = nonnull(p) ? Thyra::get_ele(*p, 0) : 1.0;
+  const RCP<Thyra::VectorBase<double>> fOut = out.get_f();
+  const RCP<Thyra::LinearOpBase<double>> WOut = out.get_W_op();
+  TEUCHOS_TEST_FOR_EXCEPTION(is_null(in.get_x()), std::invalid_argument, "coupled model: evalModel needs x");
+  const RCP<const Vector> x = tpetraOf(*in.get_x());
+  const RCP<const Vector> xdd = nonnull(in.get_x_dot_dot()) ? tpetraOf(*in.get_x_dot_dot()) : Teuchos::null;
+
+  Vector q(de_.model->dofSplit().freeMap()), d(fe_.model->dofSplit().freeMap());
+  affineStates(x.get(), t, lambda, 0, q, d);
+
+  // Multipliers (if any) as a vector on the constraint map.
+  RCP<Vector> multipliers;
+  if (localL_ > 0 || nL_ > 0) {
+    multipliers = rcp(new Vector(lambdaMap_));
+    auto m = multipliers->getLocalViewHost(Tpetra::Access::OverwriteAll);
+    auto xv = x->getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (LO i = 0; i < localL_; ++i) m(i, 0) = xv(localQ_ + localD_ + i, 0);
+  }
+  // Constraint residual C z + c (the affine part is inside z already).
+  RCP<Vector> gap;
+  if (nonnull(CB_)) {
+    gap = rcp(new Vector(lambdaMap_));
+    Vector cQ(lambdaMap_), cD(lambdaMap_);
+    layout_.constraintParticles->apply(q, cQ);
+    layout_.constraintNodes->apply(d, cD);
+    gap->update(1.0, cQ, 1.0, cD, 0.0);
+  }
+
+  if (nonnull(fOut)) {
+    Vector qdd(q.getMap()), ddd(d.getMap());
+    affineStates(xdd.get(), t, lambda, 2, qdd, ddd);
+    const RCP<Vector> f = Extract::getTpetraVector(fOut);
+    f->putScalar(0.0);
+    for (const auto* m : {&de_, &fe_}) {
+      const Vector& z = m == &de_ ? q : d;
+      const Vector& zdd = m == &de_ ? qdd : ddd;
+      Vector r(z.getMap());
+      auto min = m->model->createInArgs();
+      min.set_x(Thyra::createConstVector<double, LO, GO, Node>(Teuchos::rcpFromRef(z)));
+      min.set_x_dot_dot(Thyra::createConstVector<double, LO, GO, Node>(Teuchos::rcpFromRef(zdd)));
+      min.set_t(t);
+      if (nonnull(p)) min.set_p(0, p);
+      auto mout = m->model->createOutArgs();
+      mout.set_f(Thyra::createVector<double, LO, GO, Node>(Teuchos::rcpFromRef(r)));
+      m->model->evalModel(min, mout);
+      Vector Btr(xMap_);
+      m->B->apply(r, Btr, Teuchos::TRANS);  // chain rule through q = B x + b
+      f->update(1.0, Btr, 1.0);
+    }
+    if (nonnull(CB_)) {
+      Vector Ctl(xMap_);
+      const bool penalty = layout_.enforcement == CouplingLayout::Enforcement::Penalty;
+      CB_->apply(penalty ? *gap : *multipliers, Ctl, Teuchos::TRANS);
+      f->update(scale_, Ctl, 1.0);
+      if (!penalty) {
+        auto fv = f->getLocalViewHost(Tpetra::Access::ReadWrite);
+        auto gv = gap->getLocalViewHost(Tpetra::Access::ReadOnly);
+        for (LO i = 0; i < localL_; ++i) fv(localQ_ + localD_ + i, 0) = scale_ * gv(i, 0);
+      }
+    }
+  }
+
+  if (nonnull(WOut)) {
+    auto W = Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(WOut), true);
+    const double beta = in.get_beta(), coeff = in.get_W_x_dot_dot_coeff();
+    W->resumeFill();
+    W->setAllToScalar(0.0);
+    const auto WQ = moduleJacobian(*de_.model, q, t, lambda, beta, coeff, p);
+    const auto WD = moduleJacobian(*fe_.model, d, t, lambda, beta, coeff, p);
+    sumRowsInto(*product(*de_.B, true, *product(*WQ, false, *de_.B)), 1.0, *W);
+    sumRowsInto(*product(*fe_.B, true, *product(*WD, false, *fe_.B)), 1.0, *W);
+    if (nonnull(constraintJacobian_)) sumRowsInto(*constraintJacobian_, beta * scale_, *W);
+    W->fillComplete();
+  }
+}
+
+}  // namespace grainbridge::coupling

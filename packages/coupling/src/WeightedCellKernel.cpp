@@ -1,0 +1,42 @@
+#include "grainbridge/coupling/WeightedCellKernel.hpp"
+
+#include <stdexcept>
+
+namespace grainbridge::coupling {
+
+WeightedCellKernel::WeightedCellKernel(std::shared_ptr<const CellKernel> kernel,
+                                       std::vector<double> cellWeights,
+                                       std::vector<double> pointWeights)
+    : kernel_(std::move(kernel)),
+      cellWeights_(std::move(cellWeights)),
+      pointWeights_(std::move(pointWeights)) {
+  for (double w : cellWeights_)
+    if (!(w >= 0.0)) throw std::invalid_argument("WeightedCellKernel: negative cell weight");
+  for (double w : pointWeights_)
+    if (!(w >= 0.0)) throw std::invalid_argument("WeightedCellKernel: negative point weight");
+}
+
+void WeightedCellKernel::evaluateCell(long long cell, const double* q, double* energy,
+                                      double* gradient, double* hessian) const {
+  const double w = cellWeight(cell);
+  kernel_->evaluateCell(cell, q, energy, gradient, hessian);
+  if (energy) *energy *= w;
+  if (gradient)
+    for (int i = 0; i < kCellDofs; ++i) gradient[i] *= w;
+  if (hessian)
+    for (int i = 0; i < kCellDofs * kCellDofs; ++i) hessian[i] *= w;
+}
+
+void WeightedCellKernel::pointMass(long long point, double* m) const {
+  kernel_->pointMass(point, m);
+  const double w = pointWeight(point);
+  for (int i = 0; i < kDofsPerPoint; ++i) m[i] *= w;
+}
+
+void WeightedCellKernel::cellMass(long long cell, double* M) const {
+  kernel_->cellMass(cell, M);
+  const double w = cellWeight(cell);
+  for (int i = 0; i < kCellDofs * kCellDofs; ++i) M[i] *= w;
+}
+
+}  // namespace grainbridge::coupling

@@ -1,0 +1,157 @@
+// The coupled model evaluator: its Jacobian against central differences of its residual, its mass
+// part against the residual's dependence on x'', symmetry, the block structure, and refusals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <Tpetra_Core.hpp>
+
+#include "CoupledScenes.hpp"
+#include "ModelTesting.hpp"
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/coupling/CoupledModelEvaluator.hpp"
+
+using namespace grainbridge;
+using namespace grainbridge::test;
+using coupling::CoupledModelEvaluator;
+
+namespace {
+
+RCP<CoupledModelEvaluator> build(const CoupledSceneSpec& spec) {
+  auto scene = coupledScene(spec);
+  return rcp(new CoupledModelEvaluator(scene->sublist("Discrete Elements"),
+                                       scene->sublist("Micropolar Continuum"),
+                                       scene->sublist("Coupling"), Tpetra::getDefaultComm()));
+}
+
+/// A deterministic state of small displacements (1e-8 m) and rotations (1e-5 rad); multipliers
+/// (if any) of order 1 N.
+State someState(const CoupledModelEvaluator& m) {
+  State s;
+  const long long n = m.numFreeParticleDofs() + m.numFreeNodeDofs() + m.numMultipliers();
+  for (long long i = 0; i < n; ++i) {
+    const double r = std::sin(1.7 * static_cast<double>(i) + 0.3);
+    const bool multiplier = i >= m.numFreeParticleDofs() + m.numFreeNodeDofs();
+    s.x.push_back(multiplier ? r : (i % 3 == 2 ? 1e-5 * r : 1e-8 * r));
+  }
+  return s;
+}
+
+std::vector<double> steps(const CoupledModelEvaluator& m, const State& s) {
+  std::vector<double> h;
+  for (size_t i = 0; i < s.x.size(); ++i) {
+    const bool multiplier = static_cast<long long>(i) >= m.numFreeParticleDofs() + m.numFreeNodeDofs();
+    h.push_back(multiplier ? 1e-3 : (i % 3 == 2 ? 1e-8 : 1e-11));
+  }
+  return h;
+}
+
+struct Case {
+  const char* strategy;
+  const char* enforcement;
+};
+
+class CoupledJacobian : public ::testing::TestWithParam<Case> {};
+
+TEST_P(CoupledJacobian, MatchesFiniteDifferencesAndIsSymmetric) {
+  CoupledSceneSpec spec;
+  spec.strategy = GetParam().strategy;
+  spec.enforcement = GetParam().enforcement;
+  spec.law = "Hertz-Mindlin";
+  spec.overlap = 5.0e-7;
+  spec.deConditions = clamp("Particles", 0);
+  spec.feConditions = condition("Tip", "Force", "Nodes", -1, "y", -0.1);
+  const auto model = build(spec);
+  const State s = someState(*model);
+  const auto W = denseW(*model, s, 1.0, 0.0);
+  const auto J = finiteDifferenceJacobian(*model, s, steps(*model, s));
+  const double error = maxRelativeDifference(W, J);
+  std::printf("%s (%s): |W - J_fd| / max|J_fd| = %.2e over %zu unknowns\n", spec.strategy.c_str(),
+              spec.enforcement.c_str(), error, s.x.size());
+  // Central differences with these steps: truncation ~ (h / 1e-7)^2 of the Hertz scale, round-off
+  // ~ 1e-16 |f| / h; both below 1e-6 of the largest entry.
+  EXPECT_LT(error, 1e-6);
+  if (error >= 1e-6) {
+    const size_t n = s.x.size();
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < n; ++j)
+        if (std::abs(W[i * n + j] - J[i * n + j]) > 1e-6 * 3e5)
+          std::printf("  W(%zu,%zu) = %.6e, fd %.6e\n", i, j, W[i * n + j], J[i * n + j]);
+  }
+  const size_t n = s.x.size();
+  double asym = 0.0, big = 0.0;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      asym = std::max(asym, std::abs(W[i * n + j] - W[j * n + i]));
+      big = std::max(big, std::abs(W[i * n + j]));
+    }
+  EXPECT_LT(asym, 1e-12 * big) << "the coupled Jacobian of an energy must be symmetric";
+
+  // Mass part: f is linear in x'', so df/dx'' e_j = f(x, e_j) - f(x, 0).
+  const auto M = denseW(*model, s, 0.0, 1.0);
+  State s0 = s;
+  s0.xDotDot.assign(n, 0.0);
+  const auto f0 = residual(*model, s0);
+  double massError = 0.0, massScale = 0.0;
+  for (size_t j = 0; j < n; ++j) {
+    State sj = s0;
+    sj.xDotDot[j] = 1.0;
+    const auto fj = residual(*model, sj);
+    for (size_t i = 0; i < n; ++i) {
+      massError = std::max(massError, std::abs(M[i * n + j] - (fj[i] - f0[i])));
+      massScale = std::max(massScale, std::abs(M[i * n + j]));
+    }
+  }
+  // The difference of two residuals of size |f0| carries round-off ~ eps |f0| (the penalty and
+  // the multipliers make |f0| large next to the masses of order 1e-6 kg).
+  double fScale = 0.0;
+  for (double v : f0) fScale = std::max(fScale, std::abs(v));
+  EXPECT_LT(massError, 1e-10 * massScale + 1e-14 * fScale) << "mass error " << massError << " of " << massScale;
+}
+
+INSTANTIATE_TEST_SUITE_P(Strategies, CoupledJacobian,
+                         ::testing::Values(Case{"Bridging Scale", ""},
+                                           Case{"Arlequin", "Lagrange Multipliers"},
+                                           Case{"Arlequin", "Penalty"}, Case{"Interface", ""}));
+
+TEST(CoupledModel, SeedLayoutHasTheUnknownsOfFigure4) {
+  CoupledSceneSpec spec;
+  spec.deConditions = clamp("Particles", 0);
+  const auto m = build(spec);
+  // Particles 1..6 free (particle 0 clamped), 7..10 ghosts; nodes 0, 1 driven, 2..4 free.
+  EXPECT_EQ(m->numFreeParticleDofs(), 6 * 3);
+  EXPECT_EQ(m->numFreeNodeDofs(), 3 * 3);
+  EXPECT_EQ(m->numMultipliers(), 0);
+  EXPECT_EQ(m->particleRoles()[0], "prescribed");
+  EXPECT_EQ(m->particleRoles()[6], "free");
+  EXPECT_EQ(m->particleRoles()[7], "ghost");
+  EXPECT_EQ(m->nodeRoles()[1], "prescribed");
+  EXPECT_EQ(m->nodeRoles()[2], "free");
+}
+
+TEST(CoupledModel, RefusesAConditionOnAGhostParticle) {
+  CoupledSceneSpec spec;
+  spec.deConditions = clamp("Particles", 0) + clamp("Particles", 9);
+  try {
+    build(spec);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("particle 9 is driven by the coupling"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CoupledModel, RefusesAnInterfaceMeshAwayFromTheLastParticle) {
+  CoupledSceneSpec spec;
+  spec.strategy = "Interface";
+  auto scene = coupledScene(spec);
+  scene->sublist("Micropolar Continuum").sublist("Mesh").set("Start", 0.0);
+  try {
+    CoupledModelEvaluator(scene->sublist("Discrete Elements"), scene->sublist("Micropolar Continuum"),
+                          scene->sublist("Coupling"), Tpetra::getDefaultComm());
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("must start at the last particle"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace

@@ -1,0 +1,126 @@
+#pragma once
+/// \file CoupledScenes.hpp
+/// \brief Parameter lists of coupled scenes for the coupling tests: the seed's layout (Fig. 4:
+/// 11 particles, 4 elements of two particle spacings) and its variants.
+
+#include <sstream>
+#include <string>
+
+#include <Teuchos_ParameterList.hpp>
+
+#include "ModelTesting.hpp"
+
+namespace grainbridge::test {
+
+/// What to build.
+struct CoupledSceneSpec {
+  std::string strategy = "Bridging Scale";  ///< or "Arlequin", "Interface"
+  std::string enforcement = "Lagrange Multipliers";
+  std::string law = "Linear";       ///< or "Hertz-Mindlin"
+  std::string ramp = "Linear";      ///< Energy Partition ramp
+  std::string calibration = "None";
+  int particles = 11;
+  int elements = 4;
+  int elementSpacings = 2;          ///< element length in particle spacings
+  int meshStartParticle = 4;        ///< the mesh starts at this particle (not for Interface)
+  int ghostStartParticle = 6;       ///< b (Bridging Scale)
+  double radius = 5.0e-4;
+  double overlap = 0.0;             ///< Initial Overlap (Hertz needs > 0)
+  std::string deConditions;         ///< extra XML inside DE Boundary Conditions
+  std::string feConditions;         ///< extra XML inside FE Boundary Conditions
+};
+
+/// Particle spacing of a spec.
+inline double spacingOf(const CoupledSceneSpec& s) { return 2.0 * s.radius - s.overlap; }
+
+/// The whole scene (Discrete Elements, Micropolar Continuum, Coupling) as a parameter list.
+inline Teuchos::RCP<Teuchos::ParameterList> coupledScene(const CoupledSceneSpec& s) {
+  const double d = spacingOf(s);
+  const bool interface = s.strategy == "Interface";
+  const int meshStartParticle = interface ? s.particles - 1 : s.meshStartParticle;
+  const double x0 = meshStartParticle * d, x1 = x0 + s.elements * s.elementSpacings * d;
+  const double a = x0, b = s.ghostStartParticle * d, c = (s.particles - 1) * d;
+  std::ostringstream xml;
+  xml.precision(17);
+  xml << "<ParameterList name=\"grainbridge\">"
+      << "<ParameterList name=\"Discrete Elements\">"
+      << "<Parameter name=\"Number of Particles\" type=\"int\" value=\"" << s.particles << "\"/>"
+      << "<Parameter name=\"Radius\" type=\"double\" value=\"" << s.radius << "\"/>"
+      << "<Parameter name=\"Density\" type=\"double\" value=\"2650.0\"/>"
+      << "<Parameter name=\"Young's Modulus\" type=\"double\" value=\"2.9e10\"/>"
+      << "<Parameter name=\"Poisson's Ratio\" type=\"double\" value=\"0.25\"/>"
+      << "<ParameterList name=\"Bond\"><Parameter name=\"Law\" type=\"string\" value=\"" << s.law
+      << "\"/><Parameter name=\"Initial Overlap\" type=\"double\" value=\"" << s.overlap << "\"/>"
+      << "</ParameterList>"
+      << "<ParameterList name=\"Boundary Conditions\">" << s.deConditions << "</ParameterList>"
+      << "</ParameterList>"
+      << "<ParameterList name=\"Micropolar Continuum\">"
+      << "<Parameter name=\"Shear Formulation\" type=\"string\" value=\"Reduced Integration\"/>"
+      << "<ParameterList name=\"Material\">"
+      << "<Parameter name=\"Elastic Constants\" type=\"string\" value=\"Lame\"/>"
+      << "<Parameter name=\"Lambda\" type=\"double\" value=\"1.16e10\"/>"
+      << "<Parameter name=\"Mu\" type=\"double\" value=\"1.16e10\"/>"
+      << "<Parameter name=\"Kappa\" type=\"double\" value=\"1.16e9\"/>"
+      << "<Parameter name=\"Gamma\" type=\"double\" value=\"2900.0\"/>"
+      << "<Parameter name=\"Density\" type=\"double\" value=\"2650.0\"/>"
+      << "<Parameter name=\"Micro-Inertia\" type=\"double\" value=\"1.0e-7\"/>"
+      << "</ParameterList>"
+      << "<ParameterList name=\"Cross Section\">"
+      << "<Parameter name=\"Shape\" type=\"string\" value=\"Rectangular\"/>"
+      << "<Parameter name=\"Width\" type=\"double\" value=\"1.0e-3\"/>"
+      << "<Parameter name=\"Height\" type=\"double\" value=\"1.0e-3\"/>"
+      << "</ParameterList>"
+      << "<ParameterList name=\"Mesh\">"
+      << "<Parameter name=\"Start\" type=\"double\" value=\"" << x0 << "\"/>"
+      << "<Parameter name=\"End\" type=\"double\" value=\"" << x1 << "\"/>"
+      << "<Parameter name=\"Number of Elements\" type=\"int\" value=\"" << s.elements << "\"/>"
+      << "</ParameterList>"
+      << "<ParameterList name=\"Boundary Conditions\">" << s.feConditions << "</ParameterList>"
+      << "</ParameterList>"
+      << "<ParameterList name=\"Coupling\">"
+      << "<Parameter name=\"Strategy\" type=\"string\" value=\"" << s.strategy << "\"/>"
+      << "<Parameter name=\"Continuum Calibration\" type=\"string\" value=\"" << s.calibration << "\"/>";
+  if (s.strategy == "Bridging Scale")
+    xml << "<ParameterList name=\"Regions\">"
+        << "<Parameter name=\"Prescribed Overlap Start\" type=\"double\" value=\"" << a << "\"/>"
+        << "<Parameter name=\"Ghost Overlap Start\" type=\"double\" value=\"" << b << "\"/>"
+        << "<Parameter name=\"Ghost Overlap End\" type=\"double\" value=\"" << c << "\"/>"
+        << "</ParameterList>";
+  if (s.strategy == "Arlequin")
+    xml << "<ParameterList name=\"Arlequin\">"
+        << "<Parameter name=\"Overlap Start\" type=\"double\" value=\"" << a << "\"/>"
+        << "<Parameter name=\"Overlap End\" type=\"double\" value=\"" << c << "\"/>"
+        << "<Parameter name=\"Enforcement\" type=\"string\" value=\"" << s.enforcement << "\"/>"
+        << "</ParameterList>";
+  if (!interface)
+    xml << "<ParameterList name=\"Energy Partition\"><Parameter name=\"Ramp\" type=\"string\" value=\""
+        << s.ramp << "\"/></ParameterList>";
+  xml << "</ParameterList></ParameterList>";
+  return parseXml(xml.str());
+}
+
+/// A Displacement condition on all three dofs of one point (a clamp when no function).
+inline std::string clamp(const std::string& key, int point) {
+  std::ostringstream os;
+  os << "<ParameterList name=\"Clamp " << point << "\"><Parameter name=\"Type\" type=\"string\" "
+     << "value=\"Displacement\"/><Parameter name=\"" << key << "\" type=\"Array(int)\" value=\"{"
+     << point << "}\"/><Parameter name=\"Components\" type=\"Array(string)\" value=\"{x, y, rotation}\"/>"
+     << "</ParameterList>";
+  return os.str();
+}
+
+/// A constant Force or Displacement on one component of one point.
+inline std::string condition(const std::string& name, const std::string& type, const std::string& key,
+                             int point, const std::string& component, double value) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "<ParameterList name=\"" << name << "\"><Parameter name=\"Type\" type=\"string\" value=\""
+     << type << "\"/><Parameter name=\"" << key << "\" type=\"Array(int)\" value=\"{" << point
+     << "}\"/><Parameter name=\"Components\" type=\"Array(string)\" value=\"{" << component
+     << "}\"/><ParameterList name=\"Function\"><Parameter name=\"Type\" type=\"string\" "
+     << "value=\"Constant\"/><Parameter name=\"Value\" type=\"double\" value=\"" << value
+     << "\"/></ParameterList></ParameterList>";
+  return os.str();
+}
+
+}  // namespace grainbridge::test
