@@ -4,3 +4,5 @@ gb_add_unit_test(NAME coupling_projection_test SOURCES BridgingScaleProjectionTe
   DEPENDS grainbridge::coupling MPI_RANKS 1 2)
 gb_add_unit_test(NAME coupling_regions_test SOURCES OverlapRegionsTest.cpp DEPENDS grainbridge::coupling)
 gb_add_unit_test(NAME coupling_energy_partition_test SOURCES EnergyPartitionTest.cpp DEPENDS grainbridge::coupling)
+gb_add_unit_test(NAME coupling_calibration_test SOURCES ContinuumCalibrationTest.cpp
+  DEPENDS grainbridge::coupling MPI_RANKS 1 2)

@@ -1,0 +1,104 @@
+#pragma once
+/// \file ContinuumCalibration.hpp
+/// \brief The scene option "Coupling -> Continuum Calibration": the micropolar material of the
+/// continuum as the scene gives it, scaled by the chain's solid volume fraction (the seed), or
+/// homogenized from the chain's bonds (docs/theory/calibration.md).
+
+#include <string>
+
+#include <Teuchos_ParameterList.hpp>
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+
+#include "grainbridge/dem/ParticleChain.hpp"
+#include "grainbridge/micropolar/BeamCrossSection.hpp"
+#include "grainbridge/micropolar/MicropolarMaterial.hpp"
+
+namespace grainbridge::coupling {
+
+/// \brief Replaces the "Material" of a scene's "Micropolar Continuum" list by one calibrated
+/// against its "Discrete Elements" chain. Three modes (docs/theory/calibration.md):
+///
+///  - "None": the list as the scene gives it (unchanged copy).
+///  - "Volume Fraction" (the seed's scaling): the six elastic constants lambda, mu, kappa,
+///    alpha, beta, gamma are multiplied by the solid volume fraction
+///      phi = mean_i(4/3 pi R_i^3) / (A * mean bond spacing)
+///    of the spheres in the beam volume (phi = 4/3 pi R^3 / (A d) for equal radii); density and
+///    micro-inertia are kept. phi must lie in (0, 1].
+///  - "Homogenized": lambda, mu, kappa, gamma such that uniform stretch, uniform shear
+///    (v = gamma x, theta = 0) and uniform curvature (theta = k x, v = k x^2/2) store the same
+///    energy per unit length in the beam as in the chain:
+///      (lambda + 2 mu + kappa) A = EA_chain,  (mu + kappa) A = GA_chain,
+///      (lambda + 2 mu + kappa) I + gamma A = EI_chain,
+///    with the chain's stiffnesses from chainStiffness(). Three equations for four moduli: the
+///    scene's ratio kappa/mu is kept, and alpha, beta are scaled with gamma (the scene's ratios
+///    alpha/gamma, beta/gamma; kept as they are when the scene's gamma is 0). Density and
+///    micro-inertia are kept. Needs a chain of equal radii (bonds all alike).
+///
+/// The calibrated material is written in "Lame" form ("Elastic Constants" = "Lame"); every other
+/// entry of the continuum list is returned as the scene gave it. Refusals are InputErrors naming
+/// the option ("Coupling->Continuum Calibration") and the violated condition with its numbers:
+/// gamma < 0 (the section is too deep for the chain's bending stiffness: EI_chain < EA_chain I/A),
+/// 3 lambda + 2 mu + kappa < 0 (with the scene's kappa/mu; the message gives the smallest
+/// admissible ratio, or says that none exists when 3 EA_chain <= 2 GA_chain), a chain of unequal
+/// radii, fewer than two particles, phi outside (0, 1], an unknown mode.
+class ContinuumCalibration {
+ public:
+  enum class Mode { None, VolumeFraction, Homogenized };
+
+  /// \brief Stiffnesses per unit length of the chain, from the bond laws linearised at the
+  /// reference (glued) state: the stored energy per unit length of the affine state with axial
+  /// strain e, shear strain g = v' - theta and curvature k = theta' is
+  ///   1/2 (EA e^2 + GA g^2 + EI k^2) + shearCurvature g k.
+  /// Per bond i (spacing d_i, Hessian diag(k_n, k_t, k_b) at dn = dt = dw = 0, lever arm l_a to
+  /// the radical plane, offset e_i = l_a - d_i/2): EA_i = k_n d_i, GA_i = k_t d_i,
+  /// EI_i = (k_b + k_t e_i^2) d_i, shearCurvature_i = k_t e_i d_i; the chain values are the
+  /// length-weighted means sum(X_i d_i) / sum(d_i). For equal radii e_i = 0: EA = k_n d,
+  /// GA = k_t d, EI = k_b d, shearCurvature = 0.
+  struct ChainStiffness {
+    double EA = 0.0;              ///< axial stiffness, N
+    double GA = 0.0;              ///< shear stiffness, N
+    double EI = 0.0;              ///< bending stiffness, N m^2
+    double spacing = 0.0;         ///< mean centre distance d, m
+    double shearCurvature = 0.0;  ///< shear-curvature coupling, N m (0 for equal radii)
+    bool uniform = true;          ///< all bonds alike (to 1e-12 relative) and e_i = 0
+  };
+
+  /// Name of the option in the scene's "Coupling" list: "Continuum Calibration".
+  static const std::string& parameterName();
+  /// Its default, "None".
+  static const std::string& defaultMode();
+  /// String validator of the option ("None", "Volume Fraction", "Homogenized" -> Mode as int).
+  static Teuchos::RCP<const Teuchos::StringToIntegralParameterEntryValidator<int>> validator();
+  /// Adds the option with its default, documentation and validator to \p couplingValid (the
+  /// valid parameters of "Coupling").
+  static void addValidParameter(Teuchos::ParameterList& couplingValid);
+  /// The mode named \p name; InputError naming \p optionPath and the allowed values otherwise.
+  static Mode mode(const std::string& name,
+                   const std::string& optionPath = "Coupling->Continuum Calibration");
+
+  /// The "Micropolar Continuum" list \p feList with its "Material" calibrated according to
+  /// \p mode against the chain of the "Discrete Elements" list \p deList (both as in a scene;
+  /// neither is modified). The coupled model builds its MicropolarBeamModel from the result.
+  /// \p optionPath names the option in error messages.
+  static Teuchos::ParameterList calibrate(
+      const std::string& mode, const Teuchos::ParameterList& deList,
+      const Teuchos::ParameterList& feList,
+      const std::string& optionPath = "Coupling->Continuum Calibration");
+
+  /// The chain's stiffnesses per unit length (see ChainStiffness); InputError for fewer than
+  /// two particles.
+  static ChainStiffness chainStiffness(const dem::ParticleChain& chain);
+  /// Solid volume fraction phi = mean_i(4/3 pi R_i^3) / (A * mean spacing) of \p chain in a beam
+  /// of cross-section \p section (not checked against (0, 1]; calibrate() does).
+  static double volumeFraction(const dem::ParticleChain& chain,
+                               const micropolar::BeamCrossSection& section);
+  /// The Homogenized material for \p target on \p section, keeping kappa/mu of \p scene and
+  /// scaling its alpha, beta with gamma; density and micro-inertia from \p scene. InputError
+  /// (naming \p optionPath, with the numbers) when no admissible material results.
+  static micropolar::MicropolarMaterial homogenizedMaterial(
+      const ChainStiffness& target, const micropolar::BeamCrossSection& section,
+      const micropolar::MicropolarMaterial& scene,
+      const std::string& optionPath = "Coupling->Continuum Calibration");
+};
+
+}  // namespace grainbridge::coupling
