@@ -1,6 +1,8 @@
 gb_add_package(NAME io
   SOURCES
     src/ChainOutputObserver.cpp
+    src/EnergyBalance.cpp
+    src/PointTableWriter.cpp
     src/DisplacementPlot.cpp
     src/RunSummary.cpp
   DEPENDS grainbridge::core)

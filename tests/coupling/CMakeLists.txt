@@ -6,3 +6,5 @@ gb_add_unit_test(NAME coupling_regions_test SOURCES OverlapRegionsTest.cpp DEPEN
 gb_add_unit_test(NAME coupling_energy_partition_test SOURCES EnergyPartitionTest.cpp DEPENDS grainbridge::coupling)
 gb_add_unit_test(NAME coupling_calibration_test SOURCES ContinuumCalibrationTest.cpp
   DEPENDS grainbridge::coupling MPI_RANKS 1 2)
+gb_add_unit_test(NAME coupling_model_test SOURCES CoupledModelTest.cpp
+  DEPENDS grainbridge::coupling MPI_RANKS 1 2)

@@ -9,15 +9,10 @@
 #include <Piro_ObserverBase.hpp>
 
 #include "grainbridge/core/MechanicsModelEvaluator.hpp"
+#include "grainbridge/io/EnergyBalance.hpp"
+#include "grainbridge/io/PointTableWriter.hpp"
 
 namespace grainbridge::io {
-
-/// \brief Names of a module's output table.
-struct PointTableLayout {
-  std::string fileName;                 ///< "particles.csv" or "nodes.csv"
-  std::string displacementColumns[3];  ///< e.g. qx, qy, omega
-  std::string forceColumns[3];         ///< e.g. fx, fy, moment
-};
 
 /// \brief Piro observer of a chain module.
 ///
@@ -47,28 +42,23 @@ class ChainOutputObserver : public Piro::ObserverBase<double> {
 
   long long stepsObserved() const { return step_ + 1; }
   const ChainEnergies& lastEnergies() const { return last_.energies; }
-  double externalWork() const { return externalWork_; }
+  double externalWork() const { return balance_.externalWork(); }
   /// Largest |T + U - W_ext - (T + U - W_ext)_0| seen, relative to max(T + U) seen.
-  double maxRelativeEnergyError() const;
+  double maxRelativeEnergyError() const { return balance_.maxRelativeError(); }
 
  private:
   void write(const ChainFields& f, double t);
-  /// Opens the files on the first write, so that a run refused before its first step leaves none.
-  void open();
-  RCP<Vector> gather(const Vector& v) const;
   RCP<Vector> environmentForce(const ChainFields& f) const;
 
   Teuchos::RCP<const MechanicsModelEvaluator> model_;
-  PointTableLayout layout_;
   int interval_;
   std::string directory_;
-  std::ofstream points_, energy_;
+  PointTableWriter points_;
+  std::ofstream energy_;
+  EnergyBalance balance_;
   long long step_ = -1, lastWritten_ = -1;
-  double lastTime_ = 0.0, externalWork_ = 0.0, total0_ = 0.0, maxTotalError_ = 0.0,
-         maxMechanical_ = 0.0;
+  double lastTime_ = 0.0;
   ChainFields last_;
-  RCP<Vector> lastEnvForce_;
-  std::vector<int> rolePrescribed_;  ///< on rank 0: 1 if the point has a prescribed dof
 };
 
 }  // namespace grainbridge::io

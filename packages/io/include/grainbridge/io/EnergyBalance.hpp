@@ -1,0 +1,34 @@
+#pragma once
+/// \file EnergyBalance.hpp
+/// \brief The work done on a system by its surroundings, accumulated step by step.
+
+#include <vector>
+
+#include "grainbridge/core/Types.hpp"
+
+namespace grainbridge::io {
+
+/// \brief External work by the trapezoidal rule and the drift of T + U - W_ext.
+///
+///   W_ext += 1/2 (F_n + F_{n+1}) . (q_{n+1} - q_n),
+/// with F the force the surroundings apply (loads and the reactions of held dofs), one pair of
+/// vectors per module. For a conservative integrator T + U - W_ext stays constant.
+class EnergyBalance {
+ public:
+  /// Records a step: per module its displacement and environment force (owned all-dof maps),
+  /// and the total mechanical energy T + U of the system.
+  void update(const std::vector<RCP<const Vector>>& q, const std::vector<RCP<const Vector>>& F,
+              double mechanical);
+  double externalWork() const { return work_; }
+  /// T + U - W_ext of the last step.
+  double total() const { return total_; }
+  /// Largest |total - total_0| seen, relative to the largest |T + U| seen.
+  double maxRelativeError() const;
+
+ private:
+  std::vector<RCP<const Vector>> lastQ_, lastF_;
+  double work_ = 0.0, total_ = 0.0, total0_ = 0.0, maxError_ = 0.0, maxMechanical_ = 0.0;
+  bool first_ = true;
+};
+
+}  // namespace grainbridge::io

@@ -1,0 +1,32 @@
+#include "grainbridge/io/EnergyBalance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Tpetra_Vector.hpp>
+
+namespace grainbridge::io {
+
+void EnergyBalance::update(const std::vector<RCP<const Vector>>& q,
+                           const std::vector<RCP<const Vector>>& F, double mechanical) {
+  if (!first_)
+    for (size_t m = 0; m < q.size(); ++m) {
+      Vector dq(*q[m], Teuchos::Copy), Fm(*F[m], Teuchos::Copy);
+      dq.update(-1.0, *lastQ_[m], 1.0);
+      Fm.update(0.5, *lastF_[m], 0.5);
+      work_ += Fm.dot(dq);
+    }
+  total_ = mechanical - work_;
+  if (first_) total0_ = total_;
+  first_ = false;
+  maxMechanical_ = std::max(maxMechanical_, std::abs(mechanical));
+  maxError_ = std::max(maxError_, std::abs(total_ - total0_));
+  lastQ_ = q;
+  lastF_ = F;
+}
+
+double EnergyBalance::maxRelativeError() const {
+  return maxMechanical_ > 0.0 ? maxError_ / maxMechanical_ : maxError_;
+}
+
+}  // namespace grainbridge::io
