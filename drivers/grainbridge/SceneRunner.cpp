@@ -15,10 +15,14 @@
 #include "grainbridge/core/BoundaryConditions.hpp"
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/coupling/CoupledModelEvaluator.hpp"
 #include "grainbridge/dem/ParticleChainModel.hpp"
 #include "grainbridge/micropolar/MicropolarBeamModel.hpp"
 #include "grainbridge/io/ChainOutputObserver.hpp"
+#include "grainbridge/io/CoupledOutputObserver.hpp"
+#include "grainbridge/io/DisplacementPlot.hpp"
 #include "grainbridge/io/RunSummary.hpp"
+#include "grainbridge/solvers/PartitionedSolver.hpp"
 #include "grainbridge/solvers/PiroStyleSolver.hpp"
 #include "grainbridge/solvers/SolverFactory.hpp"
 
@@ -33,7 +37,9 @@ std::string SceneRunner::usage() {
          "Outputs go to DIR, else to the scene's Output -> Directory, else to out/<scene name>:\n"
          "  particles.csv  step,time,id,x0,qx,qy,omega,fx,fy,moment,role   (Discrete Elements)\n"
          "  nodes.csv      step,time,id,x0,u,v,theta,fu,fv,ftheta,role     (Micropolar Continuum)\n"
-         "  energy.csv     step,time,kinetic,potential,external_work,total\n"
+         "  energy.csv     step,time,kinetic,potential,external_work,total  (coupled: and the\n"
+         "                 DE, FE, overlap and constraint parts)\n"
+         "  displacement.png  u, v, theta against x, particles and nodes (Output -> Plot)\n"
          "  summary.json   scene, solver, dofs, steps, Newton iterations, wall time, status\n"
          "--set PATH=VALUE overrides one scene parameter, e.g.\n"
          "  --set \"Discrete Elements/Bond/Initial Overlap=1e-6\" --set \"Piro/Load Stepping/Number of Steps=10\"\n"
@@ -50,10 +56,13 @@ Teuchos::RCP<const Teuchos::ParameterList> SceneRunner::getValidParameters() {
       .disableRecursiveValidation();
   valid->sublist("Micropolar Continuum", false, "The micropolar FE module (see MicropolarBeamModel)")
       .disableRecursiveValidation();
+  valid->sublist("Coupling", false, "Couples the two modules (see CoupledModelEvaluator)")
+      .disableRecursiveValidation();
   valid->sublist("Piro", false, "The solver (see SolverFactory)").disableRecursiveValidation();
   Teuchos::ParameterList& out = valid->sublist("Output", false, "Where and how often to write");
   out.set("Directory", "", "Output directory; empty: out/<scene file name>");
   out.set("Interval", 1, "Write every this many steps (>= 1); the last step is always written");
+  out.set("Plot", true, "Write displacement.png at the end (needs gnuplot; skipped with a note if absent)");
   return valid;
 }
 
@@ -67,6 +76,9 @@ Teuchos::RCP<const Teuchos::ParameterList> SceneRunner::getAllValidParameters() 
   fe.setParameters(*micropolar::MicropolarBeamModel::getValidParameters());
   fe.sublist("Boundary Conditions").sublist("<any name>").setParameters(
       *BoundaryConditionSet::getValidConditionParameters("Nodes"));
+  Teuchos::ParameterList& coupling = all->sublist("Coupling");
+  coupling.setParameters(*coupling::CoupledModelEvaluator::getValidParameters());
+  coupling.sublist("Partitioned").setParameters(*solvers::PartitionedSolver::getValidParameters());
   all->sublist("Piro").setParameters(*solvers::SolverFactory::getValidParameters());
   return all;
 }
@@ -244,12 +256,14 @@ int SceneRunner::main(int argc, char** argv) {
 
   // ---- Input: everything is validated before anything is written.
   Teuchos::RCP<Teuchos::ParameterList> scene;
-  Teuchos::RCP<MechanicsModelEvaluator> model;
-  std::string pointsKey = "particles", tableName;
+  Teuchos::RCP<MechanicsModelEvaluator> model;                 // one module
+  Teuchos::RCP<coupling::CoupledModelEvaluator> coupled;       // both, coupled
+  std::string pointsKey = "particles", tables;
   Teuchos::RCP<io::ChainOutputObserver> observer;
+  Teuchos::RCP<io::CoupledOutputObserver> coupledObserver;
   Teuchos::RCP<Thyra::ResponseOnlyModelEvaluatorBase<double>> solver;
-  std::string outDir;
-  bool createdOutDir = false;
+  std::string outDir, solution = "Monolithic";
+  bool createdOutDir = false, plot = true;
   try {
     if (!fs::exists(args.scene)) throw InputError("scene file " + args.scene + " does not exist");
     try {
@@ -261,31 +275,56 @@ int SceneRunner::main(int argc, char** argv) {
     nameByPath(*scene, "grainbridge");
     validateAndSetDefaults(*scene, *getValidParameters());
     const int interval = getIntInRange(scene->sublist("Output"), "Interval", 1, 1 << 30);
+    plot = scene->sublist("Output").get<bool>("Plot");
     auto present = [&](const char* name) {
       return scene->isSublist(name) && scene->sublist(name).numParams() > 0;
     };
-    const bool de = present("Discrete Elements"), fe = present("Micropolar Continuum");
+    const bool de = present("Discrete Elements"), fe = present("Micropolar Continuum"),
+               couple = present("Coupling");
     if (!de && !fe)
       throw InputError("the scene has no module: add a \"Discrete Elements\" or a "
                        "\"Micropolar Continuum\" sublist");
-    if (de && fe)
-      throw InputError("the scene has both \"Discrete Elements\" and \"Micropolar Continuum\": "
-                       "coupling them needs a \"Coupling\" module, which is not available yet (issue 4)");
-    io::PointTableLayout layout;
-    if (de) {
-      model = Teuchos::rcp(new dem::ParticleChainModel(scene->sublist("Discrete Elements"), comm));
-      layout = {"particles.csv", {"qx", "qy", "omega"}, {"fx", "fy", "moment"}};
-    } else {
-      model = Teuchos::rcp(new micropolar::MicropolarBeamModel(scene->sublist("Micropolar Continuum"), comm));
-      layout = {"nodes.csv", {"u", "v", "theta"}, {"fu", "fv", "ftheta"}};
-      pointsKey = "nodes";
-    }
-    tableName = layout.fileName;
+    if (de && fe && !couple)
+      throw InputError("the scene has both \"Discrete Elements\" and \"Micropolar Continuum\" but no "
+                       "\"Coupling\" sublist saying how to couple them (see docs/scenes.md)");
+    if (couple && !(de && fe))
+      throw InputError("the scene has a \"Coupling\" sublist but only one module: coupling needs both "
+                       "\"Discrete Elements\" and \"Micropolar Continuum\"");
     outDir = !args.output.empty() ? args.output : scene->sublist("Output").get<std::string>("Directory");
     if (outDir.empty()) outDir = "out/" + fs::path(args.scene).stem().string();
-    observer = Teuchos::rcp(new io::ChainOutputObserver(model, outDir, layout, interval));
     auto piro = Teuchos::sublist(scene, "Piro");
-    solver = solvers::SolverFactory().createSolver(piro, model, observer);
+    if (couple) {
+      coupled = Teuchos::rcp(new coupling::CoupledModelEvaluator(
+          scene->sublist("Discrete Elements"), scene->sublist("Micropolar Continuum"),
+          scene->sublist("Coupling"), comm));
+      coupledObserver = Teuchos::rcp(new io::CoupledOutputObserver(coupled, outDir, interval));
+      solution = scene->sublist("Coupling").get<std::string>("Solution");
+      if (solution == "Partitioned") {
+        const std::string type = piro->isParameter("Solver Type") ? piro->get<std::string>("Solver Type") : "NOX";
+        if (type != "NOX")
+          throw InputError("grainbridge->Coupling->Solution = Partitioned solves static problems: it "
+                           "needs grainbridge->Piro->Solver Type = NOX, not \"" + type + "\"");
+        solver = Teuchos::rcp(new solvers::PartitionedSolver(
+            piro, Teuchos::sublist(Teuchos::sublist(scene, "Coupling"), "Partitioned"), coupled,
+            coupled->blocks(), coupledObserver));
+      } else {
+        solver = solvers::SolverFactory().createSolver(piro, coupled, coupledObserver);
+      }
+      tables = "particles.csv, nodes.csv";
+    } else {
+      io::PointTableLayout layout;
+      if (de) {
+        model = Teuchos::rcp(new dem::ParticleChainModel(scene->sublist("Discrete Elements"), comm));
+        layout = {"particles.csv", {"qx", "qy", "omega"}, {"fx", "fy", "moment"}};
+      } else {
+        model = Teuchos::rcp(new micropolar::MicropolarBeamModel(scene->sublist("Micropolar Continuum"), comm));
+        layout = {"nodes.csv", {"u", "v", "theta"}, {"fu", "fv", "ftheta"}};
+        pointsKey = "nodes";
+      }
+      tables = layout.fileName;
+      observer = Teuchos::rcp(new io::ChainOutputObserver(model, outDir, layout, interval));
+      solver = solvers::SolverFactory().createSolver(piro, model, observer);
+    }
     if (root && !fs::exists(outDir)) {
       fs::create_directories(outDir);
       createdOutDir = true;
@@ -302,14 +341,41 @@ int SceneRunner::main(int argc, char** argv) {
   io::RunSummary summary;
   summary.set("scene", args.scene);
   summary.set("title", scene->get<std::string>("Title"));
-  summary.set("module", model->moduleName());
   summary.set("solver", solverType);
   summary.set("solver_origin", own ? own->statistics().origin : std::string("Piro"));
   summary.set("ranks", static_cast<long long>(comm->getSize()));
-  summary.set(pointsKey, model->topology().numPoints());
-  summary.set("dofs", static_cast<long long>(model->topology().numPoints() * kDofsPerPoint));
-  summary.set("free_dofs", static_cast<long long>(model->dofSplit().numGlobalFree()));
-  summary.set("prescribed_dofs", static_cast<long long>(model->dofSplit().numGlobalPrescribed()));
+  std::ostringstream modules;  // the console line(s) saying what was built
+  if (coupled) {
+    const auto& P = coupled->particleModule();
+    const auto& N = coupled->continuumModule();
+    summary.set("module", std::string("Coupled"));
+    summary.set("modules", std::string(P.moduleName() + " + " + N.moduleName()));
+    summary.set("strategy", coupled->strategyName());
+    summary.set("continuum_calibration", scene->sublist("Coupling").get<std::string>("Continuum Calibration"));
+    summary.set("solution", solution);
+    summary.set("particles", P.topology().numPoints());
+    summary.set("nodes", N.topology().numPoints());
+    summary.set("dofs", static_cast<long long>((P.topology().numPoints() + N.topology().numPoints()) * kDofsPerPoint));
+    summary.set("free_particle_dofs", coupled->numFreeParticleDofs());
+    summary.set("free_node_dofs", coupled->numFreeNodeDofs());
+    summary.set("multipliers", coupled->numMultipliers());
+    summary.set("free_dofs", coupled->numFreeParticleDofs() + coupled->numFreeNodeDofs() + coupled->numMultipliers());
+    modules << "  coupled " << coupled->strategyName() << ": " << P.topology().numPoints() << " particles ("
+            << coupled->numFreeParticleDofs() << " free dofs), " << N.topology().numPoints() << " nodes ("
+            << coupled->numFreeNodeDofs() << " free dofs)";
+    if (coupled->numMultipliers()) modules << ", " << coupled->numMultipliers() << " multipliers";
+    modules << ", " << comm->getSize() << " rank(s)\n";
+  } else {
+    summary.set("module", model->moduleName());
+    summary.set(pointsKey, model->topology().numPoints());
+    summary.set("dofs", static_cast<long long>(model->topology().numPoints() * kDofsPerPoint));
+    summary.set("free_dofs", static_cast<long long>(model->dofSplit().numGlobalFree()));
+    summary.set("prescribed_dofs", static_cast<long long>(model->dofSplit().numGlobalPrescribed()));
+    modules << "  module  " << model->moduleName() << ": " << model->topology().numPoints() << " "
+            << pointsKey << ", " << model->dofSplit().numGlobalFree() << " free and "
+            << model->dofSplit().numGlobalPrescribed() << " prescribed dofs, " << comm->getSize()
+            << " rank(s)\n";
+  }
   int code = kExitSuccess;
   std::string message;
   try {
@@ -334,23 +400,55 @@ int SceneRunner::main(int argc, char** argv) {
     }
     return code;
   }
-  observer->finish();
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double T = 0, U = 0, W = 0, energyError = 0;
+  if (coupled) {
+    coupledObserver->finish();
+    T = coupledObserver->kineticEnergy();
+    U = coupledObserver->potentialEnergy();
+    W = coupledObserver->externalWork();
+    energyError = coupledObserver->maxRelativeEnergyError();
+  } else {
+    observer->finish();
+    T = observer->lastEnergies().kinetic;
+    U = observer->lastEnergies().potential;
+    W = observer->externalWork();
+    energyError = observer->maxRelativeEnergyError();
+  }
   if (own) {
     const auto& st = own->statistics();
     summary.set("steps", st.steps);
     summary.set("newton_iterations", st.newtonIterations);
     summary.set("max_newton_iterations_per_step", st.maxNewtonIterations);
+    if (st.partitionedIterations) {
+      summary.set("partitioned_iterations", st.partitionedIterations);
+      summary.set("max_partitioned_iterations_per_step", st.maxPartitionedIterations);
+    }
     if (st.timeStep > 0) summary.set("time_step", st.timeStep);
     if (st.criticalTimeStep > 0) summary.set("critical_time_step", st.criticalTimeStep);
     summary.set("final_time", st.finalTime);
     if (!st.lastResidualHistory.empty()) summary.set("last_residual_history", st.lastResidualHistory);
   }
-  summary.set("kinetic_energy", observer->lastEnergies().kinetic);
-  summary.set("potential_energy", observer->lastEnergies().potential);
-  summary.set("external_work", observer->externalWork());
-  summary.set("max_relative_energy_error", observer->maxRelativeEnergyError());
+  summary.set("kinetic_energy", T);
+  summary.set("potential_energy", U);
+  summary.set("external_work", W);
+  summary.set("max_relative_energy_error", energyError);
+  // The plot, from the tables just written (rank 0; a missing gnuplot is a note, not a failure).
+  std::string plotNote;
+  if (root && plot) {
+    if (!io::DisplacementPlot::available()) {
+      plotNote = "skipped: gnuplot not found (./tools/dev install installs it)";
+    } else {
+      try {
+        io::DisplacementPlot(outDir, scene->get<std::string>("Title")).write();
+        plotNote = "displacement.png";
+      } catch (const std::exception& e) {
+        plotNote = std::string("failed: ") + e.what();
+      }
+    }
+    summary.set("plot", plotNote);
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.set("wall_time_s", wall);
   summary.set("status", code == kExitSuccess ? "completed" : "stopped");
   if (code != kExitSuccess) summary.set("message", message);
@@ -358,22 +456,21 @@ int SceneRunner::main(int argc, char** argv) {
     summary.write(outDir + "/summary.json");
     std::ostream& os = code == kExitSuccess ? std::cout : std::cerr;
     os << "grainbridge: " << scene->get<std::string>("Title") << "\n"
-       << "  module  " << model->moduleName() << ": " << model->topology().numPoints()
-       << " " << pointsKey << ", " << model->dofSplit().numGlobalFree() << " free and "
-       << model->dofSplit().numGlobalPrescribed() << " prescribed dofs, " << comm->getSize()
-       << " rank(s)\n"
+       << modules.str()
        << "  solver  " << solverType << " (" << (own ? own->statistics().origin : "Piro") << ")";
+    if (coupled) os << ", " << solution;
     if (own) {
       const auto& st = own->statistics();
       os << ", " << st.steps << " steps";
       if (st.newtonIterations) os << ", " << st.newtonIterations << " Newton iterations";
+      if (st.partitionedIterations) os << ", " << st.partitionedIterations << " block iterations";
       if (st.criticalTimeStep > 0)
         os << "\n  critical time step " << std::setprecision(6) << st.criticalTimeStep
            << " s, time step " << st.timeStep << " s";
     }
-    os << "\n  energy  |T + U - W_ext - E_0| / max(T + U) = " << std::setprecision(3)
-       << observer->maxRelativeEnergyError() << "\n"
-       << "  outputs " << outDir << "/{" << tableName << ", energy.csv, summary.json}\n";
+    os << "\n  energy  |T + U - W_ext - E_0| / max(T + U) = " << std::setprecision(3) << energyError << "\n"
+       << "  outputs " << outDir << "/{" << tables << ", energy.csv, summary.json}\n";
+    if (plot) os << "  plot    " << plotNote << "\n";
     if (code != kExitSuccess) os << "grainbridge: run stopped: " << message << "\n";
   }
   return code;

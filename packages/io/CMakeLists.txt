@@ -1,11 +1,12 @@
 gb_add_package(NAME io
   SOURCES
     src/ChainOutputObserver.cpp
+    src/CoupledOutputObserver.cpp
     src/EnergyBalance.cpp
     src/PointTableWriter.cpp
     src/DisplacementPlot.cpp
     src/RunSummary.cpp
-  DEPENDS grainbridge::core)
+  DEPENDS grainbridge::core grainbridge::coupling)
 
 # tools/displacement.gp is the one gnuplot script of the displacement plot: DisplacementPlot embeds
 # it (as a raw string in a generated header, regenerated when the template changes) and

@@ -8,3 +8,4 @@ gb_add_unit_test(NAME coupling_calibration_test SOURCES ContinuumCalibrationTest
   DEPENDS grainbridge::coupling MPI_RANKS 1 2)
 gb_add_unit_test(NAME coupling_model_test SOURCES CoupledModelTest.cpp
   DEPENDS grainbridge::coupling MPI_RANKS 1 2)
+gb_add_unit_test(NAME coupling_patch_test SOURCES GhostForcePatchTest.cpp DEPENDS grainbridge::coupling)

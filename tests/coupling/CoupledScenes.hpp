@@ -26,6 +26,9 @@ struct CoupledSceneSpec {
   int ghostStartParticle = 6;       ///< b (Bridging Scale)
   double radius = 5.0e-4;
   double overlap = 0.0;             ///< Initial Overlap (Hertz needs > 0)
+  double kn = 1.0e7, kt = 4.0e6, kb = 1.0;  ///< Linear bond stiffnesses
+  double sectionRadius = 0.0;       ///< > 0: Circular section of this radius, else 1 mm x 1 mm
+  double kappa = 1.16e9;            ///< micropolar Kappa (Mu = 1.16e10)
   std::string deConditions;         ///< extra XML inside DE Boundary Conditions
   std::string feConditions;         ///< extra XML inside FE Boundary Conditions
 };
@@ -51,6 +54,9 @@ inline Teuchos::RCP<Teuchos::ParameterList> coupledScene(const CoupledSceneSpec&
       << "<Parameter name=\"Poisson's Ratio\" type=\"double\" value=\"0.25\"/>"
       << "<ParameterList name=\"Bond\"><Parameter name=\"Law\" type=\"string\" value=\"" << s.law
       << "\"/><Parameter name=\"Initial Overlap\" type=\"double\" value=\"" << s.overlap << "\"/>"
+      << "<Parameter name=\"Normal Stiffness\" type=\"double\" value=\"" << s.kn << "\"/>"
+      << "<Parameter name=\"Tangential Stiffness\" type=\"double\" value=\"" << s.kt << "\"/>"
+      << "<Parameter name=\"Bending Stiffness\" type=\"double\" value=\"" << s.kb << "\"/>"
       << "</ParameterList>"
       << "<ParameterList name=\"Boundary Conditions\">" << s.deConditions << "</ParameterList>"
       << "</ParameterList>"
@@ -60,16 +66,20 @@ inline Teuchos::RCP<Teuchos::ParameterList> coupledScene(const CoupledSceneSpec&
       << "<Parameter name=\"Elastic Constants\" type=\"string\" value=\"Lame\"/>"
       << "<Parameter name=\"Lambda\" type=\"double\" value=\"1.16e10\"/>"
       << "<Parameter name=\"Mu\" type=\"double\" value=\"1.16e10\"/>"
-      << "<Parameter name=\"Kappa\" type=\"double\" value=\"1.16e9\"/>"
+      << "<Parameter name=\"Kappa\" type=\"double\" value=\"" << s.kappa << "\"/>"
       << "<Parameter name=\"Gamma\" type=\"double\" value=\"2900.0\"/>"
       << "<Parameter name=\"Density\" type=\"double\" value=\"2650.0\"/>"
       << "<Parameter name=\"Micro-Inertia\" type=\"double\" value=\"1.0e-7\"/>"
       << "</ParameterList>"
-      << "<ParameterList name=\"Cross Section\">"
-      << "<Parameter name=\"Shape\" type=\"string\" value=\"Rectangular\"/>"
-      << "<Parameter name=\"Width\" type=\"double\" value=\"1.0e-3\"/>"
-      << "<Parameter name=\"Height\" type=\"double\" value=\"1.0e-3\"/>"
-      << "</ParameterList>"
+      << "<ParameterList name=\"Cross Section\">";
+  if (s.sectionRadius > 0.0)
+    xml << "<Parameter name=\"Shape\" type=\"string\" value=\"Circular\"/>"
+        << "<Parameter name=\"Radius\" type=\"double\" value=\"" << s.sectionRadius << "\"/>";
+  else
+    xml << "<Parameter name=\"Shape\" type=\"string\" value=\"Rectangular\"/>"
+        << "<Parameter name=\"Width\" type=\"double\" value=\"1.0e-3\"/>"
+        << "<Parameter name=\"Height\" type=\"double\" value=\"1.0e-3\"/>";
+  xml << "</ParameterList>"
       << "<ParameterList name=\"Mesh\">"
       << "<Parameter name=\"Start\" type=\"double\" value=\"" << x0 << "\"/>"
       << "<Parameter name=\"End\" type=\"double\" value=\"" << x1 << "\"/>"

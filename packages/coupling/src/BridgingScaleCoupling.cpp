@@ -1,5 +1,7 @@
 #include "grainbridge/coupling/BridgingScaleCoupling.hpp"
 
+#include <algorithm>
+
 #include "grainbridge/coupling/BridgingScaleProjection.hpp"
 #include "grainbridge/coupling/GhostParticleInterpolation.hpp"
 #include "grainbridge/coupling/PartitionWeights.hpp"
@@ -7,9 +9,11 @@
 namespace grainbridge::coupling {
 
 BridgingScaleCoupling::BridgingScaleCoupling(Teuchos::ParameterList& coupling)
-    : regions_(coupling.sublist("Regions")),
-      partition_(EnergyPartition::create(coupling.sublist("Energy Partition"),
-                                         regions_.ghostStart(), regions_.ghostEnd())) {}
+    : regions_(coupling.sublist("Regions")) {
+  // Validated (and defaults filled in) here, instantiated once the nodes are known.
+  EnergyPartition::create(coupling.sublist("Energy Partition"), regions_.ghostStart(), regions_.ghostEnd());
+  partitionList_ = coupling.sublist("Energy Partition");
+}
 
 CouplingLayout BridgingScaleCoupling::layout(const CoupledGeometry& g) const {
   const OverlapRegions::Roles roles = regions_.classify(g.particleX, g.nodeX);
@@ -28,7 +32,19 @@ CouplingLayout BridgingScaleCoupling::layout(const CoupledGeometry& g) const {
                                                   g.particleX, g.particleMass, g.particleDofMap,
                                                   g.nodeX, g.nodeDofMap)
                               .matrix();
-  const PartitionWeights w = PartitionWeights::compute(partition_, g.particleX, g.nodeX);
+  double bPrime = regions_.ghostStart();
+  for (double x : g.nodeX)
+    if (x > regions_.ghostStart()) {
+      bPrime = std::min(x, regions_.ghostEnd());
+      break;
+    }
+  Teuchos::ParameterList partitionList = partitionList_;
+  const double c = regions_.ghostEnd();
+  // No free node inside the ghost overlap: the energy passes from particles to continuum at c.
+  const EnergyPartition partition =
+      c > bPrime ? EnergyPartition::create(partitionList, bPrime, c)
+                 : EnergyPartition(EnergyPartition::Ramp::Linear, c, c + 1e-12 * std::max(1e-3, std::abs(c)));
+  const PartitionWeights w = PartitionWeights::compute(partition, g.particleX, g.nodeX);
   layout.bondWeights = w.bonds;
   layout.particleWeights = w.particles;
   layout.elementWeights = w.elements;

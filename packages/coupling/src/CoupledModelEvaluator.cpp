@@ -15,6 +15,7 @@
 
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/coupling/ContinuumCalibration.hpp"
 #include "grainbridge/coupling/CouplingStrategyFactory.hpp"
 #include "grainbridge/coupling/EnergyPartition.hpp"
 #include "grainbridge/coupling/OverlapRegions.hpp"
@@ -73,9 +74,7 @@ Teuchos::RCP<const Teuchos::ParameterList> CoupledModelEvaluator::getValidParame
   Teuchos::setStringToIntegralParameter<int>(
       "Strategy", "Bridging Scale", "How the particles and the continuum are coupled",
       Teuchos::Array<std::string>(names.begin(), names.end()), valid.get());
-  Teuchos::setStringToIntegralParameter<int>(
-      "Continuum Calibration", "None", "Which continuum parameters the coupled model uses",
-      Teuchos::tuple<std::string>("None", "Volume Fraction", "Homogenized"), valid.get());
+  ContinuumCalibration::addValidParameter(*valid);
   Teuchos::setStringToIntegralParameter<int>(
       "Solution", "Monolithic", "Solve both blocks together (NOX) or by block iterations",
       Teuchos::tuple<std::string>("Monolithic", "Partitioned"), valid.get());
@@ -96,7 +95,11 @@ CoupledModelEvaluator::CoupledModelEvaluator(Teuchos::ParameterList& deList,
                                              const RCP<const Comm>& comm) {
   validateAndSetDefaults(coupling, *getValidParameters());
   const dem::ParticleChainModel de0(deList, comm);
-  const micropolar::MicropolarBeamModel fe0(feList, comm);
+  // The continuum's constants as the scene gives them, scaled, or homogenized from the chain
+  // (docs/theory/calibration.md).
+  Teuchos::ParameterList calibrated = ContinuumCalibration::calibrate(
+      coupling.get<std::string>(ContinuumCalibration::parameterName()), deList, feList);
+  const micropolar::MicropolarBeamModel fe0(calibrated, comm);
 
   CoupledGeometry g;
   const long long np = de0.topology().numPoints(), nn = fe0.topology().numPoints();
@@ -460,6 +463,31 @@ void CoupledModelEvaluator::moduleStates(const Thyra::VectorBase<double>& x,
   affineStates(tpetraOf(x).get(), t, lambda, 0, *particles.q, *nodes.q);
   affineStates(xDot ? tpetraOf(*xDot).get() : nullptr, t, lambda, 1, *particles.v, *nodes.v);
   affineStates(xDotDot ? tpetraOf(*xDotDot).get() : nullptr, t, lambda, 2, *particles.a, *nodes.a);
+}
+
+void CoupledModelEvaluator::restrictToUnknowns(const Vector& q, const Vector& d,
+                                               Thyra::VectorBase<double>& x) const {
+  const RCP<Vector> xt = Extract::getTpetraVector(Teuchos::rcpFromRef(x));
+  auto xv = xt->getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (size_t i = 0; i < xv.extent(0); ++i) xv(i, 0) = 0.0;
+  for (const auto* part : {&deIdentity_, &feIdentity_}) {
+    const Vector& z = part == &deIdentity_ ? q : d;
+    auto zv = z.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (const auto& [moduleGid, xGid] : *part)
+      xv(xMap_->getLocalElement(xGid), 0) = zv(z.getMap()->getLocalElement(moduleGid), 0);
+  }
+}
+
+double CoupledModelEvaluator::constraintEnergy(const Thyra::VectorBase<double>& x, double t,
+                                              double lambda) const {
+  if (is_null(CB_) || layout_.enforcement != CouplingLayout::Enforcement::Penalty) return 0.0;
+  Vector q(de_.model->dofSplit().freeMap()), d(fe_.model->dofSplit().freeMap());
+  affineStates(tpetraOf(x).get(), t, lambda, 0, q, d);
+  Vector cQ(lambdaMap_), cD(lambdaMap_);
+  layout_.constraintParticles->apply(q, cQ);
+  layout_.constraintNodes->apply(d, cD);
+  cQ.update(1.0, cD, 1.0);
+  return 0.5 * scale_ * cQ.dot(cQ);
 }
 
 void CoupledModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,

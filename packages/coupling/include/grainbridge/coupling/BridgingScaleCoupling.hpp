@@ -13,7 +13,10 @@ namespace grainbridge::coupling {
 /// \brief Coupling -> Strategy = "Bridging Scale" (Fig. 4).
 ///
 /// Reads Coupling -> Regions (OverlapRegions: a, b, c) and Coupling -> Energy Partition
-/// (EnergyPartition over the ghost overlap (b, c]). Ghost particles (b, c] follow N d
+/// (EnergyPartition over [b', c], b' the first node beyond b: the element between the last driven
+/// node b and b' carries no continuum energy, so that node b, which the projection spreads over
+/// the particles of B-hat, receives no unbalanced force in a uniform state; see
+/// docs/theory/coupling.md, "ghost forces"). Ghost particles (b, c] follow N d
 /// (GhostParticleInterpolation), the nodes of [a, b] follow P q (BridgingScaleProjection of the
 /// particles of [a, b]). No constraint remains: the unknowns are the free particles Q and the free
 /// nodes D, and the equations of motion are those of the energy (28)-(29) with the chain rule
@@ -26,7 +29,7 @@ class BridgingScaleCoupling final : public CouplingStrategy {
 
  private:
   OverlapRegions regions_;
-  EnergyPartition partition_;
+  Teuchos::ParameterList partitionList_;  ///< validated Coupling -> Energy Partition
 };
 
 }  // namespace grainbridge::coupling

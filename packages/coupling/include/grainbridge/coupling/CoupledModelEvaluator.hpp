@@ -65,6 +65,14 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> 
                     const Thyra::VectorBase<double>* xDotDot, double t, double loadFactor,
                     ModuleState& particles, ModuleState& nodes) const;
 
+  /// x of the module states \p q (particles) and \p d (nodes), on the modules' all-dof maps:
+  /// the values of the free dofs, multipliers 0 (the inverse of moduleStates() on states that
+  /// satisfy the coupling).
+  void restrictToUnknowns(const Vector& q, const Vector& d, Thyra::VectorBase<double>& x) const;
+
+  /// Energy stored in the penalty constraint, 1/2 s |C z + c|^2 (0 for other enforcements).
+  double constraintEnergy(const Thyra::VectorBase<double>& x, double t, double loadFactor) const;
+
   /// The weighted modules (every dof free): their evaluateFields() gives the point fields.
   const MechanicsModelEvaluator& particleModule() const { return *de_.model; }
   const MechanicsModelEvaluator& continuumModule() const { return *fe_.model; }

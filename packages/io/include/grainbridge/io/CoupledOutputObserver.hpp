@@ -1,0 +1,70 @@
+#pragma once
+/// \file CoupledOutputObserver.hpp
+/// \brief Writes both point tables and the energy balance of a coupled run.
+
+#include <fstream>
+#include <string>
+
+#include <Piro_ObserverBase.hpp>
+
+#include "grainbridge/coupling/CoupledModelEvaluator.hpp"
+#include "grainbridge/io/EnergyBalance.hpp"
+#include "grainbridge/io/PointTableWriter.hpp"
+
+namespace grainbridge::io {
+
+/// \brief Piro observer of a coupled model.
+///
+/// Every Output Interval steps (and at the end, see finish()) rank 0 appends
+///  - to particles.csv and nodes.csv: every particle and node (ghost particles with role ghost,
+///    nodes driven by the particles or held by a condition with role prescribed);
+///  - to energy.csv: step,time,kinetic,potential,external_work,total (the coupled system: the
+///    weighted energies of both modules, eqs. 28-29, plus the penalty energy), then the parts
+///    kinetic_de,potential_de,kinetic_fe,potential_fe (weighted), overlap_de,overlap_fe (the
+///    weighted potential of the bonds and elements whose weight lies strictly between 0 and 1)
+///    and constraint (the penalty energy).
+/// The external work counts the loads and the reactions of the dofs held by Displacement
+/// conditions; the forces between the models are internal.
+class CoupledOutputObserver : public Piro::ObserverBase<double> {
+ public:
+  CoupledOutputObserver(Teuchos::RCP<const coupling::CoupledModelEvaluator> model,
+                        const std::string& directory, int interval);
+
+  using Piro::ObserverBase<double>::observeSolution;
+  void observeSolution(const Thyra::VectorBase<double>& x) override;
+  void observeSolution(const Thyra::VectorBase<double>& x, double t) override;
+  void observeSolution(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                       double t) override;
+  void observeSolution(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                       const Thyra::VectorBase<double>& xDotDot, double t) override;
+
+  /// Writes the last observed step if the interval skipped it, and flushes the files.
+  void finish();
+
+  long long stepsObserved() const { return step_ + 1; }
+  double kineticEnergy() const { return last_.kinetic; }
+  double potentialEnergy() const { return last_.potential; }
+  double externalWork() const { return balance_.externalWork(); }
+  double maxRelativeEnergyError() const { return balance_.maxRelativeError(); }
+
+ private:
+  struct Step {
+    ChainFields particles, nodes;
+    double kinetic = 0, potential = 0, overlapDE = 0, overlapFE = 0, constraint = 0;
+  };
+  void write(const Step& s, double t);
+  /// Weighted potential of the cells of a module whose weight is strictly between 0 and 1.
+  static double overlapEnergy(const MechanicsModelEvaluator& module, const Vector& q);
+
+  Teuchos::RCP<const coupling::CoupledModelEvaluator> model_;
+  int interval_;
+  std::string directory_;
+  PointTableWriter particles_, nodes_;
+  std::ofstream energy_;
+  EnergyBalance balance_;
+  long long step_ = -1, lastWritten_ = -1;
+  double lastTime_ = 0.0;
+  Step last_;
+};
+
+}  // namespace grainbridge::io

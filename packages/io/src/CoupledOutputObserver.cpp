@@ -1,0 +1,132 @@
+#include "grainbridge/io/CoupledOutputObserver.hpp"
+
+#include <iomanip>
+
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Thyra_VectorStdOps.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/coupling/WeightedCellKernel.hpp"
+
+namespace grainbridge::io {
+namespace {
+
+RCP<const Thyra::VectorBase<double>> thyraOf(const RCP<Vector>& v) {
+  return Thyra::createConstVector<double, LO, GO, Node>(v);
+}
+
+/// f_ext on every dof, the reaction M a + f_int on the dofs held by a condition.
+template <class Held>
+RCP<const Vector> environmentForce(const ChainFields& f, Held held) {
+  auto F = rcp(new Vector(*f.external, Teuchos::Copy));
+  auto Fv = F->getLocalViewHost(Tpetra::Access::ReadWrite);
+  auto in = f.inertia->getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto fi = f.internal->getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t i = 0; i < Fv.extent(0); ++i)
+    if (held(static_cast<LO>(i))) Fv(i, 0) = in(i, 0) + fi(i, 0);
+  return F;
+}
+
+}  // namespace
+
+CoupledOutputObserver::CoupledOutputObserver(Teuchos::RCP<const coupling::CoupledModelEvaluator> model,
+                                             const std::string& directory, int interval)
+    : model_(std::move(model)),
+      interval_(std::max(1, interval)),
+      directory_(directory),
+      particles_(model_->particleModule().topology(), model_->particleModule().kernel(), directory,
+                 {"particles.csv", {"qx", "qy", "omega"}, {"fx", "fy", "moment"}},
+                 model_->particleRoles()),
+      nodes_(model_->continuumModule().topology(), model_->continuumModule().kernel(), directory,
+             {"nodes.csv", {"u", "v", "theta"}, {"fu", "fv", "ftheta"}}, model_->nodeRoles()) {}
+
+void CoupledOutputObserver::observeSolution(const Thyra::VectorBase<double>& x) {
+  observeSolution(x, lastTime_);
+}
+
+void CoupledOutputObserver::observeSolution(const Thyra::VectorBase<double>& x, double t) {
+  auto zero = x.clone_v();
+  Thyra::assign(zero.ptr(), 0.0);
+  observeSolution(x, *zero, *zero, t);
+}
+
+void CoupledOutputObserver::observeSolution(const Thyra::VectorBase<double>& x,
+                                            const Thyra::VectorBase<double>& xDot, double t) {
+  auto zero = x.clone_v();
+  Thyra::assign(zero.ptr(), 0.0);
+  observeSolution(x, xDot, *zero, t);
+}
+
+void CoupledOutputObserver::observeSolution(const Thyra::VectorBase<double>& x,
+                                            const Thyra::VectorBase<double>& xDot,
+                                            const Thyra::VectorBase<double>& xDotDot, double t) {
+  coupling::CoupledModelEvaluator::ModuleState de, fe;
+  model_->moduleStates(x, &xDot, &xDotDot, t, 1.0, de, fe);
+  Step s;
+  const auto fields = [&](const MechanicsModelEvaluator& m, const coupling::CoupledModelEvaluator::ModuleState& z) {
+    return m.evaluateFields(*thyraOf(z.q), thyraOf(z.v).get(), thyraOf(z.a).get(), t);
+  };
+  s.particles = fields(model_->particleModule(), de);
+  s.nodes = fields(model_->continuumModule(), fe);
+  s.constraint = model_->constraintEnergy(x, t, 1.0);
+  s.kinetic = s.particles.energies.kinetic + s.nodes.energies.kinetic;
+  s.potential = s.particles.energies.potential + s.nodes.energies.potential + s.constraint;
+  s.overlapDE = overlapEnergy(model_->particleModule(), *s.particles.q);
+  s.overlapFE = overlapEnergy(model_->continuumModule(), *s.nodes.q);
+  ++step_;
+  balance_.update({s.particles.q, s.nodes.q},
+                  {environmentForce(s.particles, [&](LO i) { return model_->particleDofHeld(i); }),
+                   environmentForce(s.nodes, [&](LO i) { return model_->nodeDofHeld(i); })},
+                  s.kinetic + s.potential);
+  last_ = s;
+  lastTime_ = t;
+  if (step_ % interval_ == 0) write(s, t);
+}
+
+double CoupledOutputObserver::overlapEnergy(const MechanicsModelEvaluator& module, const Vector& q) {
+  const auto& kernel = dynamic_cast<const coupling::WeightedCellKernel&>(module.kernel());
+  const ChainTopology& topo = module.topology();
+  auto root = gatherToRoot(topo, q);
+  double energy = 0.0;
+  if (topo.comm()->getRank() == 0) {
+    auto qv = root->getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (long long c = 0; c < topo.numCells(); ++c) {
+      const double w = kernel.cellWeight(c);
+      if (!(w > 0.0 && w < 1.0)) continue;
+      double e = 0.0;
+      kernel.evaluateCell(c, &qv(c * kDofsPerPoint, 0), &e, nullptr, nullptr);
+      energy += e;
+    }
+  }
+  return energy;  // meaningful on rank 0, which writes it
+}
+
+void CoupledOutputObserver::write(const Step& s, double t) {
+  lastWritten_ = step_;
+  particles_.write(step_, t, *s.particles.q, *s.particles.internal);
+  nodes_.write(step_, t, *s.nodes.q, *s.nodes.internal);
+  if (model_->particleModule().topology().comm()->getRank() != 0) return;
+  if (!energy_.is_open()) {
+    energy_.open(directory_ + "/energy.csv");
+    if (!energy_) throw RunError("cannot write into output directory " + directory_);
+    energy_ << "step,time,kinetic,potential,external_work,total,kinetic_de,potential_de,"
+               "kinetic_fe,potential_fe,overlap_de,overlap_fe,constraint\n"
+            << std::setprecision(17);
+  }
+  const double W = balance_.externalWork();
+  energy_ << step_ << ',' << t << ',' << s.kinetic << ',' << s.potential << ',' << W << ','
+          << s.kinetic + s.potential - W << ',' << s.particles.energies.kinetic << ','
+          << s.particles.energies.potential << ',' << s.nodes.energies.kinetic << ','
+          << s.nodes.energies.potential << ',' << s.overlapDE << ',' << s.overlapFE << ','
+          << s.constraint << '\n';
+}
+
+void CoupledOutputObserver::finish() {
+  if (step_ >= 0 && lastWritten_ != step_) write(last_, lastTime_);
+  particles_.flush();
+  nodes_.flush();
+  if (energy_.is_open()) energy_.flush();
+}
+
+}  // namespace grainbridge::io
