@@ -9,6 +9,7 @@ gb_add_package(NAME solvers
     src/NewtonConvergenceTest.cpp
     src/NewtonLog.cpp
     src/NoxConfiguration.cpp
+    src/PartitionedSolver.cpp
     src/PiroStyleSolver.cpp
     src/SolverFactory.cpp
   DEPENDS grainbridge::core)

@@ -1,2 +1,4 @@
 gb_add_unit_test(NAME solvers_test SOURCES SolverTest.cpp
   DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2)
+gb_add_unit_test(NAME solvers_partitioned_test SOURCES PartitionedSolverTest.cpp
+  DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2)

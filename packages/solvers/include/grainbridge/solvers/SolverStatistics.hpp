@@ -14,10 +14,13 @@ struct SolverStatistics {
   long long steps = 0;               ///< load or time steps taken
   long long newtonIterations = 0;    ///< summed over all steps
   long long maxNewtonIterations = 0; ///< of any single step
+  long long partitionedIterations = 0;    ///< PartitionedSolver: outer iterations, all steps
+  long long maxPartitionedIterations = 0; ///< PartitionedSolver: outer iterations of any step
   double timeStep = 0.0;             ///< transient solvers: the step used
   double criticalTimeStep = 0.0;     ///< explicit solvers: 2 / omega_max of the initial state
   double finalTime = 0.0;
-  /// Residual norm ||f|| before and after every Newton iteration of the last solve.
+  /// Residual norm ||f|| before and after every Newton iteration of the last solve
+  /// (PartitionedSolver: at the start of the last load step and after each outer iteration).
   std::vector<double> lastResidualHistory;
 };
 
