@@ -11,6 +11,12 @@
      shear and curvature carry the chain's energy. Swap the strategy or the calibration with e.g.
        grainbridge input/coupled_axial_bridging_scale.xml \-\-set "Coupling/Strategy=Interface"
      (see docs/scenes.md). -->
+<!-- Physics check (tests/driver/run_scene.py): with the homogenized continuum the coupled bar is
+     one uniform bar of EA = k_n d, k_n = 2 E* sqrt(R* delta0) = 3.4585e5 N/m, so u(x) = F x / (k_n d):
+     particle 3 (x = 3d) u = 3 F / k_n, the end node (x = 12d) u = 12 F / k_n. The Hertz law's
+     stiffening under the load (dn / delta0 = 6e-4) changes this by ~2e-4; allowed 1e-3. -->
+<!-- check: particles.csv id=3 qx = -8.674401636852634e-10 within 1e-3 -->
+<!-- check: nodes.csv id=-1 u = -3.4697606547410535e-09 within 1e-3 -->
 <ParameterList name="grainbridge">
   <Parameter name="Title" type="string" value="Seed Fig. 5, axial: bridging scale coupling of 11 grains and 4 elements"/>
 
@@ -60,7 +66,7 @@
         <Parameter name="Components" type="Array(string)" value="{x}"/>
         <ParameterList name="Function">
           <Parameter name="Type" type="string" value="Ramp"/>
-          <Parameter name="Value" type="double" value="-0.5"/>       <!-- N, compression -->
+          <Parameter name="Value" type="double" value="-1.0e-4"/>    <!-- N: 1e-3 of the glue preload, nearly linear -->
           <Parameter name="Ramp Time" type="double" value="1.0"/>
         </ParameterList>
       </ParameterList>

@@ -1,5 +1,7 @@
-// Bridging-scale projection D-hat = P Q: recovers any FE field exactly, satisfies the
-// mass-weighted normal equations for fields outside the FE space (checked independently here),
+// Bridging-scale projection D-hat = P Q: recovers any field of the element interpolation exactly
+// (hats for u and theta, hats plus the shear-free term (h/2) xi (1 - xi) (theta_a - theta_b) for
+// v, written out independently here), satisfies the mass-weighted normal equations for fields
+// outside it (checked independently here),
 // and refuses prescribed nodes the particles cannot determine; on 1 and 2 ranks.
 #include <gtest/gtest.h>
 
@@ -40,6 +42,19 @@ double hat(const std::vector<double>& nodes, long long a, double x) {
   return e == a ? wl : (e + 1 == a ? wr : 0.0);
 }
 
+/// Weight of dof j of node a in component k of the element interpolation at x (independent of the
+/// code under test: hats, and for v the shear-free quadratic term in the rotations).
+double interpolation(const std::vector<double>& nodes, int k, long long a, int j, double x) {
+  long long e;
+  double wl, wr;
+  if (!coupling::GhostParticleInterpolation::locate(nodes, x, e, wl, wr)) return 0.0;
+  if (a != e && a != e + 1) return 0.0;
+  const double h = nodes[e + 1] - nodes[e], hatA = a == e ? wl : wr;
+  if (j == k) return hatA;
+  if (k == 1 && j == 2) return (a == e ? 0.5 : -0.5) * h * wl * wr;
+  return 0.0;
+}
+
 /// Particle dofs q_k(alpha) = f_k(x_alpha) as a DE all-dof vector.
 template <class F>
 Vector particleField(const ChainTopology& de, const OverlapFixture& s, F f) {
@@ -64,7 +79,8 @@ TEST(BridgingScaleProjection, RecoversAnyFieldOfTheFiniteElementSpace) {
   auto nodal = [](int k, long long a) { return (k + 1) * 1e-6 * std::cos(1.0 + a + 2.0 * k); };
   Vector q = particleField(de, s, [&](int k, double x) {
     double v = 0.0;
-    for (long long a = 0; a < 6; ++a) v += hat(s.nodes, a, x) * nodal(k, a);
+    for (long long a = 0; a < 6; ++a)
+      for (int j = 0; j < 3; ++j) v += interpolation(s.nodes, k, a, j, x) * nodal(j, a);
     return v;
   });
   Vector d(P.rowMap());
@@ -74,8 +90,9 @@ TEST(BridgingScaleProjection, RecoversAnyFieldOfTheFiniteElementSpace) {
   auto v = d.getLocalViewHost(Tpetra::Access::ReadOnly);
   for (size_t i = 0; i < v.extent(0); ++i) {
     const GO g = P.rowMap()->getGlobalElement(static_cast<LO>(i));
-    // A dense Cholesky solve of a 3x3 normal matrix: round-off ~ cond * eps.
-    EXPECT_NEAR(v(i, 0), nodal(g % 3, g / 3), 1e-12 * 3e-6) << "dof " << g;
+    // A dense Cholesky solve of a 9x9 normal matrix whose rotation rows carry the tiny rotational
+    // masses (m_omega / m ~ 2.5e-8): round-off ~ cond * eps of the values.
+    EXPECT_NEAR(v(i, 0), nodal(g % 3, g / 3), 1e-9 * 3e-6) << "dof " << g;
   }
 }
 
@@ -90,19 +107,22 @@ TEST(BridgingScaleProjection, SatisfiesTheMassWeightedNormalEquations) {
   Vector q = particleField(de, s, f);
   Vector d(P.rowMap());
   P.apply(q, d);
-  const auto dAll = test::gatherAll(d);  // ordered by row gid: 3 a + k for a = 0, 1, 2
-  for (int k = 0; k < 3; ++k)
-    for (long long a : s.prescribed) {
-      // sum_s m_s N_a(x_s) (q_s - sum_b N_b(x_s) d_b) = 0, evaluated here independently.
+  const auto dAll = test::gatherAll(d);  // ordered by row gid: 3 a + j for a = 0, 1, 2
+  for (long long a : s.prescribed)
+    for (int j = 0; j < 3; ++j) {
+      // sum_s sum_k m_k N_k,(a,j)(x_s) (q_k(x_s) - sum_(b,i) N_k,(b,i)(x_s) d_(b,i)) = 0,
+      // evaluated here independently.
       double r = 0.0, scale = 0.0;
-      for (long long p : s.projection) {
-        const double x = s.particles[p], m = s.masses[3 * p + k];
-        double fit = 0.0;
-        for (long long b : s.prescribed) fit += hat(s.nodes, b, x) * dAll[3 * b + k];
-        r += m * hat(s.nodes, a, x) * (f(k, x) - fit);
-        scale += m * hat(s.nodes, a, x) * std::abs(f(k, x));
-      }
-      EXPECT_NEAR(r, 0.0, 1e-12 * scale) << "component " << k << " node " << a;
+      for (long long p : s.projection)
+        for (int k = 0; k < 3; ++k) {
+          const double x = s.particles[p], m = s.masses[3 * p + k], w = interpolation(s.nodes, k, a, j, x);
+          double fit = 0.0;
+          for (long long b : s.prescribed)
+            for (int i = 0; i < 3; ++i) fit += interpolation(s.nodes, k, b, i, x) * dAll[3 * b + i];
+          r += m * w * (f(k, x) - fit);
+          scale += m * std::abs(w) * std::abs(f(k, x));
+        }
+      EXPECT_NEAR(r, 0.0, 1e-10 * scale) << "dof " << j << " of node " << a;
     }
 }
 

@@ -278,13 +278,14 @@ TEST(GhostForcePatch, ElementsOfOneSpacing) {
 }
 
 TEST(GhostForcePatch, SeedLayoutElementsOfTwoSpacings) {
-  // Elements of two spacings: rigid motions and uniform stretch pass for Bridging Scale and
-  // Interface. Curvature and linear shear are not exactly represented by linear ghost
-  // interpolation inside an element (and Arlequin's nodal multipliers cannot absorb the
-  // blending's ghost forces there): those are reported, not asserted.
+  // Elements of two spacings: rigid motions, uniform stretch and uniform curvature pass for
+  // Bridging Scale and Interface. The chain's linear-shear state is not an element state here
+  // (a two-spacing element integrates the rotation over the middle particle differently), and
+  // Arlequin's nodal multipliers cannot absorb the blending's ghost forces between nodes: those
+  // are reported, not asserted.
   const auto table = ghostForceTable(patchSpec(), "seed layout (h = 2d, Fig. 4)");
   for (const auto& [key, g] : table) {
-    const bool linearState = key.find("rigid") != std::string::npos || key.find("stretch") != std::string::npos;
+    const bool linearState = key.find("linear shear") == std::string::npos;
     const bool strategy = key.rfind("Bridging Scale", 0) == 0 || key.rfind("Interface", 0) == 0;
     if (exact(key) && linearState && strategy) {
       EXPECT_GE(g, 0.0) << key;

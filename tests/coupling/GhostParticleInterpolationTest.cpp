@@ -49,9 +49,10 @@ TEST(GhostParticleInterpolation, ReproducesLinearFieldsExactly) {
   GhostParticleInterpolation N(l.ghosts, l.particles, de.ownedDofMap(), l.nodes, fe.ownedDofMap());
   EXPECT_EQ(N.rowMap()->getGlobalNumElements(), 3 * l.ghosts.size());
 
-  // u = 1e-6 + 2e-4 x, v = -3e-7 + 5e-5 x, theta = 4e-3 - 0.1 x: in the FE space, so eq. (25)
-  // must give them at every ghost centroid up to round-off.
-  const double c0[3] = {1e-6, -3e-7, 4e-3}, c1[3] = {2e-4, 5e-5, -0.1};
+  // u = 1e-6 + 2e-4 x, v = -3e-7 + 5e-5 x, theta = 4e-3 (stretch and a rigid motion with shear):
+  // linear fields with equal nodal rotations, so eq. (25) must give them at every ghost centroid
+  // up to round-off (the shear-free term vanishes).
+  const double c0[3] = {1e-6, -3e-7, 4e-3}, c1[3] = {2e-4, 5e-5, 0.0};
   Vector d(fe.ownedDofMap()), q(N.rowMap());
   {
     auto v = d.getLocalViewHost(Tpetra::Access::OverwriteAll);
@@ -68,6 +69,35 @@ TEST(GhostParticleInterpolation, ReproducesLinearFieldsExactly) {
     const double exact = c0[g % 3] + c1[g % 3] * x;
     // Round-off relative to the size of the field's terms (a component may cross zero).
     const double scale = std::abs(c0[g % 3]) + std::abs(c1[g % 3]) * l.nodes.back();
+    EXPECT_NEAR(v(i, 0), exact, 1e-14 * scale) << "dof " << g;
+  }
+}
+
+TEST(GhostParticleInterpolation, FollowsUniformCurvatureWithoutShear) {
+  // theta = kappa x, v = kappa x^2 / 2 (a bent beam without shear): nodal values in, the ghosts
+  // must get the same parabola (not its chords), so that ghost bonds do not slip.
+  auto comm = Tpetra::getDefaultComm();
+  const Layout l = layout();
+  ChainTopology de(static_cast<long long>(l.particles.size()), comm);
+  ChainTopology fe(static_cast<long long>(l.nodes.size()), comm);
+  GhostParticleInterpolation N(l.ghosts, l.particles, de.ownedDofMap(), l.nodes, fe.ownedDofMap());
+  const double kappa = 3.0;  // 1/m
+  Vector d(fe.ownedDofMap()), q(N.rowMap());
+  {
+    auto v = d.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t i = 0; i < v.extent(0); ++i) {
+      const GO g = fe.ownedDofMap()->getGlobalElement(static_cast<LO>(i));
+      const double x = l.nodes[g / 3];
+      v(i, 0) = g % 3 == 0 ? 0.0 : g % 3 == 1 ? 0.5 * kappa * x * x : kappa * x;
+    }
+  }
+  N.apply(d, q);
+  auto v = q.getLocalViewHost(Tpetra::Access::ReadOnly);
+  const double scale = kappa * l.nodes.back() * l.nodes.back();
+  for (size_t i = 0; i < v.extent(0); ++i) {
+    const GO g = N.rowMap()->getGlobalElement(static_cast<LO>(i));
+    const double x = l.particles[g / 3];
+    const double exact = g % 3 == 0 ? 0.0 : g % 3 == 1 ? 0.5 * kappa * x * x : kappa * x;
     EXPECT_NEAR(v(i, 0), exact, 1e-14 * scale) << "dof " << g;
   }
 }

@@ -3,7 +3,10 @@
 
   run_scene.py EXE SCENE OUTDIR            the scene runs (exit 0) and writes complete outputs, and
                                            every '<!-- check: KEY < VALUE -->' of the scene holds
-                                           for summary.json (a physics expectation of the scene)
+                                           for summary.json (a physics expectation of the scene),
+                                           every '<!-- check: FILE id=ID COLUMN = VALUE within REL -->'
+                                           for the last step of FILE (|got - VALUE| <= REL |VALUE|;
+                                           ID < 0 counts from the last point)
   run_scene.py EXE SCENE OUTDIR --bad      the scene is refused: exit 2, a message containing
                                            every '<!-- expect: TEXT -->' of the scene, no outputs
   run_scene.py EXE SCENE OUTDIR --stops     the run starts and stops: exit 3, a message containing
@@ -46,12 +49,13 @@ def run(cmd):
     return p.returncode, p.stdout + p.stderr
 
 
-def point_table(outdir):
-    """The module's point table: particles.csv (DE) or nodes.csv (FE)."""
-    for name, header in (("particles.csv", PARTICLES_HEADER), ("nodes.csv", NODES_HEADER)):
-        if os.path.exists(os.path.join(outdir, name)):
-            return name, header
-    fail(f"{outdir} holds neither particles.csv nor nodes.csv")
+def point_tables(outdir):
+    """The point tables of the run: particles.csv (DE), nodes.csv (FE), or both (coupled)."""
+    found = [(name, header) for name, header in (("particles.csv", PARTICLES_HEADER), ("nodes.csv", NODES_HEADER))
+             if os.path.exists(os.path.join(outdir, name))]
+    if not found:
+        fail(f"{outdir} holds neither particles.csv nor nodes.csv")
+    return found
 
 
 def run_expecting(exe, scene, outdir, expected_code):
@@ -64,13 +68,14 @@ def run_expecting(exe, scene, outdir, expected_code):
 
 
 def check_outputs(outdir, status="completed"):
-    for name, header in (point_table(outdir), ("energy.csv", ENERGY_HEADER)):
+    for name, header in point_tables(outdir) + [("energy.csv", ENERGY_HEADER)]:
         path = os.path.join(outdir, name)
         if not os.path.exists(path):
             fail(f"{path} missing")
         with open(path) as f:
             lines = f.read().splitlines()
-        if lines[0] != header:
+        # A coupled run's energy.csv appends its parts after the common columns.
+        if lines[0] != header and not (name == "energy.csv" and lines[0].startswith(header + ",")):
             fail(f"{name} header is {lines[0]!r}, expected {header!r}")
         if len(lines) < 2:
             fail(f"{name} has no data rows")
@@ -163,7 +168,7 @@ def main():
             check_outputs(d)
             dirs.append(d)
         force_tol = float(sys.argv[6]) if len(sys.argv) > 6 else 1e-12
-        for name in (point_table(dirs[0])[0], "energy.csv"):
+        for name in [n for n, _ in point_tables(dirs[0])] + ["energy.csv"]:
             compare(os.path.join(dirs[0], name), os.path.join(dirs[1], name), 1e-12, force_tol)
     else:
         run_expecting(exe, scene, outdir, 0)
@@ -174,6 +179,16 @@ def main():
                 print(f"  check {key} = {value} < {bound}")
                 if not value < float(bound):
                     fail(f"{key} = {value} is not below {bound}")
+            f.seek(0)
+            pattern = r"<!--\s*check:\s*(\w+\.csv)\s+id=(-?\d+)\s+(\w+)\s*=\s*([0-9.eE+-]+)\s+within\s+([0-9.eE+-]+)\s*-->"
+            for name, pid, column, expected, rel in re.findall(pattern, f.read()):
+                header, rows = table(os.path.join(outdir, name))
+                last = [r for r in rows if r[0] == rows[-1][0]]
+                row = last[int(pid)]
+                got = float(row[header.index(column)])
+                print(f"  check {name} point {row[header.index('id')]} {column} = {got:.6e}, expected {expected} within {rel}")
+                if not abs(got - float(expected)) <= float(rel) * abs(float(expected)):
+                    fail(f"{name} point {row[header.index('id')]} {column} = {got:.6e}, expected {expected} within {rel} relative")
     print("PASS")
 
 

@@ -29,19 +29,27 @@ BridgingScaleProjection::BridgingScaleProjection(const std::vector<long long>& p
       throw InputError("prescribed node " + std::to_string(a) + " is not a node of the mesh");
     column[a] = i;
   }
-  // Shape-function matrix N (nS x nA): a particle sees the prescribed nodes of its element.
-  std::vector<double> N(static_cast<size_t>(nS) * nA, 0.0);
+  // Interpolation matrix N (3 nS x 3 nA, row-major): the particle dofs as the element's
+  // interpolation of the prescribed nodes' dofs (GhostParticleInterpolation::shapeMatrix, the same
+  // field the ghosts follow).
+  const int nr = kDofsPerPoint * nS, nc = kDofsPerPoint * nA;
+  std::vector<double> N(static_cast<size_t>(nr) * nc, 0.0);
   for (int s = 0; s < nS; ++s) {
     long long e = 0;
-    double wl = 0.0, wr = 0.0;
+    double S[18];
     const double x = positions.at(particles[s]);
-    if (!GhostParticleInterpolation::locate(nodes, x, e, wl, wr)) {
+    if (!GhostParticleInterpolation::shapeMatrix(nodes, x, e, S)) {
       std::ostringstream os;
       os << "projection particle " << particles[s] << " at x = " << x << " lies outside the mesh";
       throw InputError(os.str());
     }
-    if (column.count(e)) N[s * nA + column[e]] += wl;
-    if (column.count(e + 1)) N[s * nA + column[e + 1]] += wr;
+    for (int k = 0; k < kDofsPerPoint; ++k)
+      for (int j = 0; j < 2 * kDofsPerPoint; ++j) {
+        const long long node = e + j / kDofsPerPoint;
+        if (!column.count(node) || S[k * 6 + j] == 0.0) continue;
+        N[static_cast<size_t>(kDofsPerPoint * s + k) * nc + kDofsPerPoint * column[node] + j % kDofsPerPoint] +=
+            S[k * 6 + j];
+      }
   }
 
   // Rows of P owned here.
@@ -52,49 +60,48 @@ BridgingScaleProjection::BridgingScaleProjection(const std::vector<long long>& p
   const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
   rowMap_ = rcp(new Map(invalid, Teuchos::ArrayView<const GO>(rows.data(), rows.size()), 0,
                         nodeDofMap->getComm()));
-  auto P = rcp(new CrsMatrix(rowMap_, nS));
+  auto P = rcp(new CrsMatrix(rowMap_, nr));
 
+  // Normal equations (N^T M N) P = N^T M, every rank the same (replicated data); M holds the
+  // kinetic-energy weights (m, m, m_omega) of the particle dofs.
+  std::vector<double> A(static_cast<size_t>(nc) * nc, 0.0), B(static_cast<size_t>(nc) * nr, 0.0);
+  for (int r = 0; r < nr; ++r) {
+    const double m = masses.at(kDofsPerPoint * particles[r / kDofsPerPoint] + r % kDofsPerPoint);
+    for (int i = 0; i < nc; ++i) {
+      const double ni = N[static_cast<size_t>(r) * nc + i];
+      if (ni == 0.0) continue;
+      B[i + static_cast<size_t>(r) * nc] = ni * m;  // column-major nc x nr
+      for (int j = 0; j < nc; ++j) A[i + static_cast<size_t>(j) * nc] += ni * m * N[static_cast<size_t>(r) * nc + j];
+    }
+  }
+  // A is symmetric positive semi-definite; Cholesky fails exactly when the particles do not
+  // determine every prescribed dof. Compare each pivot with the diagonal entry it started from.
+  std::vector<double> L(A);
   Teuchos::LAPACK<int, double> lapack;
-  for (int k = 0; k < kDofsPerPoint; ++k) {
-    // Normal equations (N^T M N) P_k = N^T M, every rank the same (replicated data).
-    std::vector<double> A(static_cast<size_t>(nA) * nA, 0.0), B(static_cast<size_t>(nA) * nS, 0.0);
-    for (int s = 0; s < nS; ++s) {
-      const double m = masses.at(kDofsPerPoint * particles[s] + k);
-      for (int i = 0; i < nA; ++i) {
-        B[i + s * nA] = N[s * nA + i] * m;  // column-major nA x nS
-        for (int j = 0; j < nA; ++j) A[i + j * nA] += N[s * nA + i] * m * N[s * nA + j];
+  int info = 0;
+  lapack.POTRF('L', nc, L.data(), nc, &info);
+  int weak = info > 0 ? info - 1 : -1;
+  for (int i = 0; info == 0 && i < nc && weak < 0; ++i)
+    if (!(L[i + i * nc] * L[i + i * nc] > 1e-12 * A[i + i * nc])) weak = i;
+  if (weak >= 0) {
+    std::ostringstream os;
+    os << "the bridging-scale projection cannot determine prescribed node " << prescribedNodes[weak / kDofsPerPoint]
+       << " (" << componentName(weak % kDofsPerPoint) << "): its elements hold too few projection particles "
+       << "(each prescribed node needs particles in its elements, and two unknowns need two particle positions)";
+    throw InputError(os.str());
+  }
+  lapack.POTRS('L', nc, nr, L.data(), nc, B.data(), nc, &info);
+  for (int i = 0; i < nc; ++i) {
+    const GO row = kDofsPerPoint * prescribedNodes[i / kDofsPerPoint] + i % kDofsPerPoint;
+    if (!rowMap_->isNodeGlobalElement(row)) continue;
+    std::vector<GO> cols;
+    std::vector<double> vals;
+    for (int r = 0; r < nr; ++r)
+      if (B[i + static_cast<size_t>(r) * nc] != 0.0) {
+        cols.push_back(kDofsPerPoint * particles[r / kDofsPerPoint] + r % kDofsPerPoint);
+        vals.push_back(B[i + static_cast<size_t>(r) * nc]);
       }
-    }
-    // A is symmetric positive semi-definite; Cholesky fails exactly when the particles do not
-    // determine every prescribed node. Compare each pivot with the largest diagonal entry.
-    double maxDiag = 0.0;
-    for (int i = 0; i < nA; ++i) maxDiag = std::max(maxDiag, A[i + i * nA]);
-    std::vector<double> L(A);
-    int info = 0;
-    lapack.POTRF('L', nA, L.data(), nA, &info);
-    int weak = info > 0 ? info - 1 : -1;
-    for (int i = 0; info == 0 && i < nA && weak < 0; ++i)
-      if (!(L[i + i * nA] * L[i + i * nA] > 1e-12 * maxDiag)) weak = i;
-    if (weak >= 0) {
-      std::ostringstream os;
-      os << "the bridging-scale projection cannot determine prescribed node " << prescribedNodes[weak]
-         << ": its elements hold too few projection particles (each prescribed node needs particles in"
-         << " its elements, and two unknowns need two particle positions)";
-      throw InputError(os.str());
-    }
-    lapack.POTRS('L', nA, nS, L.data(), nA, B.data(), nA, &info);
-    for (int i = 0; i < nA; ++i) {
-      const GO row = kDofsPerPoint * prescribedNodes[i] + k;
-      if (!rowMap_->isNodeGlobalElement(row)) continue;
-      std::vector<GO> cols;
-      std::vector<double> vals;
-      for (int s = 0; s < nS; ++s)
-        if (B[i + s * nA] != 0.0) {
-          cols.push_back(kDofsPerPoint * particles[s] + k);
-          vals.push_back(B[i + s * nA]);
-        }
-      P->insertGlobalValues(row, static_cast<LO>(cols.size()), vals.data(), cols.data());
-    }
+    P->insertGlobalValues(row, static_cast<LO>(cols.size()), vals.data(), cols.data());
   }
   P->fillComplete(particleDofMap, rowMap_);
   P_ = P;

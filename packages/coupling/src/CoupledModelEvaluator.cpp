@@ -1,6 +1,7 @@
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -242,15 +243,26 @@ void CoupledModelEvaluator::buildOperators() {
   cb.addRows(*product(*layout_.constraintParticles, false, *de_.B));
   cb.addRows(*product(*layout_.constraintNodes, false, *fe_.B));
   CB_ = cb.build(lambdaMap_, xMap_, lambdaMap_);
-  scale_ = stiffnessScale();
+  // Row scales S: the constraint on component k of a node weighs like the largest DE stiffness
+  // of that component (the rotations' bending stiffness can be 1e10 below the normal one; one
+  // common scale would wreck the conditioning). Penalty: S times the factor.
+  const std::array<double, kDofsPerPoint> componentScale = stiffnessScales();
+  constraintScale_ = rcp(new Vector(lambdaMap_));
+  {
+    auto sv = constraintScale_->getLocalViewHost(Tpetra::Access::OverwriteAll);
+    const double factor = layout_.enforcement == CouplingLayout::Enforcement::Penalty ? layout_.penaltyFactor : 1.0;
+    for (size_t i = 0; i < sv.extent(0); ++i)
+      sv(i, 0) = factor * componentScale[lambdaMap_->getGlobalElement(static_cast<LO>(i)) % kDofsPerPoint];
+  }
+  auto SCB = rcp(new CrsMatrix(*CB_, Teuchos::Copy));
+  SCB->leftScale(*constraintScale_);
   if (layout_.enforcement == CouplingLayout::Enforcement::Penalty) {
-    scale_ *= layout_.penaltyFactor;
-    constraintJacobian_ = product(*CB_, true, *CB_);  // C^T C (times s beta at evaluation)
+    constraintJacobian_ = product(*CB_, true, *SCB);  // (C B)^T S (C B) (times beta at evaluation)
     return;
   }
   // KKT off-diagonal blocks [0, C^T; C, 0] on x, multipliers numbered after Q and D.
   MatrixBuilder K;
-  const RCP<CrsMatrix> CBt = transposeOf(*CB_);  // rows: x (primal), cols: constraint ids
+  const RCP<CrsMatrix> CBt = transposeOf(*SCB);  // (S C B)^T: rows x (primal), cols constraint ids
   auto lambdaGid = [&](GO constraintGid) {
     return xMap_->getGlobalElement(localQ_ + localD_ + lambdaMap_->getLocalElement(constraintGid));
   };
@@ -284,9 +296,9 @@ void CoupledModelEvaluator::buildOperators() {
       const GO row = lambdaGid(lambdaMap_->getGlobalElement(static_cast<LO>(i)));
       typename CrsMatrix::local_inds_host_view_type cols;
       typename CrsMatrix::values_host_view_type vals;
-      CB_->getLocalRowView(static_cast<LO>(i), cols, vals);
+      SCB->getLocalRowView(static_cast<LO>(i), cols, vals);
       for (size_t k = 0; k < cols.extent(0); ++k) {
-        const GO col = CB_->getColMap()->getGlobalElement(cols(k));
+        const GO col = SCB->getColMap()->getGlobalElement(cols(k));
         const double v = vals(k);
         K.add(row, col, v);
       }
@@ -295,8 +307,8 @@ void CoupledModelEvaluator::buildOperators() {
   constraintJacobian_ = K.build(xMap_, xMap_, xMap_);
 }
 
-double CoupledModelEvaluator::stiffnessScale() const {
-  // The largest diagonal entry of the (weighted) DE stiffness at the reference state.
+std::array<double, kDofsPerPoint> CoupledModelEvaluator::stiffnessScales() const {
+  // Per component, the largest diagonal entry of the (weighted) DE stiffness at the reference state.
   auto W = de_.model->create_W_op();
   auto in = de_.model->createInArgs();
   auto x = Thyra::createMember(de_.model->get_x_space());
@@ -310,7 +322,16 @@ double CoupledModelEvaluator::stiffnessScale() const {
   auto K = Teuchos::rcp_dynamic_cast<const CrsMatrix>(Extract::getConstTpetraOperator(W), true);
   Vector diag(K->getRowMap());
   K->getLocalDiagCopy(diag);
-  return std::max(diag.normInf(), 1e-300);
+  std::array<double, kDofsPerPoint> local{}, global{};
+  auto dv = diag.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t i = 0; i < dv.extent(0); ++i) {
+    const int k = static_cast<int>(K->getRowMap()->getGlobalElement(static_cast<LO>(i)) % kDofsPerPoint);
+    local[k] = std::max(local[k], std::abs(dv(i, 0)));
+  }
+  Teuchos::reduceAll<int, double>(*K->getRowMap()->getComm(), Teuchos::REDUCE_MAX, kDofsPerPoint,
+                                  local.data(), global.data());
+  for (double& g : global) g = std::max(g, 1e-300);
+  return global;
 }
 
 namespace {
@@ -487,7 +508,9 @@ double CoupledModelEvaluator::constraintEnergy(const Thyra::VectorBase<double>& 
   layout_.constraintParticles->apply(q, cQ);
   layout_.constraintNodes->apply(d, cD);
   cQ.update(1.0, cD, 1.0);
-  return 0.5 * scale_ * cQ.dot(cQ);
+  Vector scaled(cQ, Teuchos::Copy);
+  scaled.elementWiseMultiply(1.0, *constraintScale_, cQ, 0.0);
+  return 0.5 * cQ.dot(scaled);
 }
 
 void CoupledModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
@@ -546,12 +569,15 @@ void CoupledModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
     if (nonnull(CB_)) {
       Vector Ctl(xMap_);
       const bool penalty = layout_.enforcement == CouplingLayout::Enforcement::Penalty;
-      CB_->apply(penalty ? *gap : *multipliers, Ctl, Teuchos::TRANS);
-      f->update(scale_, Ctl, 1.0);
+      Vector scaled(lambdaMap_);  // S gap (penalty force) or S lambda
+      scaled.elementWiseMultiply(1.0, *constraintScale_, penalty ? *gap : *multipliers, 0.0);
+      CB_->apply(scaled, Ctl, Teuchos::TRANS);
+      f->update(1.0, Ctl, 1.0);
       if (!penalty) {
         auto fv = f->getLocalViewHost(Tpetra::Access::ReadWrite);
         auto gv = gap->getLocalViewHost(Tpetra::Access::ReadOnly);
-        for (LO i = 0; i < localL_; ++i) fv(localQ_ + localD_ + i, 0) = scale_ * gv(i, 0);
+        auto sv = constraintScale_->getLocalViewHost(Tpetra::Access::ReadOnly);
+        for (LO i = 0; i < localL_; ++i) fv(localQ_ + localD_ + i, 0) = sv(i, 0) * gv(i, 0);
       }
     }
   }
@@ -565,7 +591,7 @@ void CoupledModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
     const auto WD = moduleJacobian(*fe_.model, d, t, lambda, beta, coeff, p);
     sumRowsInto(*product(*de_.B, true, *product(*WQ, false, *de_.B)), 1.0, *W);
     sumRowsInto(*product(*fe_.B, true, *product(*WD, false, *fe_.B)), 1.0, *W);
-    if (nonnull(constraintJacobian_)) sumRowsInto(*constraintJacobian_, beta * scale_, *W);
+    if (nonnull(constraintJacobian_)) sumRowsInto(*constraintJacobian_, beta, *W);
     W->fillComplete();
   }
 }

@@ -21,7 +21,28 @@ bool GhostParticleInterpolation::locate(const std::vector<double>& nodes, double
   element = (right - nodes.begin()) - 1;
   const double xa = nodes[element], xb = nodes[element + 1];
   wRight = (x - xa) / (xb - xa);
+  // A particle meant to sit on a node lands ~1e-18 m off it (its centre is a sum of spacings):
+  // snap, so that it does not see the neighbouring element with a weight of round-off size.
+  if (wRight < 1e-12) wRight = 0.0;
+  if (wRight > 1.0 - 1e-12) wRight = 1.0;
   wLeft = 1.0 - wRight;
+  return true;
+}
+
+bool GhostParticleInterpolation::shapeMatrix(const std::vector<double>& nodes, double x,
+                                             long long& element, double* S) {
+  double wl = 0.0, wr = 0.0;
+  if (!locate(nodes, x, element, wl, wr)) return false;
+  const double bubble = 0.5 * (nodes[element + 1] - nodes[element]) * wl * wr;  // (h/2) xi (1 - xi)
+  for (int i = 0; i < 18; ++i) S[i] = 0.0;
+  S[0 * 6 + 0] = wl;  // u
+  S[0 * 6 + 3] = wr;
+  S[1 * 6 + 1] = wl;  // v, with the shear-free quadratic term in the nodal rotations
+  S[1 * 6 + 4] = wr;
+  S[1 * 6 + 2] = bubble;
+  S[1 * 6 + 5] = -bubble;
+  S[2 * 6 + 2] = wl;  // theta
+  S[2 * 6 + 5] = wr;
   return true;
 }
 
@@ -41,11 +62,11 @@ GhostParticleInterpolation::GhostParticleInterpolation(const std::vector<long lo
   const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
   rowMap_ = rcp(new Map(invalid, Teuchos::ArrayView<const GO>(rows.data(), rows.size()), 0,
                         particleDofMap->getComm()));
-  auto N = rcp(new CrsMatrix(rowMap_, 2));
+  auto N = rcp(new CrsMatrix(rowMap_, 2 * kDofsPerPoint));
   for (long long g : ghosts) {
     long long e = 0;
-    double wl = 0.0, wr = 0.0;
-    if (!locate(nodes, particlePositions[g], e, wl, wr)) {
+    double S[18];
+    if (!shapeMatrix(nodes, particlePositions[g], e, S)) {
       std::ostringstream os;
       os << "ghost particle " << g << " at x = " << particlePositions[g]
          << " lies outside every finite element (the mesh spans [" << (nodes.empty() ? 0 : nodes.front())
@@ -54,10 +75,16 @@ GhostParticleInterpolation::GhostParticleInterpolation(const std::vector<long lo
     }
     if (!particleDofMap->isNodeGlobalElement(kDofsPerPoint * g)) continue;
     for (int k = 0; k < kDofsPerPoint; ++k) {
-      // Eqs. (25)-(27): the same hat functions for u, v and theta.
-      const GO cols[2] = {kDofsPerPoint * e + k, kDofsPerPoint * (e + 1) + k};
-      const double vals[2] = {wl, wr};
-      N->insertGlobalValues(kDofsPerPoint * g + k, 2, vals, cols);
+      // Eqs. (25)-(27): row k of the element's interpolation.
+      GO cols[6];
+      double vals[6];
+      LO n = 0;
+      for (int j = 0; j < 6; ++j)
+        if (S[k * 6 + j] != 0.0) {
+          cols[n] = kDofsPerPoint * (e + j / kDofsPerPoint) + j % kDofsPerPoint;
+          vals[n++] = S[k * 6 + j];
+        }
+      N->insertGlobalValues(kDofsPerPoint * g + k, n, vals, cols);
     }
   }
   N->fillComplete(nodeDofMap, rowMap_);

@@ -50,8 +50,11 @@ PartitionWeights PartitionWeights::compute(const EnergyPartition& partition,
     double sum = 0.0;
     for (double side : {-1.0, 1.0}) {
       for (size_t e = 0; e < ne; ++e) {
-        const bool inside = side < 0 ? (nodeX[e] < x && x <= nodeX[e + 1])
-                                     : (nodeX[e] <= x && x < nodeX[e + 1]);
+        // Just left / right of x (a particle on a node, up to the round-off of its position,
+        // sees both elements).
+        const double tol = 1e-12 * (nodeX[e + 1] - nodeX[e]);
+        const double xs = x + side * 2.0 * tol;
+        const bool inside = nodeX[e] <= xs && xs <= nodeX[e + 1];
         if (inside) {
           sum += w.elements[e];
           break;

@@ -1,5 +1,5 @@
 <!-- expect: Coupling -->
-<!-- expect: issue 4 -->
+<!-- expect: no "Coupling" sublist -->
 <ParameterList name="grainbridge">
   <ParameterList name="Discrete Elements"><Parameter name="Number of Particles" type="int" value="5"/></ParameterList>
   <ParameterList name="Micropolar Continuum"><ParameterList name="Mesh"/></ParameterList>

@@ -12,15 +12,16 @@ namespace grainbridge::coupling {
 
 /// \brief P such that D-hat = P Q.
 ///
-/// For each dof component k (u/q_x, v/q_y, theta/omega) the nodal values d_k(a) of the
-/// prescribed nodes a in A minimise the kinetic-energy-weighted misfit over the projection
-/// particles S,
+/// The nodal dofs d of the prescribed nodes A minimise the kinetic-energy-weighted misfit over
+/// the projection particles S,
 ///
-///   J_k = sum_{alpha in S} m_k(alpha) (q_k(alpha) - sum_{a in A} N_a(x_alpha) d_k(a))^2,
+///   J = sum_{alpha in S} sum_k m_k(alpha) (q_k(alpha) - (N d)_k(alpha))^2,
 ///
 /// (m_x = m_y = m, m_rotation = m_omega), so that (N^T M N) d = N^T M q and P = (N^T M N)^-1 N^T M.
-/// N_a are the linear hat functions; a particle contributes only to the prescribed nodes of the
-/// element containing it. The normal matrix is solved densely once (the overlap is small) and P is
+/// N is the element interpolation the ghosts follow (GhostParticleInterpolation::shapeMatrix:
+/// linear u and theta, v linear plus the shear-free quadratic term in the nodal rotations), so a
+/// particle motion the elements can represent (rigid, stretch, uniform curvature) is recovered
+/// exactly; a particle contributes only to the prescribed nodes of the element containing it. The normal matrix is solved densely once (the overlap is small) and P is
 /// stored as a Tpetra CrsMatrix: rows the prescribed nodes' dofs (distributed like the FE module),
 /// domain the DE chain's owned all-dof map. If the particles do not determine every prescribed
 /// node (a node without a particle in its elements, or a single particle position for two

@@ -3,6 +3,7 @@
 /// \brief The DE chain and the micropolar continuum coupled over an overlap, as one
 /// Thyra::ModelEvaluator (seed eqs. 23-29).
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,9 +30,9 @@ namespace grainbridge::coupling {
 /// lambda g(t) make up b). The coupled energy is the weighted sum of the module energies
 /// (eqs. 28-29, WeightedCellKernel), so Lagrange's equations give
 ///
-///   f(x'', x) = B_Q^T r_Q(q'', q) + B_D^T r_D(d'', d) [+ s C^T (C z + c) | + s C^T Lambda],
+///   f(x'', x) = B_Q^T r_Q(q'', q) + B_D^T r_D(d'', d) [+ C^T S (C z + c) | + C^T S Lambda],
 ///   r = M a + f_int - lambda f_ext   (each module's weighted residual on all of its dofs),
-///   W = B_Q^T (c_a M_Q + beta K_Q) B_Q + B_D^T (c_a M_D + beta K_D) B_D [+ beta s C^T C | KKT],
+///   W = B_Q^T (c_a M_Q + beta K_Q) B_Q + B_D^T (c_a M_D + beta K_D) B_D [+ beta C^T S C | KKT],
 ///
 /// exact and symmetric (docs/theory/coupling.md). The modules are the ordinary
 /// MechanicsModelEvaluators of packages/core with every dof free and the strategy's weights.
@@ -112,8 +113,8 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> 
   void buildMaps(const RCP<const Comm>& comm);
   void buildOperators();
   void buildJacobianGraph();
-  /// s C^T (the rows of the multipliers' columns) etc.: constraint matrix on x.
-  double stiffnessScale() const;
+  /// Per component (x, y, rotation): the largest diagonal entry of the DE stiffness.
+  std::array<double, kDofsPerPoint> stiffnessScales() const;
 
   Module de_, fe_;
   /// (module dof, x id) of the free dofs, from buildMaps() to buildOperators().
@@ -126,7 +127,7 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> 
   RCP<const Thyra::VectorSpaceBase<double>> xSpace_, pSpace_;
   RCP<CrsMatrix> CB_;          ///< C B on x (rows: constraints); null without constraints
   RCP<CrsMatrix> constraintJacobian_;  ///< s C^T C (penalty) or the KKT off-diagonal blocks
-  double scale_ = 1.0;         ///< s: penalty stiffness or multiplier scaling
+  RCP<Vector> constraintScale_;  ///< S per constraint row: penalty stiffness or multiplier scaling
   RCP<const CrsGraph> graph_;
   Thyra::ModelEvaluatorBase::InArgs<double> nominal_;
 };

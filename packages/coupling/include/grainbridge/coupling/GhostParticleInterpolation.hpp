@@ -13,12 +13,17 @@ namespace grainbridge::coupling {
 /// numbering 3 a + k) to the dofs of the ghost particles (q_x, q_y, omega of particle alpha,
 /// numbering 3 alpha + k of the DE chain):
 ///
-///   q_k(alpha) = sum_a N_a(x_alpha) d_k(a),   k = x/u, y/v, rotation/theta  (eqs. 25-27).
+///   q_x(alpha) = sum_a N_a u_a,  omega(alpha) = sum_a N_a theta_a,
+///   q_y(alpha) = sum_a N_a v_a + (h/2) xi (1 - xi) (theta_a - theta_b)   (eqs. 25-27),
 ///
-/// The micropolar element interpolates u, v and theta linearly (docs/theory/micropolar-beam.md),
-/// and a particle centroid lies on the beam axis (x2 = 0), so N_a are the linear hat functions of
-/// the element containing x_alpha for all three components. Free and prescribed nodes are columns
-/// alike: the split into N_QD and N_QD-hat is the FE DofSplit's. Assembled once.
+/// with N_a the linear hat functions of the element (a, b) of length h containing x_alpha,
+/// xi = (x_alpha - x_a) / h, and the particle centroid on the beam axis (x2 = 0). The quadratic
+/// term is the element's interdependent (shear-free) transverse field: with it the ghosts follow
+/// a bent element without slip (v' = theta between them), where linear v would shear every ghost
+/// bond and lock the bending of the overlap (docs/theory/coupling.md, "ghost interpolation").
+/// It vanishes at the nodes and for equal nodal rotations, so linear fields and rigid motions are
+/// interpolated as by the hats. Free and prescribed nodes are columns alike: the split into N_QD
+/// and N_QD-hat is the FE DofSplit's. Assembled once.
 ///
 /// Rows are distributed like the DE chain's particles (the rank owning a ghost particle owns its
 /// three rows); the domain is the FE module's owned all-dof map, so applying N communicates the
@@ -46,6 +51,10 @@ class GhostParticleInterpolation {
   /// weights (N_e(x), N_e+1(x)); returns false if x is outside the mesh.
   static bool locate(const std::vector<double>& nodes, double x, long long& element, double& wLeft,
                      double& wRight);
+
+  /// The interpolation at x as a 3 x 6 row-major matrix S: (u, v, theta)(x) = S [d_a; d_b] with
+  /// d_a = (u, v, theta) of the element's left node; false if x is outside the mesh.
+  static bool shapeMatrix(const std::vector<double>& nodes, double x, long long& element, double* S);
 
  private:
   RCP<const Map> rowMap_;
