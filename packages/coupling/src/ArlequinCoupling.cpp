@@ -103,8 +103,6 @@ CouplingLayout ArlequinCoupling::layout(const CoupledGeometry& g) const {
   layout.particleWeights = w.particles;
   layout.elementWeights = w.elements;
   layout.nodeWeights = w.nodes;
-  layout.overlapStart = start_;
-  layout.overlapEnd = end_;
   return layout;
 }
 

@@ -51,8 +51,6 @@ CouplingLayout BridgingScaleCoupling::layout(const CoupledGeometry& g) const {
   layout.nodeWeights = w.nodes;
   // The partition lives on (b, c]: B-hat^h (x <= b) is counted by the particles alone, its
   // nodes following them.
-  layout.overlapStart = regions_.prescribedStart();
-  layout.overlapEnd = regions_.ghostEnd();
   return layout;
 }
 

@@ -46,7 +46,6 @@ CouplingLayout InterfaceCoupling::layout(const CoupledGeometry& g) const {
   layout.particleWeights = w.particles;
   layout.elementWeights = w.elements;
   layout.nodeWeights = w.nodes;
-  layout.overlapStart = layout.overlapEnd = xLast;
   return layout;
 }
 

@@ -43,8 +43,6 @@ struct CouplingLayout {
   RCP<const CrsMatrix> constraintNodes;      ///< C_FE: rows constraint map; domain FE all-dof
   /// Penalty: stiffness of the constraint relative to the largest diagonal of the DE stiffness.
   double penaltyFactor = 0.0;
-  /// Is the overlap (particle weight strictly between 0 and 1, or constrained) non-empty?
-  double overlapStart = 0.0, overlapEnd = 0.0;
 };
 
 /// \brief A way of coupling the DE chain to the micropolar continuum (scene:

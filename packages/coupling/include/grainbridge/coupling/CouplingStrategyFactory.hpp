@@ -10,8 +10,9 @@
 
 namespace grainbridge::coupling {
 
-/// \brief Creates the strategy a scene names. A new strategy is one class and one entry in
-/// names() / create(); the others are untouched.
+/// \brief Creates the strategy a scene names. A new strategy is one class, one entry in
+/// names() / create(), and (if it reads a sublist of its own) that sublist's valid parameters in
+/// CoupledModelEvaluator::getValidParameters(); the other strategies are untouched.
 class CouplingStrategyFactory {
  public:
   static std::vector<std::string> names();

@@ -12,8 +12,8 @@ namespace grainbridge::coupling {
 ///   - "Constant": w_DE = Value (the seed's volume-fraction weighting; default 1/2);
 ///   - "Linear":   w_DE = 1 - s,              s = (x - x0) / (x1 - x0);
 ///   - "Cubic":    w_DE = 1 - 3 s^2 + 2 s^3   (C^1: no kink at the overlap ends).
-/// w_FE = 1 - w_DE everywhere. The coupling module weights each bond and element energy (and so
-/// its force and stiffness) by the weight at its midpoint.
+/// w_FE = 1 - w_DE everywhere. The coupling module discretises it on the FE mesh (PartitionWeights:
+/// elements weighted at their midpoints, bonds by the mean of that element-wise field over them).
 class EnergyPartition {
  public:
   enum class Ramp { Constant, Linear, Cubic };
