@@ -16,9 +16,13 @@ endforeach()
 # dt = qy_b - qy_a - l_a w_a - l_b w_b (~4e-14 m) is a difference of ~1e-7 m terms, so shear
 # forces carry eps * 1e-7 / 4e-14 ~ 5e-10 relative round-off on any number of ranks (measured
 # 3.2e-10); that test allows 1e-9 on the force columns and on external_work and total, which
-# integrate the reactions (measured 2.2e-10).
+# integrate the reactions (measured 2.2e-10). The coupled transverse scenes are not here: their
+# Newton stops at the round-off floor of the glue preload (1e-8 relative, see the scenes), so 1
+# and 2 ranks converge to states 7e-10 apart; the coupled model itself is compared on 1 and 2
+# ranks by coupling_model_test_np2.
 foreach(case "dem_axial_compression;1e-12" "dem_transverse_shear;1e-9" "dem_axial_pulse;1e-12"
-             "fe_cantilever_tip_load;1e-12")
+             "fe_cantilever_tip_load;1e-12" "coupled_axial_bridging_scale;1e-12"
+             "coupled_axial_interface;1e-12")
   list(GET case 0 name)
   list(GET case 1 force_tol)
   add_test(NAME ranks_agree_${name}
