@@ -130,15 +130,14 @@ CoupledModelEvaluator::CoupledModelEvaluator(Teuchos::ParameterList& deList,
 
   // Who holds each dof; a condition on a dof the other model drives is an input error.
   auto classify = [&](Module& m, const MechanicsModelEvaluator& original,
-                      const std::vector<char>& driven, const char* drivenRole, const char* what,
-                      const char* listName) {
+                      const std::vector<char>& driven, const char* drivenRole, const char* what) {
     const ChainTopology& topo = original.topology();
     m.held.assign(topo.ownedDofMap()->getNodeNumElements(), nullptr);
     m.roles.assign(static_cast<size_t>(topo.numPoints()), "free");
     for (const auto& c : original.conditions().conditions()) {
       if (driven[static_cast<size_t>(c.point)]) {
         std::ostringstream os;
-        os << listName << " -> Boundary Conditions -> " << c.name << ": " << what << " " << c.point
+        os << c.name << ": " << what << " " << c.point
            << " is driven by the coupling (" << drivenRole
            << " of Coupling -> Strategy \"" << strategyName_ << "\") and cannot carry a condition";
         throw InputError(os.str());
@@ -151,8 +150,8 @@ CoupledModelEvaluator::CoupledModelEvaluator(Teuchos::ParameterList& deList,
     for (size_t p = 0; p < driven.size(); ++p)
       if (driven[p]) m.roles[p] = drivenRole;
   };
-  classify(de_, de0, layout_.ghostParticle, "ghost", "particle", "Discrete Elements");
-  classify(fe_, fe0, layout_.drivenNode, "prescribed", "node", "Micropolar Continuum");
+  classify(de_, de0, layout_.ghostParticle, "ghost", "particle");
+  classify(fe_, fe0, layout_.drivenNode, "prescribed", "node");
   buildMaps(comm);
   buildOperators();
   buildJacobianGraph();

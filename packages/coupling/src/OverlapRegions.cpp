@@ -48,7 +48,7 @@ OverlapRegions::Roles OverlapRegions::classify(const std::vector<double>& partic
   };
   const bool hatEmpty = same(a_, b_);
   for (long long n = 0; n < static_cast<long long>(nodes.size()); ++n)
-    if (nodes[n] < a_ - tol) fail("node", n, nodes[n], "lies in the pure particle region (x < a)");
+    if (nodes[n] < a_ - tol) fail("node", n, nodes[n], "lies in the pure particle region (x < a = Coupling->Regions->Prescribed Overlap Start)");
   if (!same(nodes.front(), a_) && nodes.front() > a_)
     fail("node", 0, nodes.front(), "starts the mesh right of the overlap start a = " + std::to_string(a_) +
                                        ": the mesh must start at a");
@@ -57,13 +57,15 @@ OverlapRegions::Roles OverlapRegions::classify(const std::vector<double>& partic
   };
   if (!hatEmpty && (!isNode(a_) || !isNode(b_))) {
     std::ostringstream os;
-    os << "the prescribed overlap [a, b] = [" << a_ << ", " << b_
+    os << "Coupling->Regions: the prescribed overlap [a, b] = [Prescribed Overlap Start, Ghost Overlap "
+          "Start] = [" << a_ << ", " << b_
        << "] must start and end on FE nodes, so that it is made of whole elements";
     throw InputError(os.str());
   }
   if (c_ > nodes.back() + tol) {
     std::ostringstream os;
-    os << "the ghost overlap ends at c = " << c_ << ", right of the last node at x = " << nodes.back();
+    os << "Coupling->Regions->Ghost Overlap End: the ghost overlap ends at c = " << c_
+       << ", right of the last node at x = " << nodes.back() << " (allowed: c <= the end of the mesh)";
     throw InputError(os.str());
   }
 
@@ -77,7 +79,7 @@ OverlapRegions::Roles OverlapRegions::classify(const std::vector<double>& partic
       r.ghostParticles.push_back(i);
     } else {
       fail("particle", i, x, "lies in the pure continuum region (x > c = " + std::to_string(c_) +
-                                 "): the chain must end inside the overlap");
+                                 ", Coupling->Regions->Ghost Overlap End): the chain must end inside the overlap");
     }
   }
   for (long long a = 0; a < static_cast<long long>(nodes.size()); ++a) {

@@ -1,0 +1,47 @@
+<!-- expect: only one module -->
+<ParameterList name="grainbridge">
+  <Parameter name="Title" type="string" value="Seed Fig. 5, axial: bridging scale coupling of 11 grains and 4 elements"/>
+
+  <ParameterList name="Discrete Elements">
+    <Parameter name="Number of Particles" type="int" value="11"/>
+    <Parameter name="Radius" type="double" value="5.0e-4"/>          <!-- m -->
+    <Parameter name="Density" type="double" value="2650.0"/>          <!-- kg/m^3, quartz -->
+    <Parameter name="Young's Modulus" type="double" value="2.9e10"/>  <!-- Pa, quartz (seed) -->
+    <Parameter name="Poisson's Ratio" type="double" value="0.25"/>
+    <ParameterList name="Bond">
+      <Parameter name="Law" type="string" value="Hertz-Mindlin"/>
+      <Parameter name="Initial Overlap" type="double" value="5.0e-7"/> <!-- m: delta0 = R/1000 -->
+    </ParameterList>
+    <ParameterList name="Boundary Conditions">
+      <ParameterList name="Clamp left end">
+        <Parameter name="Type" type="string" value="Displacement"/>
+        <Parameter name="Particles" type="Array(int)" value="{0}"/>
+        <Parameter name="Components" type="Array(string)" value="{x, y, rotation}"/>
+      </ParameterList>
+    </ParameterList>
+  </ParameterList>
+
+  <ParameterList name="Coupling">
+    <Parameter name="Strategy" type="string" value="Bridging Scale"/>
+    <Parameter name="Continuum Calibration" type="string" value="Homogenized"/>
+    <ParameterList name="Regions">
+      <Parameter name="Prescribed Overlap Start" type="double" value="3.998e-3"/>  <!-- a = 4d -->
+      <Parameter name="Ghost Overlap Start" type="double" value="5.997e-3"/>       <!-- b = 6d -->
+      <Parameter name="Ghost Overlap End" type="double" value="9.995e-3"/>         <!-- c = 10d -->
+    </ParameterList>
+    <ParameterList name="Energy Partition">
+      <Parameter name="Ramp" type="string" value="Linear"/>
+    </ParameterList>
+  </ParameterList>
+
+  <ParameterList name="Piro">
+    <Parameter name="Solver Type" type="string" value="NOX"/>
+    <ParameterList name="Load Stepping">
+      <Parameter name="Number of Steps" type="int" value="5"/>
+      <Parameter name="Final Time" type="double" value="1.0"/>
+    </ParameterList>
+    <ParameterList name="Newton">
+      <Parameter name="Relative Tolerance" type="double" value="1.0e-10"/>
+    </ParameterList>
+  </ParameterList>
+</ParameterList>
