@@ -101,7 +101,8 @@ std::vector<Patch> exactPatches() {
 
 /// Largest |f_i| over the free dofs after the multipliers (if any) took their best values,
 /// relative to max|W| max|x| (the size of the terms that cancel in f).
-double ghostForce(const CoupledModelEvaluator& model, const Patch& patch) {
+/// The patch state as the coupled model's unknowns (multipliers 0).
+State patchState(const CoupledModelEvaluator& model, const Patch& patch) {
   const auto& P = model.particleModule();
   const auto& N = model.continuumModule();
   Vector q(P.dofSplit().freeMap()), d(N.dofSplit().freeMap());
@@ -117,6 +118,11 @@ double ghostForce(const CoupledModelEvaluator& model, const Patch& patch) {
   model.restrictToUnknowns(q, d, *x);
   State s;
   s.x = gatherAll(*x);
+  return s;
+}
+
+double ghostForce(const CoupledModelEvaluator& model, const Patch& patch) {
+  const State s = patchState(model, patch);
   const size_t n = s.x.size(), nPrimal = static_cast<size_t>(model.numFreeParticleDofs() + model.numFreeNodeDofs());
   std::vector<double> f = residual(model, s);
   const auto W = denseW(model, s, 1.0, 0.0);
@@ -158,19 +164,7 @@ namespace {
 /// The coupled model's solution with both ends held at the patch state, as a departure from the
 /// state: max|x - x*| / max|x*| (one dense Newton step from x*, exact for linear bonds).
 double solutionError(const CoupledModelEvaluator& model, const Patch& patch) {
-  const auto& P = model.particleModule();
-  const auto& N = model.continuumModule();
-  Vector q(P.dofSplit().freeMap()), d(N.dofSplit().freeMap());
-  for (auto* z : {&q, &d}) {
-    const CellKernel& k = z == &q ? P.kernel() : N.kernel();
-    auto v = z->getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (size_t i = 0; i < v.extent(0); i += kDofsPerPoint)
-      patch.field(k.pointPosition(z->getMap()->getGlobalElement(static_cast<LO>(i)) / kDofsPerPoint), &v(i, 0));
-  }
-  auto x = Thyra::createMember(model.get_x_space());
-  model.restrictToUnknowns(q, d, *x);
-  State s;
-  s.x = gatherAll(*x);
+  const State s = patchState(model, patch);
   auto f = residual(model, s);
   for (double& v : f) v = -v;
   const auto dx = denseSolve(denseW(model, s, 1.0, 0.0), f);

@@ -15,6 +15,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/ModelArguments.hpp"
 
 namespace grainbridge {
 namespace {
@@ -138,22 +139,7 @@ MechanicsModelEvaluator::MechanicsModelEvaluator(const RCP<const ChainTopology>&
   graph_ = graph;
 
   MEB::InArgs<double> nominal = createInArgs();
-  auto x0 = Thyra::createMember(xSpace_);
-  Thyra::assign(x0.ptr(), 0.0);
-  auto v0 = Thyra::createMember(xSpace_);
-  Thyra::assign(v0.ptr(), 0.0);
-  auto a0 = Thyra::createMember(xSpace_);
-  Thyra::assign(a0.ptr(), 0.0);
-  auto p0 = Thyra::createMember(pSpace_);
-  Thyra::assign(p0.ptr(), 1.0);
-  nominal.set_x(x0);
-  nominal.set_x_dot(v0);
-  nominal.set_x_dot_dot(a0);
-  nominal.set_p(0, p0);
-  nominal.set_t(0.0);
-  nominal.set_beta(1.0);
-  nominal.set_alpha(0.0);
-  nominal.set_W_x_dot_dot_coeff(0.0);
+  setRestNominalValues(nominal, xSpace_, pSpace_);
   nominal_ = nominal;
 }
 
@@ -179,28 +165,11 @@ Teuchos::ArrayView<const std::string> MechanicsModelEvaluator::get_g_names(int j
 }
 
 MEB::InArgs<double> MechanicsModelEvaluator::createInArgs() const {
-  MEB::InArgsSetup<double> in;
-  in.setModelEvalDescription(moduleName_);
-  in.set_Np(1);
-  in.setSupports(MEB::IN_ARG_x, true);
-  in.setSupports(MEB::IN_ARG_x_dot, true);
-  in.setSupports(MEB::IN_ARG_x_dot_dot, true);
-  in.setSupports(MEB::IN_ARG_t, true);
-  in.setSupports(MEB::IN_ARG_alpha, true);
-  in.setSupports(MEB::IN_ARG_beta, true);
-  in.setSupports(MEB::IN_ARG_W_x_dot_dot_coeff, true);
-  return in;
+  return secondOrderInArgs(moduleName_);
 }
 
 MEB::OutArgs<double> MechanicsModelEvaluator::createOutArgsImpl() const {
-  MEB::OutArgsSetup<double> out;
-  out.setModelEvalDescription(moduleName_);
-  out.set_Np_Ng(1, 2);
-  out.setSupports(MEB::OUT_ARG_f, true);
-  out.setSupports(MEB::OUT_ARG_W_op, true);
-  out.set_W_properties(MEB::DerivativeProperties(MEB::DERIV_LINEARITY_NONCONST, MEB::DERIV_RANK_FULL,
-                                                 true /*supportsAdjoint*/));
-  return out;
+  return secondOrderOutArgs(moduleName_, 2);
 }
 
 RCP<Thyra::LinearOpBase<double>> MechanicsModelEvaluator::create_W_op() const {

@@ -98,11 +98,7 @@ CouplingLayout ArlequinCoupling::layout(const CoupledGeometry& g) const {
   layout.enforcement = enforcement_;
   layout.penaltyFactor = penaltyFactor_;
 
-  const PartitionWeights w = PartitionWeights::compute(partition_, g.particleX, g.nodeX);
-  layout.bondWeights = w.bonds;
-  layout.particleWeights = w.particles;
-  layout.elementWeights = w.elements;
-  layout.nodeWeights = w.nodes;
+  layout.weights = PartitionWeights::compute(partition_, g.particleX, g.nodeX);
   return layout;
 }
 

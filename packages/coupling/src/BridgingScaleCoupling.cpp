@@ -44,11 +44,7 @@ CouplingLayout BridgingScaleCoupling::layout(const CoupledGeometry& g) const {
   const EnergyPartition partition =
       c > bPrime ? EnergyPartition::create(partitionList, bPrime, c)
                  : EnergyPartition(EnergyPartition::Ramp::Linear, c, c + 1e-12 * std::max(1e-3, std::abs(c)));
-  const PartitionWeights w = PartitionWeights::compute(partition, g.particleX, g.nodeX);
-  layout.bondWeights = w.bonds;
-  layout.particleWeights = w.particles;
-  layout.elementWeights = w.elements;
-  layout.nodeWeights = w.nodes;
+  layout.weights = PartitionWeights::compute(partition, g.particleX, g.nodeX);
   // The partition lives on (b, c]: B-hat^h (x <= b) is counted by the particles alone, its
   // nodes following them.
   return layout;

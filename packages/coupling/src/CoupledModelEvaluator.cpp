@@ -15,6 +15,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/ModelArguments.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/coupling/ContinuumCalibration.hpp"
 #include "grainbridge/coupling/CouplingStrategyFactory.hpp"
@@ -34,10 +35,6 @@ using MEB = Thyra::ModelEvaluatorBase;
 
 RCP<const Thyra::VectorSpaceBase<double>> spaceOf(const RCP<const Map>& map) {
   return Thyra::createVectorSpace<double, LO, GO, Node>(map);
-}
-
-RCP<Thyra::VectorBase<double>> thyraOf(const RCP<Vector>& v) {
-  return Thyra::createVector<double, LO, GO, Node>(v);
 }
 
 RCP<const Vector> tpetraOf(const Thyra::VectorBase<double>& v) {
@@ -119,10 +116,10 @@ CoupledModelEvaluator::CoupledModelEvaluator(Teuchos::ParameterList& deList,
   layout_ = strategy->layout(g);
 
   // The modules with every dof free: the coupling decides what the unknowns are.
-  auto deKernel = std::make_shared<WeightedCellKernel>(de0.kernelPointer(), layout_.bondWeights,
-                                                       layout_.particleWeights);
-  auto feKernel = std::make_shared<WeightedCellKernel>(fe0.kernelPointer(), layout_.elementWeights,
-                                                       layout_.nodeWeights);
+  auto deKernel = std::make_shared<WeightedCellKernel>(de0.kernelPointer(), layout_.weights.bonds,
+                                                       layout_.weights.particles);
+  auto feKernel = std::make_shared<WeightedCellKernel>(fe0.kernelPointer(), layout_.weights.elements,
+                                                       layout_.weights.nodes);
   de_.model = rcp(new MechanicsModelEvaluator(de0.topologyPointer(), deKernel,
                                               forcesOf(de0.conditions()), de0.moduleName()));
   fe_.model = rcp(new MechanicsModelEvaluator(fe0.topologyPointer(), feKernel,
@@ -158,19 +155,7 @@ CoupledModelEvaluator::CoupledModelEvaluator(Teuchos::ParameterList& deList,
 
   pSpace_ = spaceOf(rcp(new Map(1, 0, comm, Tpetra::LocallyReplicated)));
   MEB::InArgs<double> nominal = createInArgs();
-  for (auto setter : {&MEB::InArgs<double>::set_x, &MEB::InArgs<double>::set_x_dot,
-                      &MEB::InArgs<double>::set_x_dot_dot}) {
-    auto v = Thyra::createMember(xSpace_);
-    Thyra::assign(v.ptr(), 0.0);
-    (nominal.*setter)(v);
-  }
-  auto p0 = Thyra::createMember(pSpace_);
-  Thyra::assign(p0.ptr(), 1.0);
-  nominal.set_p(0, p0);
-  nominal.set_t(0.0);
-  nominal.set_beta(1.0);
-  nominal.set_alpha(0.0);
-  nominal.set_W_x_dot_dot_coeff(0.0);
+  setRestNominalValues(nominal, xSpace_, pSpace_);
   nominal_ = nominal;
 }
 
@@ -405,27 +390,11 @@ RCP<const Teuchos::Array<std::string>> CoupledModelEvaluator::get_p_names(int l)
 }
 
 MEB::InArgs<double> CoupledModelEvaluator::createInArgs() const {
-  MEB::InArgsSetup<double> in;
-  in.setModelEvalDescription("Coupled (" + strategyName_ + ")");
-  in.set_Np(1);
-  in.setSupports(MEB::IN_ARG_x, true);
-  in.setSupports(MEB::IN_ARG_x_dot, true);
-  in.setSupports(MEB::IN_ARG_x_dot_dot, true);
-  in.setSupports(MEB::IN_ARG_t, true);
-  in.setSupports(MEB::IN_ARG_alpha, true);
-  in.setSupports(MEB::IN_ARG_beta, true);
-  in.setSupports(MEB::IN_ARG_W_x_dot_dot_coeff, true);
-  return in;
+  return secondOrderInArgs("Coupled (" + strategyName_ + ")");
 }
 
 MEB::OutArgs<double> CoupledModelEvaluator::createOutArgsImpl() const {
-  MEB::OutArgsSetup<double> out;
-  out.setModelEvalDescription("Coupled (" + strategyName_ + ")");
-  out.set_Np_Ng(1, 0);
-  out.setSupports(MEB::OUT_ARG_f, true);
-  out.setSupports(MEB::OUT_ARG_W_op, true);
-  out.set_W_properties(MEB::DerivativeProperties(MEB::DERIV_LINEARITY_NONCONST, MEB::DERIV_RANK_FULL, true));
-  return out;
+  return secondOrderOutArgs("Coupled (" + strategyName_ + ")", 0);
 }
 
 std::vector<std::vector<LO>> CoupledModelEvaluator::blocks() const {

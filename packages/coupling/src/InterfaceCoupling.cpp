@@ -41,11 +41,7 @@ CouplingLayout InterfaceCoupling::layout(const CoupledGeometry& g) const {
   }
   tie->fillComplete(g.particleDofMap, rows);
   layout.nodeOperator = tie;
-  const PartitionWeights w = PartitionWeights::unweighted(g.particleX.size(), g.nodeX.size());
-  layout.bondWeights = w.bonds;
-  layout.particleWeights = w.particles;
-  layout.elementWeights = w.elements;
-  layout.nodeWeights = w.nodes;
+  layout.weights = PartitionWeights::unweighted(g.particleX.size(), g.nodeX.size());
   return layout;
 }
 

@@ -9,6 +9,7 @@
 #include <Teuchos_ParameterList.hpp>
 
 #include "grainbridge/core/Types.hpp"
+#include "grainbridge/coupling/PartitionWeights.hpp"
 
 namespace grainbridge::coupling {
 
@@ -34,8 +35,7 @@ struct CouplingLayout {
   std::vector<char> drivenNode;     ///< per node: 1 if its dofs are driven by the particles
   RCP<const CrsMatrix> ghostOperator;  ///< rows: ghost particle dofs; domain: FE all-dof map
   RCP<const CrsMatrix> nodeOperator;   ///< rows: driven node dofs; domain: DE all-dof map
-  std::vector<double> bondWeights, particleWeights;  ///< w_DE per bond and per particle (mass)
-  std::vector<double> elementWeights, nodeWeights;   ///< w_FE per element and per node (mass)
+  PartitionWeights weights;  ///< w_DE of bonds and particles, w_FE of elements and nodes
 
   enum class Enforcement { None, Penalty, LagrangeMultipliers };
   Enforcement enforcement = Enforcement::None;
