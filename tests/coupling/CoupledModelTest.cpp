@@ -155,3 +155,23 @@ TEST(CoupledModel, RefusesAnInterfaceMeshAwayFromTheLastParticle) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CoupledModel, EmptyOverlapRegionsAreAllowed) {
+  // a = b: no prescribed nodes (every node free, particles 5..10 ghosts); b = c: no ghosts (the
+  // nodes of [a, c] follow the particles, the partition is sharp at c).
+  CoupledSceneSpec spec;
+  spec.deConditions = clamp("Particles", 0);
+  spec.ghostStartParticle = 4;
+  auto m = build(spec);
+  EXPECT_EQ(m->numFreeNodeDofs(), 5 * 3);
+  EXPECT_EQ(m->numFreeParticleDofs(), 4 * 3);
+  spec.ghostStartParticle = 10;
+  m = build(spec);
+  EXPECT_EQ(m->numFreeParticleDofs(), 10 * 3);
+  EXPECT_EQ(m->numFreeNodeDofs(), 1 * 3);
+  for (const auto& r : m->particleRoles()) EXPECT_NE(r, "ghost");
+}
+
+}  // namespace

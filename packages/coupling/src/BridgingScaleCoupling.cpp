@@ -11,7 +11,8 @@ namespace grainbridge::coupling {
 BridgingScaleCoupling::BridgingScaleCoupling(Teuchos::ParameterList& coupling)
     : regions_(coupling.sublist("Regions")) {
   // Validated (and defaults filled in) here, instantiated once the nodes are known.
-  EnergyPartition::create(coupling.sublist("Energy Partition"), regions_.ghostStart(), regions_.ghostEnd());
+  // (The interval does not matter for validation; B-tilde may be empty, b = c.)
+  EnergyPartition::create(coupling.sublist("Energy Partition"), 0.0, 1.0);
   partitionList_ = coupling.sublist("Energy Partition");
 }
 
