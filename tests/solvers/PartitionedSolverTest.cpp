@@ -117,11 +117,19 @@ Teuchos::ParameterList partitioned(const std::string& scheme, const std::string&
   return p;
 }
 
+/// IQN-ILS with the default Scaling, Filter Limit and Maximum Columns.
+Teuchos::ParameterList iqn(const std::string& scheme = "Gauss-Seidel", int reuse = 0, int maxIterations = 200) {
+  auto p = partitioned(scheme, "IQN-ILS", 1.0, maxIterations);
+  p.set("Reuse Steps", reuse);
+  return p;
+}
+
 struct Result {
   std::vector<double> x;
   solvers::SolverStatistics stats;
   std::vector<int> perStep;
   std::vector<double> omegas;
+  std::vector<int> columns;
 };
 
 /// Solves \p scene partitioned into \p bounds (see blocksOfParticles; default: halves).
@@ -138,7 +146,7 @@ Result solvePartitioned(const Teuchos::RCP<Model>& model, const Scene& scene,
   out.set_g(0, x);
   solver.evalModel(in, out);
   return {test::gatherAll(*x), solver.statistics(), solver.outerIterationsPerStep(),
-          solver.lastRelaxationFactors()};
+          solver.lastRelaxationFactors(), solver.lastQuasiNewtonColumns()};
 }
 
 /// Monolithic reference: LoadSteppingSolver (Piro NOX) with Newton to round-off.
@@ -189,7 +197,10 @@ void checkAgainstMonolithic(const Scene& scene, const Teuchos::ParameterList& pa
   long long sum = 0;
   for (int i : r.perStep) sum += i;
   EXPECT_EQ(sum, r.stats.partitionedIterations);
-  EXPECT_GE(r.stats.newtonIterations, 2 * r.stats.partitionedIterations);  // >= 1 per block
+  // >= 1 per block and outer iteration; IQN-ILS can land on the solution of a linear problem,
+  // after which the blocks' Newton solves start converged (0 iterations).
+  EXPECT_GE(r.stats.newtonIterations, (part.get<std::string>("Relaxation") == "IQN-ILS" ? 1 : 2) *
+                                          r.stats.partitionedIterations);
 }
 
 template <class F>
@@ -328,7 +339,10 @@ TEST(PartitionedSolver, TwoRanksGiveTheSameAnswerAsOne) {
       {linearCantilever(), partitioned("Gauss-Seidel", "Aitken", 1.0), {3, 6}, 190},     // 128
       {linearCantilever(), partitioned("Jacobi", "Constant", 1.0, 1000), {3}, 215},      // 194
       {hertzCompression(), partitioned("Gauss-Seidel", "Aitken", 1.0), {}, 15},          // 9
-      {hertzCompression(), partitioned("Gauss-Seidel", "Aitken", 1.0), {3}, 12}};        // 8
+      {hertzCompression(), partitioned("Gauss-Seidel", "Aitken", 1.0), {3}, 12},         // 8
+      {linearCantilever(0.05), iqn(), {}, 17},                                           // 11
+      {linearCantilever(0.05), iqn("Jacobi"), {3}, 30},
+      {hertzCompression(), iqn("Gauss-Seidel", 1), {}, 11}};                             // 7
   for (const Case& c : cases) {
     const auto distributed = solvePartitioned(makeModel(c.scene.de), c.scene, c.part, c.bounds);
     const auto serial = solvePartitioned(makeModel(c.scene.de, Teuchos::rcp(new Teuchos::SerialComm<int>())),
@@ -364,5 +378,69 @@ TEST(PartitionedSolver, BendingDominatedSplitStopsWithARunError) {
   } catch (const RunError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("did not converge in 200 outer iterations"), std::string::npos) << msg;
+  }
+}
+
+// ---- IQN-ILS -------------------------------------------------------------------------------
+
+
+// Measured (1 rank, Scaling Stiffness Diagonal, Filter Limit 1e-2): Gauss-Seidel 7 (k_b = 50
+// chain), 11 (the flexible k_b = 0.05 chain that no scalar relaxation solves in 3000), 4 (axial),
+// 7, 4, 5, 5 (Hertz; 7, 5, 4, 3 with Reuse Steps 1); Jacobi (all blocks accelerated together)
+// 11, 10, 6, 5, 6, 6. For a linear problem IQN-ILS is a Krylov-like method on the interface
+// (at most dim + 1 iterations); bounds: measured + 50 %.
+TEST(PartitionedSolver, IqnIlsReachesTheMonolithicSolution) {
+  checkAgainstMonolithic(linearCantilever(), iqn(), 11);
+  checkAgainstMonolithic(linearAxial(), iqn(), 5);
+  checkAgainstMonolithic(hertzCompression(), iqn(), 11);
+  checkAgainstMonolithic(hertzCompression(), iqn("Gauss-Seidel", 1), 11);
+  checkAgainstMonolithic(linearCantilever(), iqn("Jacobi"), 17);
+  checkAgainstMonolithic(hertzCompression(), iqn("Jacobi"), 9);
+}
+
+// The bending-dominated split of BendingDominatedSplitStopsWithARunError: IQN-ILS builds the
+// interface map's slow bending modes into its least-squares Jacobian and converges in 11.
+TEST(PartitionedSolver, IqnIlsSolvesTheBendingDominatedSplit) {
+  checkAgainstMonolithic(linearCantilever(0.05), iqn(), 17);
+  checkAgainstMonolithic(linearCantilever(0.05), iqn("Jacobi"), 15);
+}
+
+TEST(PartitionedSolver, IqnIlsUsesTheRelaxationFactorOnlyWithoutColumns) {
+  const Scene scene = linearCantilever(0.05);
+  auto part = iqn();
+  part.set("Relaxation Factor", 0.5);
+  const auto r = solvePartitioned(makeModel(scene.de), scene, part);
+  ASSERT_GE(r.columns.size(), 3u);
+  EXPECT_EQ(r.columns[0], 0);
+  EXPECT_EQ(r.omegas[0], 0.5);
+  for (size_t i = 1; i < r.columns.size(); ++i) {
+    EXPECT_GE(r.columns[i], 1) << i;
+    EXPECT_LE(r.columns[i], static_cast<int>(i)) << i;  // one new column per iteration at most
+    EXPECT_TRUE(std::isnan(r.omegas[i])) << i;
+  }
+  EXPECT_LT(relativeError(r.x, monolithic(scene)), 1e-10);
+}
+
+TEST(PartitionedSolver, BadIqnIlsParametersAreInputErrorsNamingThem) {
+  const Scene scene = linearAxial();
+  auto model = makeModel(scene.de);
+  const auto piro = piroList(1, 1e-10);
+  auto with = [&](const std::string& name, auto value) {
+    Teuchos::ParameterList p("Partitioned");
+    p.set("Relaxation", "IQN-ILS");
+    p.set(name, value);
+    return inputErrorOf([&] {
+      solvers::PartitionedSolver(Teuchos::rcp(new Teuchos::ParameterList(piro)),
+                                 Teuchos::rcp(new Teuchos::ParameterList(p)), model, halves(*model),
+                                 Teuchos::null);
+    });
+  };
+  for (const auto& [msg, name] : std::vector<std::pair<std::string, std::string>>{
+           {with("Reuse Steps", -1), "Reuse Steps"},
+           {with("Maximum Columns", 0), "Maximum Columns"},
+           {with("Filter Limit", 0.0), "Filter Limit"},
+           {with("Filter Limit", 1.0), "Filter Limit"},
+           {with("Scaling", std::string("Foo")), "Scaling"}}) {
+    EXPECT_NE(msg.find(name), std::string::npos) << name << ": " << msg;
   }
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -34,7 +35,12 @@ using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>;
 namespace {
 
 enum class Scheme { GaussSeidel, Jacobi };
-enum class Relaxation { Constant, Aitken };
+enum class Relaxation { Constant, Aitken, IQNILS };
+
+Relaxation relaxationOf(const Teuchos::ParameterList& p) {
+  const std::string r = p.get<std::string>("Relaxation");
+  return r == "Aitken" ? Relaxation::Aitken : r == "IQN-ILS" ? Relaxation::IQNILS : Relaxation::Constant;
+}
 
 double globalSum(const Comm& comm, double local) {
   double global = 0.0;
@@ -62,7 +68,86 @@ double dot(const Comm& comm, const std::vector<double>& a, const std::vector<dou
 }
 
 const char* schemeName(Scheme s) { return s == Scheme::GaussSeidel ? "Gauss-Seidel" : "Jacobi"; }
-const char* relaxationName(Relaxation r) { return r == Relaxation::Aitken ? "Aitken" : "Constant"; }
+const char* relaxationName(Relaxation r) {
+  return r == Relaxation::Aitken ? "Aitken" : r == Relaxation::IQNILS ? "IQN-ILS" : "Constant";
+}
+
+/// Global sums of the entries of \p local (one reduction).
+std::vector<double> globalSums(const Comm& comm, const std::vector<double>& local) {
+  std::vector<double> global(local.size(), 0.0);
+  if (!local.empty())
+    Teuchos::reduceAll<int, double>(comm, Teuchos::REDUCE_SUM, static_cast<int>(local.size()),
+                                    local.data(), global.data());
+  return global;
+}
+
+/// One column pair of IQN-ILS: V column (difference of successive interface residuals
+/// r = H(x) - x) and W column (difference of successive H(x)), with the load step it came from.
+struct QNColumn {
+  std::vector<double> v, w;
+  int step;
+};
+
+/// IQN-ILS update (Degroote, Bathe, Vierendeels 2009): with V = [dr_newest, ...] and
+/// W = [dH_newest, ...], solve min_alpha |V alpha + r| by a QR decomposition of V (classical
+/// Gram-Schmidt with re-orthogonalisation, one reduction per column pass), newest column first;
+/// a column whose part orthogonal to the newer kept ones is below \p filter times its own norm is
+/// removed from \p cols for good (the QR2 filter of Haelterman et al. 2016). Returns
+/// H = x + r plus W alpha in \p xNew and the number of columns used.
+int iqnIlsUpdate(const Comm& comm, std::deque<QNColumn>& cols, const std::vector<double>& rIn,
+                 const std::vector<double>& h, double filter, const std::vector<double>& scale,
+                 std::vector<double>& xNew) {
+  const size_t n = rIn.size();
+  std::vector<double> r = rIn;
+  for (size_t j = 0; j < n; ++j) r[j] *= scale[j];
+  std::vector<std::vector<double>> Q;
+  std::vector<std::vector<double>> R;  // R[j] = column j of R (length j + 1)
+  for (auto it = cols.begin(); it != cols.end();) {
+    std::vector<double> q = it->v;
+    for (size_t j = 0; j < n; ++j) q[j] *= scale[j];
+    const double norm0 = std::sqrt(dot(comm, q, q));
+    std::vector<double> rc(Q.size() + 1, 0.0);
+    for (int pass = 0; pass < 2 && !Q.empty(); ++pass) {
+      std::vector<double> local(Q.size(), 0.0);
+      for (size_t i = 0; i < Q.size(); ++i)
+        for (size_t j = 0; j < n; ++j) local[i] += Q[i][j] * q[j];
+      const auto c = globalSums(comm, local);
+      for (size_t i = 0; i < Q.size(); ++i) {
+        rc[i] += c[i];
+        for (size_t j = 0; j < n; ++j) q[j] -= c[i] * Q[i][j];
+      }
+    }
+    const double norm = std::sqrt(dot(comm, q, q));
+    if (!(norm0 > 0.0) || !(norm > filter * norm0)) {
+      it = cols.erase(it);
+      continue;
+    }
+    for (double& e : q) e /= norm;
+    rc.back() = norm;
+    Q.push_back(std::move(q));
+    R.push_back(std::move(rc));
+    ++it;
+  }
+  const size_t m = Q.size();
+  // alpha = -R^{-1} Q^T r.
+  std::vector<double> local(m, 0.0);
+  for (size_t i = 0; i < m; ++i)
+    for (size_t j = 0; j < n; ++j) local[i] += Q[i][j] * r[j];
+  const auto qtr = globalSums(comm, local);
+  std::vector<double> alpha(m, 0.0);
+  for (size_t ii = m; ii-- > 0;) {
+    double s = -qtr[ii];
+    for (size_t j = ii + 1; j < m; ++j) s -= R[j][ii] * alpha[j];
+    alpha[ii] = s / R[ii][ii];
+  }
+  xNew = h;
+  size_t i = 0;
+  for (const QNColumn& c : cols) {
+    for (size_t j = 0; j < n; ++j) xNew[j] += alpha[i] * c.w[j];
+    ++i;
+  }
+  return static_cast<int>(m);
+}
 
 }  // namespace
 
@@ -89,10 +174,27 @@ Teuchos::RCP<const Teuchos::ParameterList> PartitionedSolver::getValidParameters
       Teuchos::tuple<std::string>("Gauss-Seidel", "Jacobi"), valid.get());
   Teuchos::setStringToIntegralParameter<int>(
       "Relaxation", "Aitken",
-      "Relaxation of the last (interface) block's update: constant factor or Aitken's dynamic one",
-      Teuchos::tuple<std::string>("Constant", "Aitken"), valid.get());
+      "Relaxation of the last (interface) block's update: constant factor, Aitken's dynamic one or "
+      "interface quasi-Newton (IQN-ILS, least squares on the differences of the load step's iterates)",
+      Teuchos::tuple<std::string>("Constant", "Aitken", "IQN-ILS"), valid.get());
   valid->set("Relaxation Factor", 1.0,
-             "omega in (0, 1]: the constant factor, or Aitken's first factor",
+             "omega in (0, 1]: the constant factor, Aitken's first factor, or IQN-ILS's factor in "
+             "an iteration without difference columns",
+             Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>(0.0, 1.0)));
+  valid->set("Reuse Steps", 0,
+             "IQN-ILS: difference columns of this many previous load steps are kept (>= 0)",
+             Teuchos::rcp(new Teuchos::EnhancedNumberValidator<int>(0, std::numeric_limits<int>::max())));
+  valid->set("Maximum Columns", 100,
+             "IQN-ILS: at most this many (newest) difference columns are kept (>= 1)",
+             Teuchos::rcp(new Teuchos::EnhancedNumberValidator<int>(1, std::numeric_limits<int>::max())));
+  Teuchos::setStringToIntegralParameter<int>(
+      "Scaling", "Stiffness Diagonal",
+      "IQN-ILS: the least-squares problem in the plain 2-norm or weighted by sqrt |diag W| of the "
+      "relaxed unknowns (at the start of the load step)",
+      Teuchos::tuple<std::string>("None", "Stiffness Diagonal"), valid.get());
+  valid->set("Filter Limit", 1.0e-2,
+             "IQN-ILS, in (0, 1): a column whose part orthogonal to the newer columns is below this "
+             "times its norm is dropped (QR2 filter)",
              Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>(0.0, 1.0)));
   valid->set("Tolerance", 1.0e-12,
              "in (0, 1): converged when ||f|| <= this * F_ref and |interface update| <= this * |x_I|",
@@ -127,6 +229,11 @@ PartitionedSolver::PartitionedSolver(const Teuchos::RCP<Teuchos::ParameterList>&
     throw InputError("parameter \"" + parameterPath(pp, "Tolerance") + "\" = 1 is out of range: allowed (0, 1)");
   getIntInRange(pp, "Maximum Iterations", 1, std::numeric_limits<int>::max());
   getIntInRange(pp, "Block Newton Iterations", 1, std::numeric_limits<int>::max());
+  getIntInRange(pp, "Reuse Steps", 0, std::numeric_limits<int>::max());
+  getIntInRange(pp, "Maximum Columns", 1, std::numeric_limits<int>::max());
+  requireInRange(pp, "Filter Limit", pp.get<double>("Filter Limit"), 0.0, 1.0);
+  if (!(pp.get<double>("Filter Limit") < 1.0))
+    throw InputError("parameter \"" + parameterPath(pp, "Filter Limit") + "\" = 1 is out of range: allowed (0, 1)");
   params_ = pp;
 
   if (piroParams->isParameter("Solver Type") &&
@@ -144,8 +251,7 @@ PartitionedSolver::PartitionedSolver(const Teuchos::RCP<Teuchos::ParameterList>&
   requireInRange(newton, "Step Tolerance", newton.get<double>("Step Tolerance"), 0.0, 1.0);
 
   const Scheme scheme = params_.get<std::string>("Scheme") == "Jacobi" ? Scheme::Jacobi : Scheme::GaussSeidel;
-  const Relaxation relax =
-      params_.get<std::string>("Relaxation") == "Aitken" ? Relaxation::Aitken : Relaxation::Constant;
+  const Relaxation relax = relaxationOf(params_);
   stats_.origin = std::string("grainbridge (block ") + schemeName(scheme) + ", " + relaxationName(relax) +
                   " relaxation), load stepping by grainbridge";
 
@@ -347,9 +453,21 @@ void PartitionedSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
   const int n = ls.get<int>("Number of Steps");
   const double T = ls.get<double>("Final Time");
   const Scheme scheme = params_.get<std::string>("Scheme") == "Jacobi" ? Scheme::Jacobi : Scheme::GaussSeidel;
-  const Relaxation relax =
-      params_.get<std::string>("Relaxation") == "Aitken" ? Relaxation::Aitken : Relaxation::Constant;
+  const Relaxation relax = relaxationOf(params_);
   const double omega0 = params_.get<double>("Relaxation Factor");
+  const int reuse = params_.get<int>("Reuse Steps");
+  const size_t maxColumns = static_cast<size_t>(params_.get<int>("Maximum Columns"));
+  const double filter = params_.get<double>("Filter Limit");
+  const bool useScaling = params_.get<std::string>("Scaling") == "Stiffness Diagonal";
+  // IQN-ILS difference columns, newest first (kept across load steps up to Reuse Steps).
+  std::deque<QNColumn> columns;
+  // The relaxed unknowns: the last block, except for IQN-ILS under Jacobi, which accelerates the
+  // map of all blocks together (the last block's new value is not a function of its old one).
+  std::vector<LO> relaxed = blocks_.back()->lids;
+  if (relax == Relaxation::IQNILS && scheme == Scheme::Jacobi) {
+    relaxed.clear();
+    for (const auto& b : blocks_) relaxed.insert(relaxed.end(), b->lids.begin(), b->lids.end());
+  }
   const double tol = params_.get<double>("Tolerance");
   const int maxOuter = params_.get<int>("Maximum Iterations");
   const Block& last = *blocks_.back();
@@ -364,6 +482,7 @@ void PartitionedSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
   stats_.lastResidualHistory.clear();
   iterationsPerStep_.clear();
   lastOmegas_.clear();
+  lastColumns_.clear();
 
   const auto p = loadFactor(inArgs);
   auto x = model_->getNominalValues().get_x()->clone_v();
@@ -380,8 +499,10 @@ void PartitionedSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
     const double r0 = Thyra::norm_2(*f);
     forceScale = std::max(forceScale, r0);
     std::vector<double> history{r0}, updates, omegas;
+    std::vector<int> columnsUsed;
     double omega = omega0;
-    std::vector<double> rPrev;
+    std::vector<double> rPrev, hPrev, scale;
+    while (!columns.empty() && columns.back().step < k - reuse) columns.pop_back();
     int it = 0;
     bool converged = r0 == 0.0;
     while (!converged) {
@@ -420,8 +541,8 @@ void PartitionedSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
           stats_.maxNewtonIterations = std::max<long long>(stats_.maxNewtonIterations, its);
           scatter(gather(*Extract::getConstTpetraVector(y), blocks_[b]->lids), blocks_[b]->lids, *xt);
         }
-        xOldI = gather(*Extract::getConstTpetraVector(xOld), last.lids);
-        xNewI = gather(*xt, last.lids);
+        xOldI = gather(*Extract::getConstTpetraVector(xOld), relaxed);
+        xNewI = gather(*xt, relaxed);
       }
       stats_.newtonIterations += newtonIts;
 
@@ -438,9 +559,41 @@ void PartitionedSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
           omega = std::clamp(-omega * dot(comm, rPrev, d) / dd, minAitkenFactor(), maxAitkenFactor());
       }
       std::vector<double> xI(r.size());
-      for (size_t j = 0; j < r.size(); ++j) xI[j] = xOldI[j] + omega * r[j];
-      scatter(xI, last.lids, *xt);
-      omegas.push_back(omega);
+      int used = 0;
+      if (relax == Relaxation::IQNILS) {
+        // New column pair from the previous iterate of this step; then the least-squares update
+        // x_I = H(x_I,old) + W alpha, alpha = argmin |V alpha + r| (constant factor without columns).
+        if (it > 1) {
+          QNColumn c{std::vector<double>(r.size()), std::vector<double>(r.size()), k};
+          for (size_t j = 0; j < r.size(); ++j) {
+            c.v[j] = r[j] - rPrev[j];
+            c.w[j] = xNewI[j] - hPrev[j];
+          }
+          columns.push_front(std::move(c));
+          if (columns.size() > maxColumns) columns.pop_back();
+        }
+        // (columns.size() is the same on every rank: the filter's decisions use global norms.)
+        if (it == 1) {
+          // Scaling of the least-squares problem: sqrt of |diag W| of the relaxed unknowns at the
+          // start of the step (an energy-like norm); 1 where the diagonal is 0 (multipliers).
+          evaluate(x, t, p, f, W_);
+          const auto Wc = Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(W_), true);
+          Vector diag(Wc->getRowMap());
+          Wc->getLocalDiagCopy(diag);
+          scale = gather(diag, relaxed);
+          for (double& d : scale) d = useScaling && std::abs(d) > 0.0 ? std::sqrt(std::abs(d)) : 1.0;
+        }
+        if (!columns.empty()) used = iqnIlsUpdate(comm, columns, r, xNewI, filter, scale, xI);
+        if (used == 0)
+          for (size_t j = 0; j < r.size(); ++j) xI[j] = xOldI[j] + omega0 * r[j];
+        hPrev = xNewI;
+      } else {
+        for (size_t j = 0; j < r.size(); ++j) xI[j] = xOldI[j] + omega * r[j];
+      }
+      scatter(xI, relaxed, *xt);
+      omegas.push_back(relax == Relaxation::IQNILS && used > 0 ? std::numeric_limits<double>::quiet_NaN()
+                                                              : (relax == Relaxation::IQNILS ? omega0 : omega));
+      columnsUsed.push_back(used);
       const double rNorm = std::sqrt(dot(comm, r, r)), xINorm = std::sqrt(dot(comm, xI, xI));
       rPrev = std::move(r);
 
@@ -457,7 +610,8 @@ void PartitionedSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
       }
       if (print)
         std::cout << "  partitioned step " << k << " iteration " << it << ": ||f|| / F_ref = "
-                  << fNorm / forceScale << ", |r| / |x_I| = " << updates.back() << ", omega = " << omega
+                  << fNorm / forceScale << ", |r| / |x_I| = " << updates.back() << (relax == Relaxation::IQNILS ? ", IQN-ILS columns " : ", omega = ")
+                  << (relax == Relaxation::IQNILS ? static_cast<double>(used) : omega)
                   << ", block Newton iterations " << newtonIts << "\n";
       converged = fNorm <= tol * forceScale && rNorm <= tol * xINorm;
     }
@@ -466,6 +620,7 @@ void PartitionedSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
     stats_.maxPartitionedIterations = std::max<long long>(stats_.maxPartitionedIterations, it);
     stats_.lastResidualHistory = history;
     lastOmegas_ = omegas;
+    lastColumns_ = columnsUsed;
     stats_.steps = k;
     stats_.finalTime = t;
     observe(*x, *zero, *zero, t);

@@ -27,7 +27,15 @@ class FixedTimeModel;
 /// relaxed, x_I <- x_I,old + omega r, with constant omega ("Relaxation Factor") or Aitken's dynamic
 /// omega_{k+1} = -omega_k r_k.(r_{k+1} - r_k) / |r_{k+1} - r_k|^2 (first omega = Relaxation
 /// Factor, each later one clipped to [minAitkenFactor(), maxAitkenFactor()], restarted at every
-/// load step).
+/// load step), or by interface quasi-Newton "IQN-ILS" (Degroote et al. 2009): with r = H(x) - x
+/// the unrelaxed update of the fixed-point map H, V = [r_k - r_{k-1}, ...] and W = [H(x_k) -
+/// H(x_{k-1}), ...] (newest first, of this load step and of "Reuse Steps" earlier ones, at most
+/// "Maximum Columns"), alpha = argmin |D (V alpha + r_k)| by QR and x_{k+1} = H(x_k) + W alpha
+/// (D = sqrt |diag W_model| at the start of the step with "Scaling" = Stiffness Diagonal, else
+/// I); a column whose part orthogonal to the newer ones is below "Filter Limit" times its norm
+/// is deleted (QR2 filter). Without columns (first iteration) x_{k+1} = x_k + omega_0 r_k. Under
+/// Jacobi, IQN-ILS accelerates all blocks together (the last block's new value alone is not a
+/// function of its old one).
 ///
 /// Converged when ||f(x)|| <= Tolerance * F_ref AND ||r|| <= Tolerance * ||x_I||, where F_ref is
 /// the largest start-of-step residual ||f(x_{j-1}, t_j)|| of the steps j <= k of this solve (the
@@ -40,7 +48,8 @@ class FixedTimeModel;
 /// Aitken's factor is a secant of the last block's map x_I -> x_I,new, which exists for two
 /// blocks under Gauss-Seidel; with Jacobi or three or more blocks it is a heuristic. Splits
 /// whose parts are compliant in bending compared with their coupling converge too slowly for
-/// any scalar relaxation and end in the RunError (measurements in docs/solvers.md).
+/// any scalar relaxation and end in the RunError; IQN-ILS solves the chain ones (measurements in
+/// docs/solvers.md), but not yet the transverse coupled seed scene.
 ///
 /// The model's x space must be a Tpetra vector space and its W_op a Tpetra CrsMatrix (all
 /// grainbridge modules). Statistics: statistics().partitionedIterations (sum over steps),
@@ -65,8 +74,8 @@ class PartitionedSolver : public PiroStyleSolver {
                     const Teuchos::RCP<Piro::ObserverBase<double>>& observer);
   ~PartitionedSolver() override;
 
-  /// Scheme, Relaxation, Relaxation Factor, Tolerance, Maximum Iterations, Block Newton
-  /// Iterations, with defaults and validators.
+  /// Scheme, Relaxation, Relaxation Factor, Reuse Steps, Maximum Columns, Scaling, Filter
+  /// Limit, Tolerance, Maximum Iterations, Block Newton Iterations, with defaults and validators.
   static Teuchos::RCP<const Teuchos::ParameterList> getValidParameters();
 
   /// The range Aitken's factors after the first (Relaxation Factor) are clipped to. Below: for a
@@ -81,8 +90,12 @@ class PartitionedSolver : public PiroStyleSolver {
 
   /// Outer iterations of every load step of the last evalModel.
   const std::vector<int>& outerIterationsPerStep() const { return iterationsPerStep_; }
-  /// Relaxation factors used in the outer iterations of the last load step.
+  /// Relaxation factors used in the outer iterations of the last load step (IQN-ILS: the
+  /// Relaxation Factor in an iteration without difference columns, NaN in a quasi-Newton one).
   const std::vector<double>& lastRelaxationFactors() const { return lastOmegas_; }
+  /// IQN-ILS: difference columns used (after the filter) in each outer iteration of the last
+  /// load step (0: the constant Relaxation Factor was used); 0 for the other relaxations.
+  const std::vector<int>& lastQuasiNewtonColumns() const { return lastColumns_; }
 
  private:
   void evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<double>& in,
@@ -110,6 +123,7 @@ class PartitionedSolver : public PiroStyleSolver {
   Teuchos::RCP<Thyra::LinearOpBase<double>> W_;
   mutable std::vector<int> iterationsPerStep_;
   mutable std::vector<double> lastOmegas_;
+  mutable std::vector<int> lastColumns_;
 };
 
 }  // namespace grainbridge::solvers
