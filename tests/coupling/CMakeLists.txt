@@ -9,6 +9,8 @@ gb_add_unit_test(NAME coupling_calibration_test SOURCES ContinuumCalibrationTest
 gb_add_unit_test(NAME coupling_model_test SOURCES CoupledModelTest.cpp
   DEPENDS grainbridge::coupling MPI_RANKS 1 2)
 gb_add_unit_test(NAME coupling_patch_test SOURCES GhostForcePatchTest.cpp DEPENDS grainbridge::coupling)
+gb_add_unit_test(NAME coupling_reference_test SOURCES FullDEReferenceTest.cpp
+  DEPENDS grainbridge::coupling grainbridge::solvers)
 gb_add_unit_test(NAME coupling_partitioned_test SOURCES PartitionedCouplingTest.cpp
   DEPENDS grainbridge::coupling grainbridge::solvers MPI_RANKS 1 2)
 target_compile_definitions(coupling_partitioned_test PRIVATE GB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
