@@ -7,12 +7,13 @@
      The continuum is homogenized from the chain (docs/theory/calibration.md): its section is the
      glued contact disc (radius 1.1e-5 m < a = 1.118e-5 m), kappa = mu/2, so that uniform stretch,
      shear and curvature carry the chain's energy. Swap the strategy or the calibration with e.g.
-       grainbridge input/coupled_axial_arlequin.xml \-\-set "Coupling/Strategy=Interface"
-     (see docs/scenes.md). -->
+       grainbridge input/coupled_axial_arlequin.xml \-\-set "Coupling/Continuum Calibration=None"
+     (the uncalibrated continuum; to change the strategy, use the scene of that strategy: see
+     docs/scenes.md). -->
 <!-- Physics check (tests/driver/run_scene.py): the exact bar would give u(x) = F x / (k_n d)
      (particle 3: 3 F / k_n, end node 12 F / k_n). Arlequin's energy blending with nodal
      multipliers leaves ghost forces in uniform stretch when elements span two particles (patch
-     test: 6.7e-3, docs/theory/coupling.md): the end displacement is 0.8 % off; allowed 1.5e-2. -->
+     test: 5.9e-3, docs/theory/coupling.md): the end displacement is 0.8 % off; allowed 1.5e-2. -->
 <!-- check: particles.csv id=3 qx = -8.674401636852634e-10 within 1e-3 -->
 <!-- check: nodes.csv id=-1 u = -3.4697606547410535e-09 within 1.5e-2 -->
 <ParameterList name="grainbridge">

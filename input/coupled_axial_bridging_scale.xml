@@ -9,8 +9,9 @@
      The continuum is homogenized from the chain (docs/theory/calibration.md): its section is the
      glued contact disc (radius 1.1e-5 m < a = 1.118e-5 m), kappa = mu/2, so that uniform stretch,
      shear and curvature carry the chain's energy. Swap the strategy or the calibration with e.g.
-       grainbridge input/coupled_axial_bridging_scale.xml \-\-set "Coupling/Strategy=Interface"
-     (see docs/scenes.md). -->
+       grainbridge input/coupled_axial_bridging_scale.xml \-\-set "Coupling/Continuum Calibration=None"
+     (the uncalibrated continuum; to change the strategy, use the scene of that strategy: see
+     docs/scenes.md). -->
 <!-- Physics check (tests/driver/run_scene.py): with the homogenized continuum the coupled bar is
      one uniform bar of EA = k_n d, k_n = 2 E* sqrt(R* delta0) = 3.4585e5 N/m, so u(x) = F x / (k_n d):
      particle 3 (x = 3d) u = 3 F / k_n, the end node (x = 12d) u = 12 F / k_n. The Hertz law's

@@ -6,8 +6,9 @@
      The continuum is homogenized from the chain (docs/theory/calibration.md): its section is the
      glued contact disc (radius 1.1e-5 m < a = 1.118e-5 m), kappa = mu/2, so that uniform stretch,
      shear and curvature carry the chain's energy. Swap the strategy or the calibration with e.g.
-       grainbridge input/coupled_axial_interface.xml \-\-set "Coupling/Strategy=Interface"
-     (see docs/scenes.md). -->
+       grainbridge input/coupled_axial_interface.xml \-\-set "Coupling/Continuum Calibration=None"
+     (the uncalibrated continuum; to change the strategy, use the scene of that strategy: see
+     docs/scenes.md). -->
 <!-- Physics check (tests/driver/run_scene.py): one uniform bar of EA = k_n d (homogenized),
      u(x) = F x / (k_n d): particle 3 u = 3 F / k_n, the end node (x = 18d) u = 18 F / k_n;
      Hertz stiffening ~2e-4, allowed 1e-3. -->

@@ -9,8 +9,9 @@
      The continuum is homogenized from the chain (docs/theory/calibration.md): its section is the
      glued contact disc (radius 1.1e-5 m < a = 1.118e-5 m), kappa = mu/2, so that uniform stretch,
      shear and curvature carry the chain's energy. Swap the strategy or the calibration with e.g.
-       grainbridge input/coupled_axial_bridging_scale.xml \-\-set "Coupling/Strategy=Interface"
-     (see docs/scenes.md). -->
+       grainbridge input/coupled_axial_bridging_scale.xml \-\-set "Coupling/Continuum Calibration=None"
+     (the uncalibrated continuum; to change the strategy, use the scene of that strategy: see
+     docs/scenes.md). -->
 <!-- A 2 us half-sine axial pulse (-1e-4 N) on the free end of the seed's coupled bar
      (input/coupled_axial_bridging_scale.xml, same layout and homogenized continuum), followed by
      implicit Newmark (average acceleration, dt = 0.1 us) for 20 us: the pulse runs through the

@@ -7,8 +7,9 @@
      The continuum is homogenized from the chain (docs/theory/calibration.md): its section is the
      glued contact disc (radius 1.1e-5 m < a = 1.118e-5 m), kappa = mu/2, so that uniform stretch,
      shear and curvature carry the chain's energy. Swap the strategy or the calibration with e.g.
-       grainbridge input/coupled_transverse_arlequin.xml \-\-set "Coupling/Strategy=Interface"
-     (see docs/scenes.md). -->
+       grainbridge input/coupled_transverse_arlequin.xml \-\-set "Coupling/Continuum Calibration=None"
+     (the uncalibrated continuum; to change the strategy, use the scene of that strategy: see
+     docs/scenes.md). -->
 <!-- Physics check (tests/driver/run_scene.py) against the full-DE chain of 12 bonds (closed form,
      see coupled_transverse_bridging_scale.xml): v(12d) = -5.3150e-6 m, theta(12d) = -6.6586e-4 rad;
      two-spacing elements ~0.3 %: allowed 1e-2 on v, 2e-3 on theta. -->

@@ -9,8 +9,9 @@
      The continuum is homogenized from the chain (docs/theory/calibration.md): its section is the
      glued contact disc (radius 1.1e-5 m < a = 1.118e-5 m), kappa = mu/2, so that uniform stretch,
      shear and curvature carry the chain's energy. Swap the strategy or the calibration with e.g.
-       grainbridge input/coupled_transverse_bridging_scale.xml \-\-set "Coupling/Strategy=Interface"
-     (see docs/scenes.md). -->
+       grainbridge input/coupled_transverse_bridging_scale.xml \-\-set "Coupling/Continuum Calibration=None"
+     (the uncalibrated continuum; to change the strategy, use the scene of that strategy: see
+     docs/scenes.md). -->
 <!-- Physics check (tests/driver/run_scene.py) against the full-DE chain of 12 bonds (closed form
      of the discrete cantilever, = a 12-element reduced-integration Timoshenko beam with EI = k_b d,
      GA = k_t d): v(12d) = V L^3/(3 EI) + V L/GA - V L^3/(12 EI N^2) = -5.3150e-6 m,

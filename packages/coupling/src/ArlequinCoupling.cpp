@@ -24,7 +24,7 @@ Teuchos::RCP<const Teuchos::ParameterList> ArlequinCoupling::getValidParameters(
       "How q_alpha = u^h(x_alpha) is imposed in the overlap",
       Teuchos::tuple<std::string>("Lagrange Multipliers", "Penalty"), valid.get());
   valid->set("Penalty Factor", 1.0e3,
-             "Penalty: constraint stiffness over the largest diagonal of the DE stiffness (> 0)");
+             "Penalty: constraint stiffness of each component over the largest DE stiffness diagonal of that component (> 0)");
   return valid;
 }
 

@@ -46,7 +46,7 @@ CouplingLayout BridgingScaleCoupling::layout(const CoupledGeometry& g) const {
       c > bPrime ? EnergyPartition::create(partitionList, bPrime, c)
                  : EnergyPartition(EnergyPartition::Ramp::Linear, c, c + 1e-12 * std::max(1e-3, std::abs(c)));
   layout.weights = PartitionWeights::compute(partition, g.particleX, g.nodeX);
-  // The partition lives on (b, c]: B-hat^h (x <= b) is counted by the particles alone, its
+  // The partition lives on [b', c]: B-hat^h (x <= b) is counted by the particles alone, its
   // nodes following them.
   return layout;
 }

@@ -126,7 +126,7 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> 
   RCP<const Map> xMap_, lambdaMap_;
   RCP<const Thyra::VectorSpaceBase<double>> xSpace_, pSpace_;
   RCP<CrsMatrix> CB_;          ///< C B on x (rows: constraints); null without constraints
-  RCP<CrsMatrix> constraintJacobian_;  ///< s C^T C (penalty) or the KKT off-diagonal blocks
+  RCP<CrsMatrix> constraintJacobian_;  ///< (C B)^T S (C B) (penalty) or the KKT blocks [0, (S C B)^T; S C B, 0]
   RCP<Vector> constraintScale_;  ///< S per constraint row: penalty stiffness or multiplier scaling
   RCP<const CrsGraph> graph_;
   Thyra::ModelEvaluatorBase::InArgs<double> nominal_;

@@ -41,7 +41,8 @@ struct CouplingLayout {
   Enforcement enforcement = Enforcement::None;
   RCP<const CrsMatrix> constraintParticles;  ///< C_DE: rows constraint map; domain DE all-dof
   RCP<const CrsMatrix> constraintNodes;      ///< C_FE: rows constraint map; domain FE all-dof
-  /// Penalty: stiffness of the constraint relative to the largest diagonal of the DE stiffness.
+  /// Penalty: constraint stiffness of each component relative to the largest DE stiffness
+  /// diagonal of that component.
   double penaltyFactor = 0.0;
 };
 
