@@ -1,5 +1,7 @@
 #include "SceneRunner.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -21,6 +23,7 @@
 #include "grainbridge/io/ChainOutputObserver.hpp"
 #include "grainbridge/io/CoupledOutputObserver.hpp"
 #include "grainbridge/io/DisplacementPlot.hpp"
+#include "grainbridge/io/ProgressObserver.hpp"
 #include "grainbridge/io/RunSummary.hpp"
 #include "grainbridge/solvers/PartitionedSolver.hpp"
 #include "grainbridge/solvers/PiroStyleSolver.hpp"
@@ -30,7 +33,7 @@ namespace grainbridge::app {
 namespace fs = std::filesystem;
 
 std::string SceneRunner::usage() {
-  return "usage: grainbridge SCENE.xml [--output DIR] [--set PATH=VALUE]...\n"
+  return "usage: grainbridge SCENE.xml [--output DIR] [--set PATH=VALUE]... [--quiet | --verbose]\n"
          "       grainbridge --help\n"
          "       grainbridge --print-parameters   (the scene reference, docs/input-reference.md)\n\n"
          "Runs the scene SCENE.xml (a Teuchos XML ParameterList, see input/ and docs/scenes.md).\n"
@@ -45,6 +48,9 @@ std::string SceneRunner::usage() {
          "  --set \"Discrete Elements/Bond/Initial Overlap=1e-6\" --set \"Piro/Load Stepping/Number of Steps=10\"\n"
          "  (PATH from the top of the scene with '/' between sublists; the value is parsed with the\n"
          "  parameter's type and validated like the file).\n"
+         "--quiet: no progress and no summary (errors are still reported); --verbose: also the\n"
+         "  Newton residuals of every solve. On a terminal a progress line shows step, time and the\n"
+         "  estimated time left; otherwise one log line per 10 % of the run.\n"
          "Exit codes: 0 done, 2 bad input (message names the parameter), 3 run stopped.\n"
          "Run in parallel with: mpirun -np N grainbridge SCENE.xml\n";
 }
@@ -147,7 +153,7 @@ void nameByPath(Teuchos::ParameterList& list, const std::string& path) {
 struct Arguments {
   std::string scene, output;
   std::vector<std::string> overrides;  ///< PATH=VALUE of every --set
-  bool help = false;
+  bool help = false, quiet = false, verbose = false;
 };
 
 /// Applies one --set PATH=VALUE to the scene. The value is parsed with the type of the entry the
@@ -218,6 +224,10 @@ Arguments parse(int argc, char** argv) {
     const std::string s = argv[i];
     if (s == "--help" || s == "-h") {
       a.help = true;
+    } else if (s == "--quiet" || s == "-q") {
+      a.quiet = true;
+    } else if (s == "--verbose" || s == "-v") {
+      a.verbose = true;
     } else if (s == "--set") {
       if (i + 1 >= argc) throw InputError("--set needs PATH=VALUE");
       a.overrides.push_back(argv[++i]);
@@ -233,6 +243,7 @@ Arguments parse(int argc, char** argv) {
     }
   }
   if (!a.help && a.scene.empty()) throw InputError("no scene given");
+  if (a.quiet && a.verbose) throw InputError("--quiet and --verbose exclude each other");
   return a;
 }
 
@@ -261,6 +272,8 @@ int SceneRunner::main(int argc, char** argv) {
   std::string pointsKey = "particles", tables;
   Teuchos::RCP<io::ChainOutputObserver> observer;
   Teuchos::RCP<io::CoupledOutputObserver> coupledObserver;
+  Teuchos::RCP<io::ProgressObserver> progress;
+  std::ostringstream nullStream;  // the progress of ranks > 0 goes nowhere
   Teuchos::RCP<Thyra::ResponseOnlyModelEvaluatorBase<double>> solver;
   std::string outDir, solution = "Monolithic";
   bool createdOutDir = false, plot = true;
@@ -293,6 +306,21 @@ int SceneRunner::main(int argc, char** argv) {
     outDir = !args.output.empty() ? args.output : scene->sublist("Output").get<std::string>("Directory");
     if (outDir.empty()) outDir = "out/" + fs::path(args.scene).stem().string();
     auto piro = Teuchos::sublist(scene, "Piro");
+    const std::string type = piro->isParameter("Solver Type") ? piro->get<std::string>("Solver Type") : "NOX";
+    const bool explicitSolver = type == "Central Difference" || type == "Velocity Verlet";
+    if (args.verbose && !explicitSolver) piro->sublist("Newton").set("Print Iterations", true);
+    // The run's observer, wrapped in a progress line (rank 0 prints) unless --quiet.
+    auto withProgress = [&](const Teuchos::RCP<Piro::ObserverBase<double>>& inner) -> Teuchos::RCP<Piro::ObserverBase<double>> {
+      if (args.quiet) return inner;
+      double finalTime = 1.0;
+      if (type == "NOX" && piro->isSublist("Load Stepping"))
+        finalTime = piro->sublist("Load Stepping").get<double>("Final Time", 1.0);
+      else if (piro->isSublist(type))
+        finalTime = piro->sublist(type).get<double>("Final Time", 1.0);
+      progress = Teuchos::rcp(new io::ProgressObserver(inner, finalTime, root ? std::cout : nullStream,
+                                                       root && isatty(STDOUT_FILENO)));
+      return progress;
+    };
     if (couple) {
       coupled = Teuchos::rcp(new coupling::CoupledModelEvaluator(
           scene->sublist("Discrete Elements"), scene->sublist("Micropolar Continuum"),
@@ -300,15 +328,14 @@ int SceneRunner::main(int argc, char** argv) {
       coupledObserver = Teuchos::rcp(new io::CoupledOutputObserver(coupled, outDir, interval));
       solution = scene->sublist("Coupling").get<std::string>("Solution");
       if (solution == "Partitioned") {
-        const std::string type = piro->isParameter("Solver Type") ? piro->get<std::string>("Solver Type") : "NOX";
-        if (type != "NOX")
+          if (type != "NOX")
           throw InputError("grainbridge->Coupling->Solution = Partitioned solves static problems: it "
                            "needs grainbridge->Piro->Solver Type = NOX, not \"" + type + "\"");
         solver = Teuchos::rcp(new solvers::PartitionedSolver(
             piro, Teuchos::sublist(Teuchos::sublist(scene, "Coupling"), "Partitioned"), coupled,
-            coupled->blocks(), coupledObserver));
+            coupled->blocks(), withProgress(coupledObserver)));
       } else {
-        solver = solvers::SolverFactory().createSolver(piro, coupled, coupledObserver);
+        solver = solvers::SolverFactory().createSolver(piro, coupled, withProgress(coupledObserver));
       }
       tables = "particles.csv, nodes.csv";
     } else {
@@ -323,7 +350,7 @@ int SceneRunner::main(int argc, char** argv) {
       }
       tables = layout.fileName;
       observer = Teuchos::rcp(new io::ChainOutputObserver(model, outDir, layout, interval));
-      solver = solvers::SolverFactory().createSolver(piro, model, observer);
+      solver = solvers::SolverFactory().createSolver(piro, model, withProgress(observer));
     }
     if (root && !fs::exists(outDir)) {
       fs::create_directories(outDir);
@@ -400,6 +427,7 @@ int SceneRunner::main(int argc, char** argv) {
     }
     return code;
   }
+  if (nonnull(progress)) progress->finish();
   double T = 0, U = 0, W = 0, energyError = 0;
   if (coupled) {
     coupledObserver->finish();
@@ -452,8 +480,8 @@ int SceneRunner::main(int argc, char** argv) {
   summary.set("wall_time_s", wall);
   summary.set("status", code == kExitSuccess ? "completed" : "stopped");
   if (code != kExitSuccess) summary.set("message", message);
-  if (root) {
-    summary.write(outDir + "/summary.json");
+  if (root) summary.write(outDir + "/summary.json");
+  if (root && !(args.quiet && code == kExitSuccess)) {
     std::ostream& os = code == kExitSuccess ? std::cout : std::cerr;
     os << "grainbridge: " << scene->get<std::string>("Title") << "\n"
        << modules.str()

@@ -4,6 +4,7 @@ gb_add_package(NAME io
     src/CoupledOutputObserver.cpp
     src/EnergyBalance.cpp
     src/PointTableWriter.cpp
+    src/ProgressObserver.cpp
     src/DisplacementPlot.cpp
     src/RunSummary.cpp
   DEPENDS grainbridge::core grainbridge::coupling)

@@ -69,3 +69,15 @@ add_test(NAME driver_set_bad_value
   COMMAND grainbridge ${PROJECT_SOURCE_DIR}/input/dem_axial_compression.xml --output ${GB_OUT}/set_bad
           --set "Discrete Elements/Radius=abc")
 set_tests_properties(driver_set_bad_value PROPERTIES PASS_REGULAR_EXPRESSION "not a valid double")
+
+# --quiet prints nothing on success (the outputs are still written); --verbose adds the Newton
+# residuals; both at once are refused. Without a terminal the progress is one line per tenth.
+add_test(NAME driver_quiet
+  COMMAND grainbridge ${PROJECT_SOURCE_DIR}/input/coupled_axial_bridging_scale.xml --output ${GB_OUT}/quiet --quiet)
+set_tests_properties(driver_quiet PROPERTIES FAIL_REGULAR_EXPRESSION "step|outputs|grainbridge:")
+add_test(NAME driver_verbose
+  COMMAND grainbridge ${PROJECT_SOURCE_DIR}/input/coupled_axial_bridging_scale.xml --output ${GB_OUT}/verbose --verbose)
+set_tests_properties(driver_verbose PROPERTIES PASS_REGULAR_EXPRESSION "Newton 1 +\\|\\|F\\|\\|.*step 5  t = 1  100 %")
+add_test(NAME driver_quiet_and_verbose
+  COMMAND grainbridge ${PROJECT_SOURCE_DIR}/input/coupled_axial_bridging_scale.xml --quiet --verbose)
+set_tests_properties(driver_quiet_and_verbose PROPERTIES WILL_FAIL TRUE)
