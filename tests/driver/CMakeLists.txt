@@ -81,3 +81,5 @@ set_tests_properties(driver_verbose PROPERTIES PASS_REGULAR_EXPRESSION "Newton 1
 add_test(NAME driver_quiet_and_verbose
   COMMAND grainbridge ${PROJECT_SOURCE_DIR}/input/coupled_axial_bridging_scale.xml --quiet --verbose)
 set_tests_properties(driver_quiet_and_verbose PROPERTIES WILL_FAIL TRUE)
+add_test(NAME driver_missing_scene COMMAND grainbridge ${GB_OUT}/no_such_scene.xml)
+set_tests_properties(driver_missing_scene PROPERTIES PASS_REGULAR_EXPRESSION "scene file .*no_such_scene.xml does not exist")
