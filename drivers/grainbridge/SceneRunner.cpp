@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -309,7 +310,10 @@ int SceneRunner::main(int argc, char** argv) {
     const std::string type = piro->isParameter("Solver Type") ? piro->get<std::string>("Solver Type") : "NOX";
     const bool explicitSolver = type == "Central Difference" || type == "Velocity Verlet";
     if (args.verbose && !explicitSolver) piro->sublist("Newton").set("Print Iterations", true);
-    // The run's observer, wrapped in a progress line (rank 0 prints) unless --quiet.
+    // The run's observer, wrapped in a progress line (rank 0 prints) unless --quiet. Under
+    // mpirun stdout is a forwarded pseudo-terminal even when the output is piped: plain lines.
+    const bool interactive = isatty(STDOUT_FILENO) && !std::getenv("OMPI_COMM_WORLD_SIZE") &&
+                             !std::getenv("PMI_SIZE");
     auto withProgress = [&](const Teuchos::RCP<Piro::ObserverBase<double>>& inner) -> Teuchos::RCP<Piro::ObserverBase<double>> {
       if (args.quiet) return inner;
       double finalTime = 1.0;
@@ -318,7 +322,7 @@ int SceneRunner::main(int argc, char** argv) {
       else if (piro->isSublist(type))
         finalTime = piro->sublist(type).get<double>("Final Time", 1.0);
       progress = Teuchos::rcp(new io::ProgressObserver(inner, finalTime, root ? std::cout : nullStream,
-                                                       root && isatty(STDOUT_FILENO)));
+                                                       root && interactive));
       return progress;
     };
     if (couple) {
