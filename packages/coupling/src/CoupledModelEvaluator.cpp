@@ -219,6 +219,9 @@ void CoupledModelEvaluator::buildOperators() {
     bQ.addRows(*product(*layout_.ghostOperator, false, *fe_.B));
     de_.B = bQ.build(deRows, xMap_, deRows);
   }
+  // B is constant: its transposes for the Jacobian B^T W B are formed once.
+  de_.Bt = transposeOf(*de_.B);
+  fe_.Bt = transposeOf(*fe_.B);
   if (is_null(layout_.constraintParticles) || layout_.enforcement == CouplingLayout::Enforcement::None)
     return;
   // C B on x: rows the constraints, columns the primal unknowns.
@@ -322,7 +325,7 @@ namespace {
 
 /// The module's W = c_a M + beta K on all of its dofs at state q.
 RCP<CrsMatrix> moduleJacobian(const MechanicsModelEvaluator& m, const Vector& q, double t,
-                              double lambda, double beta, double massCoeff,
+                              double beta, double massCoeff,
                               const RCP<const Thyra::VectorBase<double>>& p) {
   auto W = m.create_W_op();
   auto in = m.createInArgs();
@@ -331,15 +334,12 @@ RCP<CrsMatrix> moduleJacobian(const MechanicsModelEvaluator& m, const Vector& q,
   in.set_beta(beta);
   in.set_W_x_dot_dot_coeff(massCoeff);
   if (nonnull(p)) in.set_p(0, p);
-  (void)lambda;
   auto out = m.createOutArgs();
   out.set_W_op(W);
   m.evalModel(in, out);
   return Teuchos::rcp_const_cast<CrsMatrix>(
       Teuchos::rcp_dynamic_cast<const CrsMatrix>(Extract::getConstTpetraOperator(W), true));
 }
-
-}  // namespace
 
 /// A copy of \p A with the same graph and |a_ij| (or 1) as values: products of such copies keep
 /// every structural entry (signed values could cancel to an exact zero and be lost).
@@ -353,10 +353,12 @@ RCP<CrsMatrix> patternOf(const CrsMatrix& A, bool ones) {
   return P;
 }
 
+}  // namespace
+
 void CoupledModelEvaluator::buildJacobianGraph() {
   Vector q(de_.model->dofSplit().freeMap()), d(fe_.model->dofSplit().freeMap());
-  const auto WQ = patternOf(*moduleJacobian(*de_.model, q, 0.0, 1.0, 1.0, 1.0, Teuchos::null), true);
-  const auto WD = patternOf(*moduleJacobian(*fe_.model, d, 0.0, 1.0, 1.0, 1.0, Teuchos::null), true);
+  const auto WQ = patternOf(*moduleJacobian(*de_.model, q, 0.0, 1.0, 1.0, Teuchos::null), true);
+  const auto WD = patternOf(*moduleJacobian(*fe_.model, d, 0.0, 1.0, 1.0, Teuchos::null), true);
   const auto BQ = patternOf(*de_.B, false), BD = patternOf(*fe_.B, false);
   MatrixBuilder pattern;
   pattern.addRows(*product(*BQ, true, *product(*WQ, false, *BQ)));
@@ -398,7 +400,7 @@ MEB::OutArgs<double> CoupledModelEvaluator::createOutArgsImpl() const {
 }
 
 std::vector<std::vector<LO>> CoupledModelEvaluator::blocks() const {
-  std::vector<std::vector<LO>> b(localL_ > 0 || nL_ > 0 ? 3 : 2);
+  std::vector<std::vector<LO>> b(nL_ > 0 ? 3 : 2);
   for (LO i = 0; i < localQ_; ++i) b[0].push_back(i);
   for (LO i = 0; i < localD_; ++i) b[1].push_back(localQ_ + i);
   for (LO i = 0; i < localL_; ++i) b[2].push_back(localQ_ + localD_ + i);
@@ -472,13 +474,17 @@ double CoupledModelEvaluator::constraintEnergy(const Thyra::VectorBase<double>& 
   if (is_null(CB_) || layout_.enforcement != CouplingLayout::Enforcement::Penalty) return 0.0;
   Vector q(de_.model->dofSplit().freeMap()), d(fe_.model->dofSplit().freeMap());
   affineStates(tpetraOf(x).get(), t, lambda, 0, q, d);
-  Vector cQ(lambdaMap_), cD(lambdaMap_);
-  layout_.constraintParticles->apply(q, cQ);
+  Vector gap(lambdaMap_), scaled(lambdaMap_);
+  constraintGap(q, d, gap);
+  scaled.elementWiseMultiply(1.0, *constraintScale_, gap, 0.0);
+  return 0.5 * gap.dot(scaled);
+}
+
+void CoupledModelEvaluator::constraintGap(const Vector& q, const Vector& d, Vector& gap) const {
+  Vector cD(lambdaMap_);
+  layout_.constraintParticles->apply(q, gap);
   layout_.constraintNodes->apply(d, cD);
-  cQ.update(1.0, cD, 1.0);
-  Vector scaled(cQ, Teuchos::Copy);
-  scaled.elementWiseMultiply(1.0, *constraintScale_, cQ, 0.0);
-  return 0.5 * cQ.dot(scaled);
+  gap.update(1.0, cD, 1.0);
 }
 
 void CoupledModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
@@ -497,7 +503,7 @@ void CoupledModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
 
   // Multipliers (if any) as a vector on the constraint map.
   RCP<Vector> multipliers;
-  if (localL_ > 0 || nL_ > 0) {
+  if (nL_ > 0) {
     multipliers = rcp(new Vector(lambdaMap_));
     auto m = multipliers->getLocalViewHost(Tpetra::Access::OverwriteAll);
     auto xv = x->getLocalViewHost(Tpetra::Access::ReadOnly);
@@ -507,10 +513,7 @@ void CoupledModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
   RCP<Vector> gap;
   if (nonnull(CB_)) {
     gap = rcp(new Vector(lambdaMap_));
-    Vector cQ(lambdaMap_), cD(lambdaMap_);
-    layout_.constraintParticles->apply(q, cQ);
-    layout_.constraintNodes->apply(d, cD);
-    gap->update(1.0, cQ, 1.0, cD, 0.0);
+    constraintGap(q, d, *gap);
   }
 
   if (nonnull(fOut)) {
@@ -555,10 +558,10 @@ void CoupledModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
     const double beta = in.get_beta(), coeff = in.get_W_x_dot_dot_coeff();
     W->resumeFill();
     W->setAllToScalar(0.0);
-    const auto WQ = moduleJacobian(*de_.model, q, t, lambda, beta, coeff, p);
-    const auto WD = moduleJacobian(*fe_.model, d, t, lambda, beta, coeff, p);
-    sumRowsInto(*product(*de_.B, true, *product(*WQ, false, *de_.B)), 1.0, *W);
-    sumRowsInto(*product(*fe_.B, true, *product(*WD, false, *fe_.B)), 1.0, *W);
+    const auto WQ = moduleJacobian(*de_.model, q, t, beta, coeff, p);
+    const auto WD = moduleJacobian(*fe_.model, d, t, beta, coeff, p);
+    sumRowsInto(*product(*de_.Bt, false, *product(*WQ, false, *de_.B)), 1.0, *W);
+    sumRowsInto(*product(*fe_.Bt, false, *product(*WD, false, *fe_.B)), 1.0, *W);
     if (nonnull(constraintJacobian_)) sumRowsInto(*constraintJacobian_, beta, *W);
     W->fillComplete();
   }

@@ -104,9 +104,12 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> 
     std::vector<std::shared_ptr<const TimeFunction>> held;
     std::vector<std::string> roles;                 ///< per point (all points)
     RCP<CrsMatrix> B;                               ///< module dofs <- x
+    RCP<CrsMatrix> Bt;                              ///< B^T, formed once
   };
   /// b^(k)(t) of both modules: the prescribed values (k = 0), rates (1), accelerations (2).
   void prescribedValues(double t, double lambda, int derivative, Vector& bQ, Vector& bD) const;
+  /// gap = C_DE q + C_FE d on the constraint map (Arlequin).
+  void constraintGap(const Vector& q, const Vector& d, Vector& gap) const;
   /// z = B x + b for both modules (x null: zero).
   void affineStates(const Vector* x, double t, double lambda, int derivative, Vector& q,
                     Vector& d) const;
