@@ -7,6 +7,7 @@ gb_add_package(NAME io
     src/ProgressObserver.cpp
     src/DisplacementPlot.cpp
     src/RunSummary.cpp
+    src/SecondOrderObserver.cpp
   DEPENDS grainbridge::core grainbridge::coupling)
 
 # tools/displacement.gp is the one gnuplot script of the displacement plot: DisplacementPlot embeds

@@ -53,31 +53,13 @@ RCP<Vector> ChainOutputObserver::environmentForce(const ChainFields& f) const {
   return F;
 }
 
-void ChainOutputObserver::observeSolution(const Thyra::VectorBase<double>& x) {
-  observeSolution(x, lastTime_);
-}
-
-void ChainOutputObserver::observeSolution(const Thyra::VectorBase<double>& x, double t) {
-  auto zero = x.clone_v();
-  Thyra::assign(zero.ptr(), 0.0);
-  observeSolution(x, *zero, *zero, t);
-}
-
-void ChainOutputObserver::observeSolution(const Thyra::VectorBase<double>& x,
-                                          const Thyra::VectorBase<double>& xDot, double t) {
-  auto zero = x.clone_v();
-  Thyra::assign(zero.ptr(), 0.0);
-  observeSolution(x, xDot, *zero, t);
-}
-
-void ChainOutputObserver::observeSolution(const Thyra::VectorBase<double>& x,
+void ChainOutputObserver::observeState(const Thyra::VectorBase<double>& x,
                                           const Thyra::VectorBase<double>& xDot,
                                           const Thyra::VectorBase<double>& xDotDot, double t) {
   ChainFields f = model_->evaluateFields(x, &xDot, &xDotDot, t);
   ++step_;
   balance_.update({f.q}, {environmentForce(f)}, f.energies.kinetic + f.energies.potential);
   last_ = f;
-  lastTime_ = t;
   if (step_ % interval_ == 0) write(f, t);
 }
 
@@ -96,7 +78,7 @@ void ChainOutputObserver::write(const ChainFields& f, double t) {
 }
 
 void ChainOutputObserver::finish() {
-  if (step_ >= 0 && lastWritten_ != step_) write(last_, lastTime_);
+  if (step_ >= 0 && lastWritten_ != step_) write(last_, lastTime());
   points_.flush();
   if (energy_.is_open()) energy_.flush();
 }

@@ -41,24 +41,7 @@ CoupledOutputObserver::CoupledOutputObserver(Teuchos::RCP<const coupling::Couple
       nodes_(model_->continuumModule().topology(), model_->continuumModule().kernel(), directory,
              {"nodes.csv", {"u", "v", "theta"}, {"fu", "fv", "ftheta"}}, model_->nodeRoles()) {}
 
-void CoupledOutputObserver::observeSolution(const Thyra::VectorBase<double>& x) {
-  observeSolution(x, lastTime_);
-}
-
-void CoupledOutputObserver::observeSolution(const Thyra::VectorBase<double>& x, double t) {
-  auto zero = x.clone_v();
-  Thyra::assign(zero.ptr(), 0.0);
-  observeSolution(x, *zero, *zero, t);
-}
-
-void CoupledOutputObserver::observeSolution(const Thyra::VectorBase<double>& x,
-                                            const Thyra::VectorBase<double>& xDot, double t) {
-  auto zero = x.clone_v();
-  Thyra::assign(zero.ptr(), 0.0);
-  observeSolution(x, xDot, *zero, t);
-}
-
-void CoupledOutputObserver::observeSolution(const Thyra::VectorBase<double>& x,
+void CoupledOutputObserver::observeState(const Thyra::VectorBase<double>& x,
                                             const Thyra::VectorBase<double>& xDot,
                                             const Thyra::VectorBase<double>& xDotDot, double t) {
   coupling::CoupledModelEvaluator::ModuleState de, fe;
@@ -72,15 +55,12 @@ void CoupledOutputObserver::observeSolution(const Thyra::VectorBase<double>& x,
   s.constraint = model_->constraintEnergy(x, t, 1.0);
   s.kinetic = s.particles.energies.kinetic + s.nodes.energies.kinetic;
   s.potential = s.particles.energies.potential + s.nodes.energies.potential + s.constraint;
-  s.overlapDE = overlapEnergy(model_->particleModule(), *s.particles.q);
-  s.overlapFE = overlapEnergy(model_->continuumModule(), *s.nodes.q);
   ++step_;
   balance_.update({s.particles.q, s.nodes.q},
                   {environmentForce(s.particles, [&](LO i) { return model_->particleDofHeld(i); }),
                    environmentForce(s.nodes, [&](LO i) { return model_->nodeDofHeld(i); })},
                   s.kinetic + s.potential);
   last_ = s;
-  lastTime_ = t;
   if (step_ % interval_ == 0) write(s, t);
 }
 
@@ -106,6 +86,9 @@ void CoupledOutputObserver::write(const Step& s, double t) {
   lastWritten_ = step_;
   particles_.write(step_, t, *s.particles.q, *s.particles.internal);
   nodes_.write(step_, t, *s.nodes.q, *s.nodes.internal);
+  // Only written steps need the overlap parts (a gather each; collective, so before the rank test).
+  const double overlapDE = overlapEnergy(model_->particleModule(), *s.particles.q);
+  const double overlapFE = overlapEnergy(model_->continuumModule(), *s.nodes.q);
   if (model_->particleModule().topology().comm()->getRank() != 0) return;
   if (!energy_.is_open()) {
     energy_.open(directory_ + "/energy.csv");
@@ -118,12 +101,12 @@ void CoupledOutputObserver::write(const Step& s, double t) {
   energy_ << step_ << ',' << t << ',' << s.kinetic << ',' << s.potential << ',' << W << ','
           << s.kinetic + s.potential - W << ',' << s.particles.energies.kinetic << ','
           << s.particles.energies.potential << ',' << s.nodes.energies.kinetic << ','
-          << s.nodes.energies.potential << ',' << s.overlapDE << ',' << s.overlapFE << ','
+          << s.nodes.energies.potential << ',' << overlapDE << ',' << overlapFE << ','
           << s.constraint << '\n';
 }
 
 void CoupledOutputObserver::finish() {
-  if (step_ >= 0 && lastWritten_ != step_) write(last_, lastTime_);
+  if (step_ >= 0 && lastWritten_ != step_) write(last_, lastTime());
   particles_.flush();
   nodes_.flush();
   if (energy_.is_open()) energy_.flush();

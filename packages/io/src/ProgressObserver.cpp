@@ -14,32 +14,15 @@ ProgressObserver::ProgressObserver(Teuchos::RCP<Piro::ObserverBase<double>> inne
       terminal_(terminal),
       start_(std::chrono::steady_clock::now()) {}
 
-void ProgressObserver::observeSolution(const Thyra::VectorBase<double>& x) {
-  inner_->observeSolution(x);
-  report(lastTime_);
-}
-
-void ProgressObserver::observeSolution(const Thyra::VectorBase<double>& x, double t) {
-  inner_->observeSolution(x, t);
-  report(t);
-}
-
-void ProgressObserver::observeSolution(const Thyra::VectorBase<double>& x,
-                                       const Thyra::VectorBase<double>& xDot, double t) {
-  inner_->observeSolution(x, xDot, t);
-  report(t);
-}
-
-void ProgressObserver::observeSolution(const Thyra::VectorBase<double>& x,
-                                       const Thyra::VectorBase<double>& xDot,
-                                       const Thyra::VectorBase<double>& xDotDot, double t) {
+void ProgressObserver::observeState(const Thyra::VectorBase<double>& x,
+                                    const Thyra::VectorBase<double>& xDot,
+                                    const Thyra::VectorBase<double>& xDotDot, double t) {
   inner_->observeSolution(x, xDot, xDotDot, t);
   report(t);
 }
 
 void ProgressObserver::report(double t) {
   ++step_;
-  lastTime_ = t;
   const double fraction = finalTime_ > 0.0 ? t / finalTime_ : 0.0;
   if (!terminal_) {
     const int tenth = static_cast<int>(10.0 * fraction + 1e-9);

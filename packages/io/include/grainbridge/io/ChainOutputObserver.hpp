@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include <Piro_ObserverBase.hpp>
 
 #include "grainbridge/core/MechanicsModelEvaluator.hpp"
 #include "grainbridge/io/EnergyBalance.hpp"
 #include "grainbridge/io/PointTableWriter.hpp"
+#include "grainbridge/io/SecondOrderObserver.hpp"
 
 namespace grainbridge::io {
 
@@ -24,18 +24,10 @@ namespace grainbridge::io {
 ///    (role: prescribed if any dof of the point is prescribed, else free);
 ///  - to energy.csv: step,time,kinetic,potential,external_work,total (total = T + U - W_ext,
 ///    constant for a conservative integrator).
-class ChainOutputObserver : public Piro::ObserverBase<double> {
+class ChainOutputObserver : public SecondOrderObserver {
  public:
   ChainOutputObserver(Teuchos::RCP<const MechanicsModelEvaluator> model, const std::string& directory,
                       PointTableLayout layout, int interval);
-
-  using Piro::ObserverBase<double>::observeSolution;
-  void observeSolution(const Thyra::VectorBase<double>& x) override;
-  void observeSolution(const Thyra::VectorBase<double>& x, double t) override;
-  void observeSolution(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                       double t) override;
-  void observeSolution(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                       const Thyra::VectorBase<double>& xDotDot, double t) override;
 
   /// Writes the last observed step if the interval skipped it, and flushes the files.
   void finish();
@@ -47,6 +39,8 @@ class ChainOutputObserver : public Piro::ObserverBase<double> {
   double maxRelativeEnergyError() const { return balance_.maxRelativeError(); }
 
  private:
+  void observeState(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                    const Thyra::VectorBase<double>& xDotDot, double t) override;
   void write(const ChainFields& f, double t);
   RCP<Vector> environmentForce(const ChainFields& f) const;
 
@@ -57,7 +51,6 @@ class ChainOutputObserver : public Piro::ObserverBase<double> {
   std::ofstream energy_;
   EnergyBalance balance_;
   long long step_ = -1, lastWritten_ = -1;
-  double lastTime_ = 0.0;
   ChainFields last_;
 };
 

@@ -5,11 +5,11 @@
 #include <fstream>
 #include <string>
 
-#include <Piro_ObserverBase.hpp>
 
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
 #include "grainbridge/io/EnergyBalance.hpp"
 #include "grainbridge/io/PointTableWriter.hpp"
+#include "grainbridge/io/SecondOrderObserver.hpp"
 
 namespace grainbridge::io {
 
@@ -25,18 +25,10 @@ namespace grainbridge::io {
 ///    and constraint (the penalty energy).
 /// The external work counts the loads and the reactions of the dofs held by Displacement
 /// conditions; the forces between the models are internal.
-class CoupledOutputObserver : public Piro::ObserverBase<double> {
+class CoupledOutputObserver : public SecondOrderObserver {
  public:
   CoupledOutputObserver(Teuchos::RCP<const coupling::CoupledModelEvaluator> model,
                         const std::string& directory, int interval);
-
-  using Piro::ObserverBase<double>::observeSolution;
-  void observeSolution(const Thyra::VectorBase<double>& x) override;
-  void observeSolution(const Thyra::VectorBase<double>& x, double t) override;
-  void observeSolution(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                       double t) override;
-  void observeSolution(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                       const Thyra::VectorBase<double>& xDotDot, double t) override;
 
   /// Writes the last observed step if the interval skipped it, and flushes the files.
   void finish();
@@ -48,9 +40,11 @@ class CoupledOutputObserver : public Piro::ObserverBase<double> {
   double maxRelativeEnergyError() const { return balance_.maxRelativeError(); }
 
  private:
+  void observeState(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                    const Thyra::VectorBase<double>& xDotDot, double t) override;
   struct Step {
     ChainFields particles, nodes;
-    double kinetic = 0, potential = 0, overlapDE = 0, overlapFE = 0, constraint = 0;
+    double kinetic = 0, potential = 0, constraint = 0;
   };
   void write(const Step& s, double t);
   /// Weighted potential of the cells of a module whose weight is strictly between 0 and 1.
@@ -63,7 +57,6 @@ class CoupledOutputObserver : public Piro::ObserverBase<double> {
   std::ofstream energy_;
   EnergyBalance balance_;
   long long step_ = -1, lastWritten_ = -1;
-  double lastTime_ = 0.0;
   Step last_;
 };
 

@@ -7,28 +7,25 @@
 
 #include <Piro_ObserverBase.hpp>
 
+#include "grainbridge/io/SecondOrderObserver.hpp"
+
 namespace grainbridge::io {
 
 /// \brief Forwards every observation to the wrapped observer, then reports progress on \p os:
 /// on a terminal one line rewritten in place ("step N  t = ...  45 %  1.2 s elapsed, ~1.5 s
 /// left"), else a plain log line at every further tenth of the run. The time left is extrapolated from the
 /// elapsed wall time and the fraction t / finalTime.
-class ProgressObserver : public Piro::ObserverBase<double> {
+class ProgressObserver : public SecondOrderObserver {
  public:
   ProgressObserver(Teuchos::RCP<Piro::ObserverBase<double>> inner, double finalTime, std::ostream& os,
                    bool terminal);
 
-  using Piro::ObserverBase<double>::observeSolution;
-  void observeSolution(const Thyra::VectorBase<double>& x) override;
-  void observeSolution(const Thyra::VectorBase<double>& x, double t) override;
-  void observeSolution(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                       double t) override;
-  void observeSolution(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                       const Thyra::VectorBase<double>& xDotDot, double t) override;
   /// Ends the terminal line (call once the run is over).
   void finish();
 
  private:
+  void observeState(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                    const Thyra::VectorBase<double>& xDotDot, double t) override;
   void report(double t);
 
   Teuchos::RCP<Piro::ObserverBase<double>> inner_;
@@ -37,7 +34,6 @@ class ProgressObserver : public Piro::ObserverBase<double> {
   bool terminal_;
   long long step_ = -1;
   int lastTenth_ = -1;  ///< plain mode: the last tenth of the run logged
-  double lastTime_ = 0.0;
   bool lineOpen_ = false;
   std::chrono::steady_clock::time_point start_;
 };
