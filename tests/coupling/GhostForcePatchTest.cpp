@@ -135,18 +135,7 @@ double ghostForce(const CoupledModelEvaluator& model, const Patch& patch) {
       for (size_t b = 0; b < m; ++b)
         for (size_t i = 0; i < n; ++i) N[a * m + b] += W[i * n + nPrimal + a] * W[i * n + nPrimal + b];
     }
-    for (size_t c = 0; c < m; ++c)  // Gaussian elimination (N is symmetric positive definite)
-      for (size_t r = c + 1; r < m; ++r) {
-        const double l = N[r * m + c] / N[c * m + c];
-        for (size_t k = c; k < m; ++k) N[r * m + k] -= l * N[c * m + k];
-        rhs[r] -= l * rhs[c];
-      }
-    std::vector<double> lambda(m);
-    for (size_t c = m; c-- > 0;) {
-      double sum = rhs[c];
-      for (size_t k = c + 1; k < m; ++k) sum -= N[c * m + k] * lambda[k];
-      lambda[c] = sum / N[c * m + c];
-    }
+    const std::vector<double> lambda = denseSolve(N, rhs);
     for (size_t i = 0; i < n; ++i)
       for (size_t a = 0; a < m; ++a) f[i] += W[i * n + nPrimal + a] * lambda[a];
   }
