@@ -5,5 +5,6 @@ gb_add_package(NAME core
     src/DofSplit.cpp
     src/MechanicsModelEvaluator.cpp
     src/ParameterChecks.cpp
+    src/StrictXmlSceneReader.cpp
     src/TimeFunction.cpp
   DEPENDS grainbridge::trilinos METIS::METIS)
