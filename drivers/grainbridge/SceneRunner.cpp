@@ -44,6 +44,7 @@ std::string SceneRunner::usage() {
          "  energy.csv     step,time,kinetic,potential,external_work,total  (coupled: and the\n"
          "                 DE, FE, overlap and constraint parts)\n"
          "  displacement.png  u, v, theta against x, particles and nodes (Output -> Plot)\n"
+         "  particles.pvd, nodes.pvd, vtk/*.vtu  the same steps for ParaView (Output -> VTK)\n"
          "  summary.json   scene, solver, dofs, steps, Newton iterations, wall time, status\n"
          "--set PATH=VALUE overrides one scene parameter, e.g.\n"
          "  --set \"Discrete Elements/Bond/Initial Overlap=1e-6\" --set \"Piro/Load Stepping/Number of Steps=10\"\n"
@@ -70,6 +71,10 @@ Teuchos::RCP<const Teuchos::ParameterList> SceneRunner::getValidParameters() {
   out.set("Directory", "", "Output directory; empty: out/<scene file name>");
   out.set("Interval", 1, "Write every this many steps (>= 1); the last step is always written");
   out.set("Plot", true, "Write displacement.png at the end (needs gnuplot; skipped with a note if absent)");
+  out.set("VTK", false,
+          "Also write VTK XML files for ParaView at the steps of the tables: particles.pvd and/or "
+          "nodes.pvd, time series of vtk/particles_NNNNNN.vtu, vtk/nodes_NNNNNN.vtu (NNNNNN = step; "
+          "see docs/user-guide.md)");
   return valid;
 }
 
@@ -277,7 +282,7 @@ int SceneRunner::main(int argc, char** argv) {
   std::ostringstream nullStream;  // the progress of ranks > 0 goes nowhere
   Teuchos::RCP<Thyra::ResponseOnlyModelEvaluatorBase<double>> solver;
   std::string outDir, solution = "Monolithic";
-  bool createdOutDir = false, plot = true;
+  bool createdOutDir = false, plot = true, vtk = false;
   try {
     if (!fs::exists(args.scene)) throw InputError("scene file " + args.scene + " does not exist");
     try {
@@ -290,6 +295,7 @@ int SceneRunner::main(int argc, char** argv) {
     validateAndSetDefaults(*scene, *getValidParameters());
     const int interval = getIntInRange(scene->sublist("Output"), "Interval", 1, 1 << 30);
     plot = scene->sublist("Output").get<bool>("Plot");
+    vtk = scene->sublist("Output").get<bool>("VTK");
     auto present = [&](const char* name) {
       return scene->isSublist(name) && scene->sublist(name).numParams() > 0;
     };
@@ -329,7 +335,7 @@ int SceneRunner::main(int argc, char** argv) {
       coupled = Teuchos::rcp(new coupling::CoupledModelEvaluator(
           scene->sublist("Discrete Elements"), scene->sublist("Micropolar Continuum"),
           scene->sublist("Coupling"), comm));
-      coupledObserver = Teuchos::rcp(new io::CoupledOutputObserver(coupled, outDir, interval));
+      coupledObserver = Teuchos::rcp(new io::CoupledOutputObserver(coupled, outDir, interval, vtk));
       solution = scene->sublist("Coupling").get<std::string>("Solution");
       if (solution == "Partitioned") {
           if (type != "NOX")
@@ -341,7 +347,7 @@ int SceneRunner::main(int argc, char** argv) {
       } else {
         solver = solvers::SolverFactory().createSolver(piro, coupled, withProgress(coupledObserver));
       }
-      tables = "particles.csv, nodes.csv";
+      tables = vtk ? "particles.csv, nodes.csv, particles.pvd, nodes.pvd, vtk/" : "particles.csv, nodes.csv";
     } else {
       io::PointTableLayout layout;
       if (de) {
@@ -353,7 +359,8 @@ int SceneRunner::main(int argc, char** argv) {
         pointsKey = "nodes";
       }
       tables = layout.fileName;
-      observer = Teuchos::rcp(new io::ChainOutputObserver(model, outDir, layout, interval));
+      if (vtk) tables += ", " + pointsKey + ".pvd, vtk/";
+      observer = Teuchos::rcp(new io::ChainOutputObserver(model, outDir, layout, interval, vtk));
       solver = solvers::SolverFactory().createSolver(piro, model, withProgress(observer));
     }
     if (root && !fs::exists(outDir)) {
@@ -433,14 +440,17 @@ int SceneRunner::main(int argc, char** argv) {
   }
   if (nonnull(progress)) progress->finish();
   double T = 0, U = 0, W = 0, energyError = 0;
+  // A stopped run's series say so (the .pvd files; the tables are the same either way).
+  const std::string stopMessage =
+      code == kExitSuccess ? std::string() : (message.empty() ? std::string("(see other ranks)") : message);
   if (coupled) {
-    coupledObserver->finish();
+    coupledObserver->finish(stopMessage);
     T = coupledObserver->kineticEnergy();
     U = coupledObserver->potentialEnergy();
     W = coupledObserver->externalWork();
     energyError = coupledObserver->maxRelativeEnergyError();
   } else {
-    observer->finish();
+    observer->finish(stopMessage);
     T = observer->lastEnergies().kinetic;
     U = observer->lastEnergies().potential;
     W = observer->externalWork();

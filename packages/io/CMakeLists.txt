@@ -3,12 +3,16 @@ gb_add_package(NAME io
     src/ChainOutputObserver.cpp
     src/CoupledOutputObserver.cpp
     src/EnergyBalance.cpp
+    src/ModuleOutput.cpp
+    src/PointSet.cpp
     src/PointTableWriter.cpp
     src/ProgressObserver.cpp
     src/DisplacementPlot.cpp
     src/RunSummary.cpp
     src/SecondOrderObserver.cpp
-  DEPENDS grainbridge::core grainbridge::coupling)
+    src/VtkCollection.cpp
+    src/VtkPointSetWriter.cpp
+  DEPENDS grainbridge::core grainbridge::dem grainbridge::coupling)
 
 # tools/displacement.gp is the one gnuplot script of the displacement plot: DisplacementPlot embeds
 # it (as a raw string in a generated header, regenerated when the template changes) and

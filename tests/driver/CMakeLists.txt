@@ -83,3 +83,33 @@ add_test(NAME driver_quiet_and_verbose
 set_tests_properties(driver_quiet_and_verbose PROPERTIES WILL_FAIL TRUE)
 add_test(NAME driver_missing_scene COMMAND grainbridge ${GB_OUT}/no_such_scene.xml)
 set_tests_properties(driver_missing_scene PROPERTIES PASS_REGULAR_EXPRESSION "scene file .*no_such_scene.xml does not exist")
+
+# Output -> VTK: a coupled scene (transverse, so that every field is non-zero somewhere; Output
+# Interval 2: steps 0, 2, 4 and the last, 5) with the VTK switch on, on 1 and 2 ranks (gathered
+# to rank 0), and a stopped run. vtk_output_check (tests/io) reads every .vtu back with VTK,
+# compares it with the tables of the same run and checks that only the stopped run's .pvd says
+# it stopped.
+foreach(np 1 2)
+  set(dir ${GB_OUT}/vtk_output_np${np})
+  set(launch)
+  if(np GREATER 1)
+    set(launch ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe)
+  endif()
+  add_test(NAME driver_vtk_output_np${np}
+    COMMAND ${launch} $<TARGET_FILE:grainbridge> ${PROJECT_SOURCE_DIR}/input/coupled_transverse_bridging_scale.xml
+            --output ${dir} --quiet --set Output/VTK=true --set Output/Interval=2 --set Output/Plot=false)
+  set_tests_properties(driver_vtk_output_np${np} PROPERTIES FIXTURES_SETUP vtk_output_np${np}
+    PROCESSORS ${np} LABELS "regression" ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  add_test(NAME driver_vtk_output_check_np${np} COMMAND vtk_output_check ${dir})
+  set_tests_properties(driver_vtk_output_check_np${np} PROPERTIES FIXTURES_REQUIRED vtk_output_np${np}
+    LABELS "regression")
+endforeach()
+add_test(NAME driver_vtk_output_stopped
+  COMMAND grainbridge ${CMAKE_CURRENT_SOURCE_DIR}/stopping_scenes/bond_breaks.xml --output ${GB_OUT}/vtk_output_stopped
+          --set Output/VTK=true --set Output/Plot=false)
+# exit 3 (the bond separates): the message is the pass criterion, not the exit code
+set_tests_properties(driver_vtk_output_stopped PROPERTIES FIXTURES_SETUP vtk_output_stopped
+  PASS_REGULAR_EXPRESSION "run stopped: .*bond 0 between particles 0 and 1 has separated" LABELS "regression")
+add_test(NAME driver_vtk_output_check_stopped COMMAND vtk_output_check ${GB_OUT}/vtk_output_stopped --stopped)
+set_tests_properties(driver_vtk_output_check_stopped PROPERTIES FIXTURES_REQUIRED vtk_output_stopped
+  LABELS "regression")

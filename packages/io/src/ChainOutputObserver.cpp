@@ -37,11 +37,11 @@ std::vector<std::string> rolesOf(const MechanicsModelEvaluator& model) {
 
 ChainOutputObserver::ChainOutputObserver(Teuchos::RCP<const MechanicsModelEvaluator> model,
                                          const std::string& directory, PointTableLayout layout,
-                                         int interval)
+                                         int interval, bool vtk)
     : model_(std::move(model)),
       interval_(std::max(1, interval)),
       directory_(directory),
-      points_(model_->topology(), model_->kernel(), directory, std::move(layout), rolesOf(*model_)) {}
+      points_(*model_, directory, rolesOf(*model_), layout, vtk) {}
 
 RCP<Vector> ChainOutputObserver::environmentForce(const ChainFields& f) const {
   auto F = rcp(new Vector(*f.external, Teuchos::Copy));
@@ -77,9 +77,9 @@ void ChainOutputObserver::write(const ChainFields& f, double t) {
           << T + U - balance_.externalWork() << '\n';
 }
 
-void ChainOutputObserver::finish() {
+void ChainOutputObserver::finish(const std::string& stopMessage) {
   if (step_ >= 0 && lastWritten_ != step_) write(last_, lastTime());
-  points_.flush();
+  points_.finish(stopMessage);
   if (energy_.is_open()) energy_.flush();
 }
 

@@ -31,15 +31,14 @@ RCP<const Vector> environmentForce(const ChainFields& f, Held held) {
 }  // namespace
 
 CoupledOutputObserver::CoupledOutputObserver(Teuchos::RCP<const coupling::CoupledModelEvaluator> model,
-                                             const std::string& directory, int interval)
+                                             const std::string& directory, int interval, bool vtk)
     : model_(std::move(model)),
       interval_(std::max(1, interval)),
       directory_(directory),
-      particles_(model_->particleModule().topology(), model_->particleModule().kernel(), directory,
-                 {"particles.csv", {"qx", "qy", "omega"}, {"fx", "fy", "moment"}},
-                 model_->particleRoles()),
-      nodes_(model_->continuumModule().topology(), model_->continuumModule().kernel(), directory,
-             {"nodes.csv", {"u", "v", "theta"}, {"fu", "fv", "ftheta"}}, model_->nodeRoles()) {}
+      particles_(model_->particleModule(), directory, model_->particleRoles(),
+                 {"particles.csv", {"qx", "qy", "omega"}, {"fx", "fy", "moment"}}, vtk),
+      nodes_(model_->continuumModule(), directory, model_->nodeRoles(),
+             {"nodes.csv", {"u", "v", "theta"}, {"fu", "fv", "ftheta"}}, vtk) {}
 
 void CoupledOutputObserver::observeState(const Thyra::VectorBase<double>& x,
                                             const Thyra::VectorBase<double>& xDot,
@@ -105,10 +104,10 @@ void CoupledOutputObserver::write(const Step& s, double t) {
           << s.constraint << '\n';
 }
 
-void CoupledOutputObserver::finish() {
+void CoupledOutputObserver::finish(const std::string& stopMessage) {
   if (step_ >= 0 && lastWritten_ != step_) write(last_, lastTime());
-  particles_.flush();
-  nodes_.flush();
+  particles_.finish(stopMessage);
+  nodes_.finish(stopMessage);
   if (energy_.is_open()) energy_.flush();
 }
 

@@ -2,32 +2,16 @@
 
 #include <iomanip>
 
-#include <Tpetra_Import.hpp>
-#include <Tpetra_Vector.hpp>
-
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/Types.hpp"
 
 namespace grainbridge::io {
 
-RCP<Vector> gatherToRoot(const ChainTopology& topology, const Vector& v) {
-  auto root = rcp(new Vector(topology.rootDofMap()));
-  root->doImport(v, *topology.rootImporter(), Tpetra::INSERT);
-  return root;
-}
+PointTableWriter::PointTableWriter(std::string directory, PointTableLayout layout, PointSet points)
+    : directory_(std::move(directory)), layout_(std::move(layout)), points_(std::move(points)) {}
 
-PointTableWriter::PointTableWriter(const ChainTopology& topology, const CellKernel& kernel,
-                                   std::string directory, PointTableLayout layout,
-                                   std::vector<std::string> roles)
-    : topology_(topology),
-      kernel_(kernel),
-      directory_(std::move(directory)),
-      layout_(std::move(layout)),
-      roles_(std::move(roles)) {}
-
-void PointTableWriter::write(long long step, double t, const Vector& displacement, const Vector& force) {
-  auto q = gatherToRoot(topology_, displacement);
-  auto f = gatherToRoot(topology_, force);
-  if (topology_.comm()->getRank() != 0) return;
+void PointTableWriter::write(long long step, double t, const std::vector<double>& q,
+                             const std::vector<double>& f) {
   if (!file_.is_open()) {
     file_.open(directory_ + "/" + layout_.fileName);
     if (!file_) throw RunError("cannot write into output directory " + directory_);
@@ -36,17 +20,16 @@ void PointTableWriter::write(long long step, double t, const Vector& displacemen
     for (const auto& c : layout_.forceColumns) file_ << "," << c;
     file_ << ",role\n" << std::setprecision(17);
   }
-  auto qv = q->getLocalViewHost(Tpetra::Access::ReadOnly);
-  auto fv = f->getLocalViewHost(Tpetra::Access::ReadOnly);
-  for (long long p = 0; p < topology_.numPoints(); ++p) {
-    file_ << step << ',' << t << ',' << p << ',' << kernel_.pointPosition(p);
-    for (int k = 0; k < kDofsPerPoint; ++k) file_ << ',' << qv(p * kDofsPerPoint + k, 0);
-    for (int k = 0; k < kDofsPerPoint; ++k) file_ << ',' << fv(p * kDofsPerPoint + k, 0);
-    file_ << ',' << roles_[static_cast<size_t>(p)] << '\n';
+  for (long long p = 0; p < points_.numPoints(); ++p) {
+    const auto i = static_cast<size_t>(p);
+    file_ << step << ',' << t << ',' << p << ',' << points_.x0[i];
+    for (int k = 0; k < kDofsPerPoint; ++k) file_ << ',' << q[i * kDofsPerPoint + k];
+    for (int k = 0; k < kDofsPerPoint; ++k) file_ << ',' << f[i * kDofsPerPoint + k];
+    file_ << ',' << points_.roles[i] << '\n';
   }
 }
 
-void PointTableWriter::flush() {
+void PointTableWriter::finish(const std::string& /*stopMessage*/) {
   if (file_.is_open()) file_.flush();
 }
 

@@ -9,7 +9,7 @@
 
 #include "grainbridge/core/MechanicsModelEvaluator.hpp"
 #include "grainbridge/io/EnergyBalance.hpp"
-#include "grainbridge/io/PointTableWriter.hpp"
+#include "grainbridge/io/ModuleOutput.hpp"
 #include "grainbridge/io/SecondOrderObserver.hpp"
 
 namespace grainbridge::io {
@@ -23,14 +23,17 @@ namespace grainbridge::io {
 ///  - to the point table: step,time,id,x0,<displacements>,<internal forces>,role
 ///    (role: prescribed if any dof of the point is prescribed, else free);
 ///  - to energy.csv: step,time,kinetic,potential,external_work,total (total = T + U - W_ext,
-///    constant for a conservative integrator).
+///    constant for a conservative integrator);
+///  - with \p vtk, the same steps as VTK files (VtkPointSetWriter): `<table name>.pvd` and
+///    `vtk/<table name>_NNNNNN.vtu`.
 class ChainOutputObserver : public SecondOrderObserver {
  public:
   ChainOutputObserver(Teuchos::RCP<const MechanicsModelEvaluator> model, const std::string& directory,
-                      PointTableLayout layout, int interval);
+                      PointTableLayout layout, int interval, bool vtk = false);
 
-  /// Writes the last observed step if the interval skipped it, and flushes the files.
-  void finish();
+  /// Writes the last observed step if the interval skipped it, and flushes the files; \p
+  /// stopMessage is empty for a completed run, else why it stopped (see PointSetWriter::finish()).
+  void finish(const std::string& stopMessage = {});
 
   long long stepsObserved() const { return step_ + 1; }
   const ChainEnergies& lastEnergies() const { return last_.energies; }
@@ -47,7 +50,7 @@ class ChainOutputObserver : public SecondOrderObserver {
   Teuchos::RCP<const MechanicsModelEvaluator> model_;
   int interval_;
   std::string directory_;
-  PointTableWriter points_;
+  ModuleOutput points_;
   std::ofstream energy_;
   EnergyBalance balance_;
   long long step_ = -1, lastWritten_ = -1;

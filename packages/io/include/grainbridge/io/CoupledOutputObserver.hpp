@@ -8,7 +8,7 @@
 
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
 #include "grainbridge/io/EnergyBalance.hpp"
-#include "grainbridge/io/PointTableWriter.hpp"
+#include "grainbridge/io/ModuleOutput.hpp"
 #include "grainbridge/io/SecondOrderObserver.hpp"
 
 namespace grainbridge::io {
@@ -22,16 +22,19 @@ namespace grainbridge::io {
 ///    weighted energies of both modules, eqs. 28-29, plus the penalty energy), then the parts
 ///    kinetic_de,potential_de,kinetic_fe,potential_fe (weighted), overlap_de,overlap_fe (the
 ///    weighted potential of the bonds and elements whose weight lies strictly between 0 and 1)
-///    and constraint (the penalty energy).
+///    and constraint (the penalty energy);
+///  - with \p vtk, the same steps as VTK files (VtkPointSetWriter): particles.pvd, nodes.pvd and
+///    vtk/particles_NNNNNN.vtu, vtk/nodes_NNNNNN.vtu.
 /// The external work counts the loads and the reactions of the dofs held by Displacement
 /// conditions; the forces between the models are internal.
 class CoupledOutputObserver : public SecondOrderObserver {
  public:
   CoupledOutputObserver(Teuchos::RCP<const coupling::CoupledModelEvaluator> model,
-                        const std::string& directory, int interval);
+                        const std::string& directory, int interval, bool vtk = false);
 
-  /// Writes the last observed step if the interval skipped it, and flushes the files.
-  void finish();
+  /// Writes the last observed step if the interval skipped it, and flushes the files; \p
+  /// stopMessage is empty for a completed run, else why it stopped (see PointSetWriter::finish()).
+  void finish(const std::string& stopMessage = {});
 
   long long stepsObserved() const { return step_ + 1; }
   double kineticEnergy() const { return last_.kinetic; }
@@ -53,7 +56,7 @@ class CoupledOutputObserver : public SecondOrderObserver {
   Teuchos::RCP<const coupling::CoupledModelEvaluator> model_;
   int interval_;
   std::string directory_;
-  PointTableWriter particles_, nodes_;
+  ModuleOutput particles_, nodes_;
   std::ofstream energy_;
   EnergyBalance balance_;
   long long step_ = -1, lastWritten_ = -1;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "grainbridge/core/CellKernel.hpp"
-#include "grainbridge/core/ChainTopology.hpp"
+#include "grainbridge/io/PointSet.hpp"
+#include "grainbridge/io/PointSetWriter.hpp"
 
 namespace grainbridge::io {
 
@@ -18,30 +18,26 @@ struct PointTableLayout {
   std::string forceColumns[3];         ///< e.g. fx, fy, moment
 };
 
-/// \brief Appends step,time,id,x0,<displacements>,<forces>,role rows for every point.
+/// \brief Appends step,time,id,x0,<displacements>,<forces>,role rows for every point
+/// (17 significant digits).
 ///
 /// The file is opened on the first write, so that a run refused before its first step leaves
-/// none. Vectors are on the module's owned all-dof map and gathered to rank 0.
-class PointTableWriter {
+/// none.
+class PointTableWriter final : public PointSetWriter {
  public:
-  /// \param roles one word per point (free, prescribed, ghost), needed on rank 0 only.
-  PointTableWriter(const ChainTopology& topology, const CellKernel& kernel, std::string directory,
-                   PointTableLayout layout, std::vector<std::string> roles);
+  PointTableWriter(std::string directory, PointTableLayout layout, PointSet points);
 
-  void write(long long step, double t, const Vector& displacement, const Vector& force);
-  void flush();
+  void write(long long step, double time, const std::vector<double>& displacement,
+             const std::vector<double>& force) override;
+  /// Flushes the table (it is the same for a stopped run: the steps up to the last good state).
+  void finish(const std::string& stopMessage) override;
   const PointTableLayout& layout() const { return layout_; }
 
  private:
-  const ChainTopology& topology_;
-  const CellKernel& kernel_;
   std::string directory_;
   PointTableLayout layout_;
-  std::vector<std::string> roles_;
+  PointSet points_;
   std::ofstream file_;
 };
-
-/// Gathers a vector of the owned all-dof map of \p topology onto rank 0.
-RCP<Vector> gatherToRoot(const ChainTopology& topology, const Vector& v);
 
 }  // namespace grainbridge::io

@@ -1,0 +1,43 @@
+#pragma once
+/// \file ModuleOutput.hpp
+/// \brief The outputs of one module: its written steps gathered on rank 0 and handed to every
+/// format (the CSV point table, optionally the VTK files).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "grainbridge/core/ChainTopology.hpp"
+#include "grainbridge/core/MechanicsModelEvaluator.hpp"
+#include "grainbridge/io/PointSet.hpp"
+#include "grainbridge/io/PointSetWriter.hpp"
+#include "grainbridge/io/PointTableWriter.hpp"
+
+namespace grainbridge::io {
+
+/// \brief Gathers a written step's displacement and force onto rank 0 once and passes them to
+/// each writer of the module (which run on rank 0 only).
+///
+/// The run's formats: always the point table (PointTableWriter, \p table), and with \p vtk the
+/// VTK XML files (VtkPointSetWriter, `<name>.pvd` and `vtk/<name>_NNNNNN.vtu`, the name being
+/// the table's file name without `.csv`).
+class ModuleOutput {
+ public:
+  /// \param roles one word per point (free, prescribed, ghost), needed on rank 0 only.
+  ModuleOutput(const MechanicsModelEvaluator& module, const std::string& directory,
+               std::vector<std::string> roles, const PointTableLayout& table, bool vtk);
+
+  /// Collective: \p displacement and \p force are on the module's owned all-dof map.
+  void write(long long step, double t, const Vector& displacement, const Vector& force);
+  /// Rank 0 finishes every writer (see PointSetWriter::finish()).
+  void finish(const std::string& stopMessage);
+
+ private:
+  const ChainTopology& topology_;
+  std::vector<std::unique_ptr<PointSetWriter>> writers_;
+};
+
+/// Gathers a vector of the owned all-dof map of \p topology onto rank 0.
+RCP<Vector> gatherToRoot(const ChainTopology& topology, const Vector& v);
+
+}  // namespace grainbridge::io

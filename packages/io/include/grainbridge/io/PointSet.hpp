@@ -1,0 +1,35 @@
+#pragma once
+/// \file PointSet.hpp
+/// \brief What the output writers know of a module's points for the whole run.
+
+#include <string>
+#include <vector>
+
+#include "grainbridge/core/MechanicsModelEvaluator.hpp"
+
+namespace grainbridge::io {
+
+/// \brief The fixed description of one module's points, the same on every written step.
+///
+/// Built on every rank; roles are needed (and may be present) on rank 0 only, where the writers
+/// run.
+struct PointSet {
+  /// How the points are joined: DE particles are separate points (VTK vertices), FE nodes are
+  /// joined by the two-node elements, point c to c + 1 (VTK lines).
+  enum class Cells { Vertices, Lines };
+
+  std::string name;                 ///< "particles" or "nodes": the base of the file names
+  std::vector<double> x0;           ///< reference x of each point (m)
+  std::vector<std::string> roles;   ///< free, prescribed or ghost, per point
+  std::vector<double> radii;        ///< per particle (m); empty for FE nodes
+  Cells cells = Cells::Vertices;
+
+  long long numPoints() const { return static_cast<long long>(x0.size()); }
+
+  /// The points of \p module named \p name with \p roles: positions from its kernel; a DE chain
+  /// (plain or weighted by the coupling) gives vertices and radii, an FE mesh lines.
+  static PointSet of(const MechanicsModelEvaluator& module, std::string name,
+                     std::vector<std::string> roles);
+};
+
+}  // namespace grainbridge::io

@@ -1,0 +1,134 @@
+#include "grainbridge/io/VtkPointSetWriter.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/Types.hpp"
+
+namespace grainbridge::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A point-data array of \p components per point, from kDofsPerPoint-strided values: the x and
+/// y components of \p values (3 components: z = 0) or its rotation component (1 component).
+void writeDofArray(std::ostream& os, const char* name, const std::vector<double>& values,
+                   long long points, bool vector) {
+  os << "        <DataArray type=\"Float64\" Name=\"" << name << "\" NumberOfComponents=\""
+     << (vector ? 3 : 1) << "\" format=\"ascii\">\n";
+  for (long long p = 0; p < points; ++p) {
+    const double* v = &values[static_cast<size_t>(p * kDofsPerPoint)];
+    os << "          ";
+    if (vector)
+      os << v[0] << ' ' << v[1] << " 0\n";
+    else
+      os << v[2] << '\n';
+  }
+  os << "        </DataArray>\n";
+}
+
+}  // namespace
+
+VtkPointSetWriter::VtkPointSetWriter(std::string directory, PointSet points)
+    : directory_(std::move(directory)),
+      points_(std::move(points)),
+      series_(directory_ + "/" + points_.name + ".pvd") {}
+
+std::string VtkPointSetWriter::stepFile(const std::string& name, long long step) {
+  std::ostringstream os;
+  os << "vtk/" << name << '_' << std::setw(6) << std::setfill('0') << step << ".vtu";
+  return os.str();
+}
+
+int VtkPointSetWriter::roleCode(const std::string& role) {
+  if (role == "free") return 0;
+  if (role == "prescribed") return 1;
+  if (role == "ghost") return 2;
+  throw std::invalid_argument("VtkPointSetWriter: unknown point role \"" + role + "\"");
+}
+
+void VtkPointSetWriter::prepareDirectory() const {
+  const fs::path vtk = fs::path(directory_) / "vtk";
+  std::error_code error;
+  fs::create_directories(vtk, error);
+  if (error) throw RunError("cannot write into output directory " + directory_ + ": " + error.message());
+  fs::remove(series_.path(), error);
+  const std::string prefix = points_.name + "_";
+  for (const auto& entry : fs::directory_iterator(vtk)) {
+    const std::string file = entry.path().filename().string();
+    if (file.rfind(prefix, 0) == 0 && entry.path().extension() == ".vtu") fs::remove(entry.path(), error);
+  }
+}
+
+void VtkPointSetWriter::write(long long step, double time, const std::vector<double>& q,
+                              const std::vector<double>& f) {
+  if (!started_) {
+    prepareDirectory();
+    started_ = true;
+  }
+  const long long n = points_.numPoints();
+  const bool lines = points_.cells == PointSet::Cells::Lines;
+  const long long cells = lines ? std::max(0LL, n - 1) : n;
+  const std::string file = stepFile(points_.name, step);
+  std::ofstream os(directory_ + "/" + file);
+  if (!os) throw RunError("cannot write into output directory " + directory_);
+  os << std::setprecision(17);
+  os << "<?xml version=\"1.0\"?>\n"
+        "<!-- grainbridge " << points_.name << ", step " << step
+     << "; role: 0 free, 1 prescribed, 2 ghost -->\n"
+        "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        "  <UnstructuredGrid>\n"
+        "    <FieldData>\n"
+        "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">"
+     << time << "</DataArray>\n"
+        "      <DataArray type=\"Int64\" Name=\"step\" NumberOfTuples=\"1\" format=\"ascii\">"
+     << step << "</DataArray>\n"
+        "    </FieldData>\n"
+        "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << cells << "\">\n"
+        "      <PointData Scalars=\"rotation\" Vectors=\"displacement\">\n";
+  writeDofArray(os, "displacement", q, n, true);
+  writeDofArray(os, "rotation", q, n, false);
+  writeDofArray(os, "force", f, n, true);
+  writeDofArray(os, "moment", f, n, false);
+  os << "        <DataArray type=\"Int32\" Name=\"role\" format=\"ascii\">\n";
+  for (long long p = 0; p < n; ++p) os << "          " << roleCode(points_.roles[static_cast<size_t>(p)]) << '\n';
+  os << "        </DataArray>\n";
+  if (!points_.radii.empty()) {
+    os << "        <DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
+    for (double r : points_.radii) os << "          " << r << '\n';
+    os << "        </DataArray>\n";
+  }
+  os << "      </PointData>\n"
+        "      <Points>\n"
+        "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (double x : points_.x0) os << "          " << x << " 0 0\n";
+  os << "        </DataArray>\n"
+        "      </Points>\n"
+        "      <Cells>\n"
+        "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (long long c = 0; c < cells; ++c) os << "          " << c << (lines ? " " + std::to_string(c + 1) : "") << '\n';
+  os << "        </DataArray>\n"
+        "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (long long c = 0; c < cells; ++c) os << "          " << (c + 1) * (lines ? 2 : 1) << '\n';
+  os << "        </DataArray>\n"
+        "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (long long c = 0; c < cells; ++c) os << "          " << (lines ? kVtkLine : kVtkVertex) << '\n';
+  os << "        </DataArray>\n"
+        "      </Cells>\n"
+        "    </Piece>\n"
+        "  </UnstructuredGrid>\n"
+        "</VTKFile>\n";
+  os.close();
+  if (!os) throw RunError("cannot write " + directory_ + "/" + file);
+  series_.add(time, file);
+}
+
+void VtkPointSetWriter::finish(const std::string& stopMessage) {
+  if (!series_.steps().empty()) series_.write(stopMessage);
+}
+
+}  // namespace grainbridge::io
