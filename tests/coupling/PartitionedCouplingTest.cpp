@@ -5,10 +5,11 @@
 // (5 load steps each, Hertz-Mindlin glued grains, 4 micropolar elements, Bridging Scale,
 // Homogenized). Checked: the relative difference of the final states (2-norm of the difference
 // over the 2-norm of the monolithic state, all free dofs) and a bound on the outer iterations of
-// every load step, for IQN-ILS and (axial only: the transverse scene is the bending-dominated
-// split it cannot do) Aitken. This executable also runs on 2 ranks.
+// every load step, for IQN-ILS (both scenes) and Aitken (axial only: the transverse scene is the
+// bending-dominated split no scalar relaxation can do). This executable also runs on 2 ranks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -115,21 +116,62 @@ TEST(PartitionedCoupling, AxialSceneAgreesWithTheMonolithicSolution) {
     check("coupled_axial_bridging_scale.xml", 1e-14, partitionedList(rel, 1e-12), 1e-10, 6);
 }
 
-// Transverse scene: NOT solved yet. IQN-ILS (with the stiffness-diagonal scaling) brings ||f||
-// from 2e-8 N to ~1e-11 N within ~15 outer iterations and then stagnates there (interface
-// updates ~1e-10 relative) far above Tolerance 1e-9 x F_ref = 2e-17 N; also with the block
-// Newton at Relative Tolerance 1e-14, and also for Tolerance 1e-6 (docs/solvers.md). The test
-// pins down that the solver stops with the RunError instead of returning an unconverged state
-// (30 outer iterations to keep it short; 200 fail the same way).
-TEST(PartitionedCoupling, TransverseSceneStopsWithARunError) {
+// Transverse scene. The glued chain is ~3e4 times stiffer in shear than in bending, and the
+// bond slip dt = qy_b - qy_a - l_a w_a - l_b w_b is a difference of ~3e-7 m terms: one ulp of the
+// state moves a bond force by ~1e-17 N, so the residual of ANY state has a floor of ~3e-17 to
+// 1e-16 N, i.e. 1.5e-9 to 5e-9 of the 2e-8 N load step (the monolithic Newton stalls there at
+// Relative Tolerance 1e-9). The solution is therefore determined only to the image of that floor
+// under W^-1, which is measured here: the monolithic solutions with 1, 2, 5 and 10 load steps
+// (the same hyperelastic equilibrium) differ from each other by up to ~4e-10 (1 rank) and ~7e-10
+// (2 ranks). The 1e-10 is below that; the partitioned solution must agree with the
+// monolithic one as well as the monolithic ones agree among themselves: below 1e-9. Two checks:
+//  * at the scene's Tolerance 1e-8 (the tightest above the floor): agreement below 1e-9, measured
+//    2.0e-10 (Gauss-Seidel) and 1.3e-10 (Jacobi); the outer iterations converge geometrically to
+//    ~2e-8 of F_ref in ~18 iterations and then wander at the floor until a state passes
+//    (measured 17 to 74 per step), so only the Maximum Iterations (200) bounds them;
+//  * at Tolerance 3e-8 (above the floor of the outer iteration, ~2e-8): the iteration count,
+//    measured 15 to 18 (Gauss-Seidel) and 21 to 27 (Jacobi) per step, bound 40.
+TEST(PartitionedCoupling, TransverseSceneAgreesWithTheMonolithicSolutionToItsReproducibility) {
   auto scene = readScene("coupled_transverse_bridging_scale.xml");
-  auto part = partitionedList("IQN-ILS", 1e-9);
-  part.set("Maximum Iterations", 30);
-  try {
-    solvePartitioned(*scene, part);
-    FAIL() << "the transverse scene converged partitioned: update this test and docs/solvers.md";
-  } catch (const RunError& e) {
-    EXPECT_NE(std::string(e.what()).find("did not converge in 30 outer iterations"), std::string::npos)
-        << e.what();
+  const double tol = scene->sublist("Piro").sublist("Newton").get<double>("Relative Tolerance");
+  ASSERT_EQ(tol, 1e-8);
+  auto model = buildModel(*scene);
+  const auto ref = test::solveFinalState(model, scene->sublist("Piro"));
+  const bool root = Tpetra::getDefaultComm()->getRank() == 0;
+  double spread = 0.0;
+  for (int steps : {1, 2, 10}) {
+    Teuchos::ParameterList piro(scene->sublist("Piro"));
+    piro.sublist("Load Stepping").set("Number of Steps", steps);
+    spread = std::max(spread, relativeDifference(test::solveFinalState(buildModel(*scene), piro), ref));
   }
+  if (root)
+    std::cout << "[verification] coupled_transverse_bridging_scale.xml, monolithic with 1, 2, 10 load steps "
+                 "vs 5: largest relative difference " << spread << "\n";
+  EXPECT_LT(spread, 1e-9) << "the monolithic solution is less reproducible than measured";
+  const auto norm = [](const std::vector<double>& v) {
+    double s = 0.0;
+    for (double e : v) s += e * e;
+    return std::sqrt(s);
+  };
+  for (const std::string scheme : {"Gauss-Seidel", "Jacobi"})
+    for (const double partTol : {1e-8, 3e-8}) {
+      auto part = partitionedList("IQN-ILS", partTol);
+      part.set("Scheme", scheme);
+      const auto r = solvePartitioned(*scene, part);
+      ASSERT_EQ(r.x.size(), ref.size());
+      const double fp = norm(test::residual(*model, test::State{r.x, {}, 1.0}));
+      const double diff = relativeDifference(r.x, ref);
+      std::ostringstream os;
+      os << "[verification] coupled_transverse_bridging_scale.xml, partitioned " << scheme
+         << " + IQN-ILS (Tolerance " << partTol << ") vs monolithic (Relative Tolerance " << tol << ") on "
+         << Tpetra::getDefaultComm()->getSize() << " rank(s): relative difference " << diff
+         << ", ||f|| " << fp << " N; outer iterations per step";
+      for (int i : r.perStep) os << " " << i;
+      os << ", block Newton iterations " << r.stats.newtonIterations;
+      if (root) std::cout << os.str() << "\n";
+      EXPECT_LE(fp, partTol * 2e-8) << scheme << ": the partitioned state is not in equilibrium";
+      if (partTol == 1e-8) EXPECT_LT(diff, 1e-9) << scheme;
+      else EXPECT_LE(r.stats.maxPartitionedIterations, 40) << scheme;
+      EXPECT_EQ(r.stats.steps, 5);
+    }
 }

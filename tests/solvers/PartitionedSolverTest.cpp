@@ -197,10 +197,11 @@ void checkAgainstMonolithic(const Scene& scene, const Teuchos::ParameterList& pa
   long long sum = 0;
   for (int i : r.perStep) sum += i;
   EXPECT_EQ(sum, r.stats.partitionedIterations);
-  // >= 1 per block and outer iteration; IQN-ILS can land on the solution of a linear problem,
-  // after which the blocks' Newton solves start converged (0 iterations).
-  EXPECT_GE(r.stats.newtonIterations, (part.get<std::string>("Relaxation") == "IQN-ILS" ? 1 : 2) *
-                                          r.stats.partitionedIterations);
+  // >= 1 per outer iteration (a block whose residual is below a tenth of the outer tolerance
+  // takes none, but not all of them, or the previous iterate would have passed); IQN-ILS can land
+  // on the solution of a linear problem, after which every block starts converged.
+  EXPECT_GE(r.stats.newtonIterations,
+            part.get<std::string>("Relaxation") == "IQN-ILS" ? 1 : r.stats.partitionedIterations);
 }
 
 template <class F>
@@ -414,6 +415,8 @@ TEST(PartitionedSolver, IqnIlsUsesTheRelaxationFactorOnlyWithoutColumns) {
   EXPECT_EQ(r.columns[0], 0);
   EXPECT_EQ(r.omegas[0], 0.5);
   for (size_t i = 1; i < r.columns.size(); ++i) {
+    // The last iteration may end on its unrelaxed sweep (accepted before any update: 0 columns).
+    if (i + 1 == r.columns.size() && r.columns[i] == 0 && std::isnan(r.omegas[i])) break;
     EXPECT_GE(r.columns[i], 1) << i;
     EXPECT_LE(r.columns[i], static_cast<int>(i)) << i;  // one new column per iteration at most
     EXPECT_TRUE(std::isnan(r.omegas[i])) << i;

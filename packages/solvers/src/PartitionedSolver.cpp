@@ -395,7 +395,7 @@ void PartitionedSolver::evaluate(const RCP<const Thyra::VectorBase<double>>& x, 
 }
 
 int PartitionedSolver::solveBlock(Block& b, const RCP<Thyra::VectorBase<double>>& x, double t,
-                                  const RCP<const Thyra::VectorBase<double>>& p) const {
+                                  const RCP<const Thyra::VectorBase<double>>& p, double floor) const {
   const Teuchos::ParameterList& newton = piroParams_->sublist("Newton");
   const double relTol = newton.get<double>("Relative Tolerance");
   const double stepTol = newton.get<double>("Step Tolerance");
@@ -419,7 +419,7 @@ int PartitionedSolver::solveBlock(Block& b, const RCP<Thyra::VectorBase<double>>
     }
     const double norm = b.rhs->norm2();
     if (i == 0) norm0 = norm;
-    if (norm == 0.0 || (i > 0 && norm <= relTol * norm0)) break;
+    if (norm <= floor || (i > 0 && norm <= relTol * norm0)) break;
     {
       const auto Wl = Wcrs->getLocalMatrixHost();
       const auto Al = b.A->getLocalMatrixHost();
@@ -464,7 +464,7 @@ void PartitionedSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
   // The relaxed unknowns: the last block, except for IQN-ILS under Jacobi, which accelerates the
   // map of all blocks together (the last block's new value is not a function of its old one).
   std::vector<LO> relaxed = blocks_.back()->lids;
-  if (relax == Relaxation::IQNILS && scheme == Scheme::Jacobi) {
+  if (relax == Relaxation::IQNILS) {
     relaxed.clear();
     for (const auto& b : blocks_) relaxed.insert(relaxed.end(), b->lids.begin(), b->lids.end());
   }
@@ -498,6 +498,10 @@ void PartitionedSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
     evaluate(x, t, p, f, Teuchos::null);
     const double r0 = Thyra::norm_2(*f);
     forceScale = std::max(forceScale, r0);
+    // A block residual below a tenth of the outer tolerance is as good as zero for the outer
+    // test; Newton iterations below it only stir round-off (on the glued chain a block solve
+    // relative to its own, already tiny, start residual asks for less than the round-off floor).
+    const double blockFloor = 0.1 * tol * forceScale;
     std::vector<double> history{r0}, updates, omegas;
     std::vector<int> columnsUsed;
     double omega = omega0;
@@ -516,27 +520,31 @@ void PartitionedSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
         for (double h : history) os << " " << h;
         os << "; relative interface updates:";
         for (double u : updates) os << " " << u;
+        if (relax != Relaxation::IQNILS)
+          os << " (a split that is compliant in bending next to a stiff coupling needs Relaxation = "
+                "IQN-ILS: docs/solvers.md)";
         throw RunError(os.str());
       }
       ++it;
       long long newtonIts = 0;
       std::vector<double> xOldI, xNewI;
       if (scheme == Scheme::GaussSeidel) {
+        if (relax == Relaxation::IQNILS) xOldI = gather(*xt, relaxed);
         for (size_t b = 0; b + 1 < blocks_.size(); ++b) {
-          const int its = solveBlock(*blocks_[b], x, t, p);
+          const int its = solveBlock(*blocks_[b], x, t, p, blockFloor);
           newtonIts += its;
           stats_.maxNewtonIterations = std::max<long long>(stats_.maxNewtonIterations, its);
         }
-        xOldI = gather(*xt, last.lids);
-        const int its = solveBlock(*blocks_.back(), x, t, p);
+        if (relax != Relaxation::IQNILS) xOldI = gather(*xt, relaxed);
+        const int its = solveBlock(*blocks_.back(), x, t, p, blockFloor);
         newtonIts += its;
         stats_.maxNewtonIterations = std::max<long long>(stats_.maxNewtonIterations, its);
-        xNewI = gather(*xt, last.lids);
+        xNewI = gather(*xt, relaxed);
       } else {
         const auto xOld = x->clone_v();
         for (size_t b = 0; b < blocks_.size(); ++b) {
           auto y = xOld->clone_v();
-          const int its = solveBlock(*blocks_[b], y, t, p);
+          const int its = solveBlock(*blocks_[b], y, t, p, blockFloor);
           newtonIts += its;
           stats_.maxNewtonIterations = std::max<long long>(stats_.maxNewtonIterations, its);
           scatter(gather(*Extract::getConstTpetraVector(y), blocks_[b]->lids), blocks_[b]->lids, *xt);
@@ -549,6 +557,26 @@ void PartitionedSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
       // Relaxation of the interface block: x_I = x_I,old + omega r with r the unrelaxed update.
       std::vector<double> r(xNewI.size());
       for (size_t j = 0; j < r.size(); ++j) r[j] = xNewI[j] - xOldI[j];
+      // The sweep's own state H(x), every block just solved, is tested first: near the round-off
+      // floor its residual is the cleaner one (a relaxed or least-squares combination of noisy
+      // iterates is not an equilibrium of any block), so it is returned when it passes.
+      {
+        evaluate(x, t, p, f, Teuchos::null);
+        const double fSweep = Thyra::norm_2(*f);
+        const double rNorm = std::sqrt(dot(comm, r, r)), xNorm = std::sqrt(dot(comm, xNewI, xNewI));
+        if (std::isfinite(fSweep) && fSweep <= tol * forceScale && rNorm <= tol * xNorm) {
+          history.push_back(fSweep);
+          updates.push_back(xNorm > 0.0 ? rNorm / xNorm : rNorm);
+          omegas.push_back(std::numeric_limits<double>::quiet_NaN());
+          columnsUsed.push_back(0);
+          if (print)
+            std::cout << "  partitioned step " << k << " iteration " << it << ": ||f|| / F_ref = "
+                      << fSweep / forceScale << ", |r| / |x_I| = " << updates.back()
+                      << " (unrelaxed sweep accepted), block Newton iterations " << newtonIts << "\n";
+          converged = true;
+          continue;
+        }
+      }
       // (it > 1, not !rPrev.empty(): the interface may have no entries on this rank, and the
       // dot products are collective.)
       if (relax == Relaxation::Aitken && it > 1) {

@@ -33,9 +33,17 @@ class FixedTimeModel;
 /// "Maximum Columns"), alpha = argmin |D (V alpha + r_k)| by QR and x_{k+1} = H(x_k) + W alpha
 /// (D = sqrt |diag W_model| at the start of the step with "Scaling" = Stiffness Diagonal, else
 /// I); a column whose part orthogonal to the newer ones is below "Filter Limit" times its norm
-/// is deleted (QR2 filter). Without columns (first iteration) x_{k+1} = x_k + omega_0 r_k. Under
-/// Jacobi, IQN-ILS accelerates all blocks together (the last block's new value alone is not a
-/// function of its old one).
+/// is deleted (QR2 filter). Without columns (first iteration) x_{k+1} = x_k + omega_0 r_k.
+/// IQN-ILS accelerates the unknowns of ALL blocks together (x is the whole state and H one full
+/// sweep), under Gauss-Seidel as under Jacobi: a least-squares Jacobian of the last block alone
+/// cannot see the stiff coupling modes, and on the transverse coupled seed scene it stagnated
+/// (docs/solvers.md).
+///
+/// Each outer iteration first tests the unrelaxed sweep state H(x) (every block just solved) and
+/// returns it when it passes; otherwise it relaxes and tests the relaxed state. Near the
+/// round-off floor the sweep state is the cleaner one. A block's Newton solve stops at its
+/// Relative Tolerance or when its residual is below 0.1 Tolerance F_ref (below that it only
+/// stirs round-off).
 ///
 /// Converged when ||f(x)|| <= Tolerance * F_ref AND ||r|| <= Tolerance * ||x_I||, where F_ref is
 /// the largest start-of-step residual ||f(x_{j-1}, t_j)|| of the steps j <= k of this solve (the
@@ -48,8 +56,8 @@ class FixedTimeModel;
 /// Aitken's factor is a secant of the last block's map x_I -> x_I,new, which exists for two
 /// blocks under Gauss-Seidel; with Jacobi or three or more blocks it is a heuristic. Splits
 /// whose parts are compliant in bending compared with their coupling converge too slowly for
-/// any scalar relaxation and end in the RunError; IQN-ILS solves the chain ones (measurements in
-/// docs/solvers.md), but not yet the transverse coupled seed scene.
+/// any scalar relaxation and end in the RunError; IQN-ILS solves the chain ones and the
+/// transverse coupled seed scene (measurements in docs/solvers.md).
 ///
 /// The model's x space must be a Tpetra vector space and its W_op a Tpetra CrsMatrix (all
 /// grainbridge modules). Statistics: statistics().partitionedIterations (sum over steps),
@@ -102,9 +110,10 @@ class PartitionedSolver : public PiroStyleSolver {
                      const Thyra::ModelEvaluatorBase::OutArgs<double>& out) const override;
 
   struct Block;
-  /// Newton on block \p b of \p x (in place) with the other blocks fixed; returns its iterations.
+  /// Newton on block \p b of \p x (in place) with the other blocks fixed, until the block
+  /// residual is below \p floor or Relative Tolerance of its start; returns its iterations.
   int solveBlock(Block& b, const Teuchos::RCP<Thyra::VectorBase<double>>& x, double t,
-                 const Teuchos::RCP<const Thyra::VectorBase<double>>& p) const;
+                 const Teuchos::RCP<const Thyra::VectorBase<double>>& p, double floor) const;
   /// f (and W when \p W is not null) of the static problem at (x, t, p).
   void evaluate(const Teuchos::RCP<const Thyra::VectorBase<double>>& x, double t,
                 const Teuchos::RCP<const Thyra::VectorBase<double>>& p,
