@@ -18,6 +18,7 @@
 #include "grainbridge/core/BoundaryConditions.hpp"
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/core/StrictXmlSceneReader.hpp"
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
 #include "grainbridge/dem/ParticleChainModel.hpp"
 #include "grainbridge/micropolar/MicropolarBeamModel.hpp"
@@ -163,8 +164,8 @@ struct Arguments {
 };
 
 /// Applies one --set PATH=VALUE to the scene. The value is parsed with the type of the entry the
-/// scene already has, else of the valid parameter at that path; validation happens afterwards,
-/// as for the file.
+/// scene already has, else of the valid parameter at that path, as strictly as the file's values;
+/// validation happens afterwards, as for the file.
 void applyOverride(Teuchos::ParameterList& scene, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -193,34 +194,13 @@ void applyOverride(Teuchos::ParameterList& scene, const std::string& assignment)
   if (!typed || typed->isList())
     throw InputError("--set " + path + ": no parameter of that name in the scene or in the valid "
                      "parameters (see grainbridge --print-parameters)");
-  const std::string type = typed->getAny(false).typeName();
+  // Checked and converted as a <Parameter> of the file is (StrictXmlSceneReader).
+  std::string fullPath = "grainbridge";
+  for (const auto& part : parts) fullPath += "->" + part;
   try {
-    if (type == "double") {
-      size_t used = 0;
-      const double v = std::stod(value, &used);
-      if (used != value.size()) throw std::invalid_argument("trailing characters");
-      list->set(name, v);
-    } else if (type == "int") {
-      size_t used = 0;
-      const int v = std::stoi(value, &used);
-      if (used != value.size()) throw std::invalid_argument("trailing characters");
-      list->set(name, v);
-    } else if (type == "bool") {
-      if (value != "true" && value != "false") throw std::invalid_argument("not true or false");
-      list->set(name, value == "true");
-    } else if (type == "string") {
-      list->set(name, value);
-    } else if (type == "Array(int)") {
-      list->set(name, Teuchos::fromStringToArray<int>(value));
-    } else if (type == "Array(double)") {
-      list->set(name, Teuchos::fromStringToArray<double>(value));
-    } else if (type == "Array(string)") {
-      list->set(name, Teuchos::fromStringToArray<std::string>(value));
-    } else {
-      throw std::invalid_argument("type " + type + " cannot be set from the command line");
-    }
-  } catch (const std::exception& e) {
-    throw InputError("--set " + path + "=" + value + ": not a valid " + type + " (" + e.what() + ")");
+    list->setEntry(name, StrictXmlSceneReader::parseValue(fullPath, typed->getAny(false).typeName(), value));
+  } catch (const InputError& e) {
+    throw InputError("--set " + assignment + ": " + e.what());
   }
 }
 
@@ -285,11 +265,7 @@ int SceneRunner::main(int argc, char** argv) {
   bool createdOutDir = false, plot = true, vtk = false;
   try {
     if (!fs::exists(args.scene)) throw InputError("scene file " + args.scene + " does not exist");
-    try {
-      scene = Teuchos::getParametersFromXmlFile(args.scene);
-    } catch (const std::exception& e) {
-      throw InputError("cannot read scene " + args.scene + " as a Teuchos XML ParameterList:\n" + e.what());
-    }
+    scene = StrictXmlSceneReader().readFile(args.scene);  // whole values, no name twice
     for (const auto& o : args.overrides) applyOverride(*scene, o);
     nameByPath(*scene, "grainbridge");
     validateAndSetDefaults(*scene, *getValidParameters());

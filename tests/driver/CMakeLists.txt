@@ -69,6 +69,23 @@ add_test(NAME driver_set_bad_value
   COMMAND grainbridge ${PROJECT_SOURCE_DIR}/input/dem_axial_compression.xml --output ${GB_OUT}/set_bad
           --set "Discrete Elements/Radius=abc")
 set_tests_properties(driver_set_bad_value PROPERTIES PASS_REGULAR_EXPRESSION "not a valid double")
+# --set values are read as strictly as the file's (StrictXmlSceneReader): a unit suffix or an
+# array element that is no int is refused; the bool spellings are Teuchos' (yes/no/1/0 too).
+add_test(NAME driver_set_value_with_unit
+  COMMAND grainbridge ${PROJECT_SOURCE_DIR}/input/dem_axial_compression.xml --output ${GB_OUT}/set_unit
+          --set "Discrete Elements/Radius=0.5mm")
+set_tests_properties(driver_set_value_with_unit PROPERTIES PASS_REGULAR_EXPRESSION
+  "--set Discrete Elements/Radius=0.5mm: parameter \"grainbridge->Discrete Elements->Radius\": value \"0.5mm\" is not a valid double")
+add_test(NAME driver_set_array_element_not_int
+  COMMAND grainbridge ${PROJECT_SOURCE_DIR}/input/dem_axial_compression.xml --output ${GB_OUT}/set_array
+          --set "Discrete Elements/Boundary Conditions/Clamp left end/Particles={0.5}")
+set_tests_properties(driver_set_array_element_not_int PROPERTIES PASS_REGULAR_EXPRESSION
+  "Clamp left end->Particles\": value \"[{]0.5[}]\" is not a valid Array[(]int[)]: element 1 [(]\"0.5\"[)] is not a valid int")
+add_test(NAME driver_set_teuchos_bool
+  COMMAND grainbridge ${PROJECT_SOURCE_DIR}/input/dem_axial_compression.xml --output ${GB_OUT}/set_bool
+          --set "Piro/Newton/Print Iterations=No" --set "Output/Plot=0")
+set_tests_properties(driver_set_teuchos_bool PROPERTIES PASS_REGULAR_EXPRESSION "5 steps"
+  FAIL_REGULAR_EXPRESSION "Newton 1|plot ")
 
 # --quiet prints nothing on success (the outputs are still written); --verbose adds the Newton
 # residuals; both at once are refused. Without a terminal the progress is one line per tenth.

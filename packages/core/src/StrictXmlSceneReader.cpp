@@ -162,9 +162,7 @@ void StrictXmlSceneReader::checkList(const Teuchos::XMLObject& list, const std::
       throw InputError(
           std::string(same ? (tag == kListTag ? "sublist" : "parameter") : "name") + " \"" +
           childPath + "\" is given twice in \"" + path + "\"" +
-          (same ? "" : " (as a parameter and as a sublist)") +
-          ": a name may appear only once in a list (Teuchos would keep the last parameter, or "
-          "merge the sublists, without a word)");
+          (same ? "" : " (as a parameter and as a sublist)") + ": a name may appear only once in a list");
     }
     if (tag == kListTag) {
       checkList(child, childPath);
