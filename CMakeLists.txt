@@ -11,6 +11,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GrainbridgeDependencies)
 include(GrainbridgeHelpers)
+include(Sanitizers)  # GRAINBRIDGE_SANITIZE=ON: ASan + UBSan on our targets (tools/dev sanitize)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")

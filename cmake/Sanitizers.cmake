@@ -1,0 +1,28 @@
+# Sanitizers
+# ----------
+# GRAINBRIDGE_SANITIZE=ON builds grainbridge's own targets (packages, driver, benchmarks, tests)
+# with AddressSanitizer and UndefinedBehaviorSanitizer:
+#   -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+# on compile and link. The options are directory-scoped (add_compile_options/add_link_options in
+# the top directory, included before add_subdirectory), so they reach every target we define and
+# nothing else: the imported Trilinos, Open MPI, METIS, Boost and GoogleTest targets are prebuilt
+# Debian libraries and are not recompiled; they run uninstrumented against the ASan runtime.
+# Use it with an optimised build that keeps debug info (tools/dev sanitize: RelWithDebInfo with
+# -O1 -g into build-asan); runtime options and suppressions are in tools/sanitizers/ and
+# docs/verification.md, section "Sanitizers".
+option(GRAINBRIDGE_SANITIZE "Build grainbridge's own targets with AddressSanitizer + UBSan" OFF)
+
+if(GRAINBRIDGE_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "GRAINBRIDGE_SANITIZE needs GCC or Clang (found ${CMAKE_CXX_COMPILER_ID})")
+  endif()
+  set(GB_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
+  add_compile_options(${GB_SANITIZE_FLAGS})
+  add_link_options(${GB_SANITIZE_FLAGS})
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    message(WARNING "GRAINBRIDGE_SANITIZE with CMAKE_BUILD_TYPE=Release: no debug info in the "
+                    "reports; use RelWithDebInfo (tools/dev sanitize)")
+  endif()
+  message(STATUS "grainbridge: sanitizers ON (${GB_SANITIZE_FLAGS}), build type ${CMAKE_BUILD_TYPE}")
+endif()
