@@ -130,3 +130,12 @@ set_tests_properties(driver_vtk_output_stopped PROPERTIES FIXTURES_SETUP vtk_out
 add_test(NAME driver_vtk_output_check_stopped COMMAND vtk_output_check ${GB_OUT}/vtk_output_stopped --stopped)
 set_tests_properties(driver_vtk_output_check_stopped PROPERTIES FIXTURES_REQUIRED vtk_output_stopped
   LABELS "regression")
+
+# Speed-accuracy study (issue 6): drivers/study/grainbridge-study --quick (N = 200, windows 10, 25
+# and 50 %, Bridging Scale and Arlequin x None and Homogenized) through the real executable; the
+# physics of its study.csv checked by drivers/study/check_study.py (errors against the full DE
+# chain, monotone in the window, bounded by the homogenization error, reactions in equilibrium).
+add_test(NAME study_quick
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/drivers/study/check_study.py
+          $<TARGET_FILE:grainbridge> ${GB_OUT}/study_quick)
+set_tests_properties(study_quick PROPERTIES TIMEOUT 120 LABELS "regression")
