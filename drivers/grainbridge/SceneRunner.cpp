@@ -401,7 +401,9 @@ int SceneRunner::main(int argc, char** argv) {
     message = e.what();
   } catch (const std::exception& e) {
     code = kExitRunError;
-    message = e.what();
+    // Name the step that failed: the solver's statistics count the completed ones.
+    message = own ? "in step " + std::to_string(own->statistics().steps + 1) + ": " + e.what()
+                  : std::string(e.what());
   }
   int worst = 0;
   Teuchos::reduceAll<int, int>(*comm, Teuchos::REDUCE_MAX, code, Teuchos::outArg(worst));

@@ -45,6 +45,7 @@ function(gb_scene_family folder prefix mode)
 endfunction()
 gb_scene_family(bad_scenes bad_scene --bad)            # exit 2, expected message, no output
 gb_scene_family(stopping_scenes stopping_scene --stops)  # exit 3, last good state, summary says why
+gb_scene_family(extreme_scenes extreme_scene "")         # issue 6 extremes: the closed-form answer
 
 add_test(NAME driver_help COMMAND grainbridge --help)
 set_tests_properties(driver_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: grainbridge SCENE.xml")

@@ -229,6 +229,38 @@ TEST(CentralDifferenceSolver, ConservesItsDiscreteEnergyOver10000Steps) {
   }
 }
 
+// Stability at the edge: 10^5 steps at 0.99 of the computed critical step (Critical Step
+// Fraction, the driver's way). For a linear system H = T + U - dt^2/8 a^T M a is an exact
+// invariant of the scheme, and per mode H = (1 - (omega dt / 2)^2) x (T + U at the turning
+// points), so T + U can never exceed H0 / (1 - 0.99^2) ~ 50 H0 in a stable run; an unstable step
+// grows exponentially (|lambda| = 1.33 per step at 1.01, the next test).
+TEST(CentralDifferenceSolver, StaysBoundedOver100000StepsAt099OfTheCriticalStep) {
+  auto de = test::chainList(11, "Linear", 5e-4);
+  test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+  auto model = makeModel(de);
+  setInitialVelocity(*model, 1e-5);
+  Teuchos::RCP<const Thyra::VectorBase<double>> mass;
+  const double dtCrit = criticalStep(*model, &mass);
+  const double dt = 0.99 * dtCrit;
+  auto rec = Teuchos::rcp(new ShadowEnergyRecorder(model, mass, dt));
+  Teuchos::ParameterList piro("Piro");
+  piro.set("Solver Type", "Central Difference");
+  piro.sublist("Central Difference").set("Critical Step Fraction", 0.99);
+  piro.sublist("Central Difference").set("Final Time", 1e5 * dt);
+  solvers::SolverStatistics st;
+  solve(model, piro, &st, rec);
+  EXPECT_NEAR(static_cast<double>(st.steps), 1e5, 1.0);
+  EXPECT_NEAR(st.timeStep, dt, 1e-9 * dt);
+  double maxMech = 0.0;
+  for (double m : rec->mechanical) maxMech = std::max(maxMech, m);
+  const double H0 = rec->shadow.front();
+  std::cout << "[verification] central difference, Linear, 10^5 steps at 0.99 dt_crit: max |H - H0|/H0 = "
+            << maxDeviation(rec->shadow) << ", max (T+U) / H0 = " << maxMech / H0 << " (bound "
+            << 1.0 / (1.0 - 0.99 * 0.99) << ")\n";
+  EXPECT_LT(maxDeviation(rec->shadow), 1e-9);
+  EXPECT_LT(maxMech / H0, 1.0 / (1.0 - 0.99 * 0.99));
+}
+
 TEST(CentralDifferenceSolver, RefusesAnUnstableStepAndDetectsBlowUpWhenAllowed) {
   auto de = test::chainList(11, "Linear", 5e-4);
   test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});

@@ -5,17 +5,28 @@
 
 #include <Tpetra_Vector.hpp>
 
+#include "grainbridge/core/Errors.hpp"
+
 namespace grainbridge::io {
 
 void EnergyBalance::update(const std::vector<RCP<const Vector>>& q,
                            const std::vector<RCP<const Vector>>& F, double mechanical) {
+  // A finite but exploding state (e.g. an unstable time step the scene allowed) overflows its
+  // energies first: stop before anything non-finite is recorded or written.
+  if (!std::isfinite(mechanical))
+    throw RunError("non-finite mechanical energy T + U = " + std::to_string(mechanical) +
+                   " (the state is blowing up)");
+  double work = work_;
   if (!first_)
     for (size_t m = 0; m < q.size(); ++m) {
       Vector dq(*q[m], Teuchos::Copy), Fm(*F[m], Teuchos::Copy);
       dq.update(-1.0, *lastQ_[m], 1.0);
       Fm.update(0.5, *lastF_[m], 0.5);
-      work_ += Fm.dot(dq);
+      work += Fm.dot(dq);
     }
+  if (!std::isfinite(work))
+    throw RunError("non-finite external work W_ext = " + std::to_string(work) + " (the state is blowing up)");
+  work_ = work;
   total_ = mechanical - work_;
   if (first_) total0_ = total_;
   first_ = false;

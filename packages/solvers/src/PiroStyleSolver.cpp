@@ -1,17 +1,24 @@
 #include "grainbridge/solvers/PiroStyleSolver.hpp"
 
 #include <cmath>
-
 #include <limits>
+#include <sstream>
+#include <utility>
 
+#include <Teuchos_CommHelpers.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
 #include <Thyra_VectorStdOps.hpp>
+#include <Tpetra_Vector.hpp>
 
+#include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/core/Types.hpp"
 #include "grainbridge/solvers/NewtonLog.hpp"
 
 namespace grainbridge::solvers {
 
 using MEB = Thyra::ModelEvaluatorBase;
+using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>;
 
 PiroStyleSolver::PiroStyleSolver(const Teuchos::RCP<Thyra::ModelEvaluator<double>>& model,
                                  const Teuchos::RCP<Piro::ObserverBase<double>>& observer,
@@ -62,6 +69,36 @@ void PiroStyleSolver::returnFinalState(const MEB::OutArgs<double>& out,
 
 void PiroStyleSolver::observe(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
                               const Thyra::VectorBase<double>& a, double t) const {
+  try {
+    checkedObserve(x, v, a, t);
+  } catch (...) {
+    // The step whose state cannot be observed is not complete: the last good one is the previous.
+    if (stats_.steps > 0) --stats_.steps;
+    throw;
+  }
+}
+
+void PiroStyleSolver::checkedObserve(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
+                                     const Thyra::VectorBase<double>& a, double t) const {
+  // No non-finite state reaches an observer (so none is written): the model checks the
+  // displacements it is evaluated at; the rates are checked here.
+  const std::pair<const char*, const Thyra::VectorBase<double>*> rates[] = {{"velocity", &v},
+                                                                           {"acceleration", &a}};
+  for (const auto& [name, vec] : rates) {
+    const auto tv = Extract::getConstTpetraVector(Teuchos::rcpFromRef(*vec));
+    auto view = tv->getLocalViewHost(Tpetra::Access::ReadOnly);
+    long long bad = std::numeric_limits<long long>::max();
+    for (size_t i = 0; i < view.extent(0) && bad == std::numeric_limits<long long>::max(); ++i)
+      if (!std::isfinite(view(i, 0))) bad = tv->getMap()->getGlobalElement(static_cast<LO>(i));
+    long long first = bad;
+    Teuchos::reduceAll<int, long long>(*tv->getMap()->getComm(), Teuchos::REDUCE_MIN, bad,
+                                       Teuchos::outArg(first));
+    if (first != std::numeric_limits<long long>::max()) {
+      std::ostringstream os;
+      os << stats_.origin << ": non-finite " << name << " at free dof " << first << " (t = " << t << ")";
+      throw RunError(os.str());
+    }
+  }
   if (nonnull(observer_)) observer_->observeSolution(x, v, a, t);
 }
 

@@ -34,6 +34,9 @@ class PiroStyleSolver : public Thyra::ResponseOnlyModelEvaluatorBase<double> {
   /// Copies the final state into g0 if it was requested.
   void returnFinalState(const Thyra::ModelEvaluatorBase::OutArgs<double>& out,
                         const Thyra::VectorBase<double>& x) const;
+  /// Passes a state to the observer after checking that x' and x'' are finite (RunError naming
+  /// the first non-finite free dof otherwise); a state that fails, here or in the observer,
+  /// takes its step back out of statistics().steps.
   void observe(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
                const Thyra::VectorBase<double>& a, double t) const;
   /// The state a transient solver starts from: x and x' from the model's nominal values,
@@ -48,6 +51,10 @@ class PiroStyleSolver : public Thyra::ResponseOnlyModelEvaluatorBase<double> {
   Teuchos::RCP<Thyra::ModelEvaluator<double>> model_;
   Teuchos::RCP<Piro::ObserverBase<double>> observer_;
   mutable SolverStatistics stats_;
+
+ private:
+  void checkedObserve(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
+                      const Thyra::VectorBase<double>& a, double t) const;
 
  private:
   Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override;
