@@ -1,13 +1,14 @@
-<!-- Stability at the extremes (issue 6): a chain of TWO particles (one Linear bond, k_n = 1e7 N/m),
-     particle 0 clamped, an axial force F = 1e-3 N on particle 1: u_1 = F / k_n = 1e-10 m. -->
+<!-- Stability at the extremes (issue 6): a chain of TWO particles (one Linear bond, k_n = 1e+07 N/m),
+     particle 0 clamped, an axial force F = 0.001 N on particle 1: u_1 = F / k_n. -->
 <!-- check: particles.csv id=1 qx = 1e-10 within 1e-12 -->
 <ParameterList name="grainbridge">
   <Parameter name="Title" type="string" value="Extreme: two particles, one bond"/>
   <ParameterList name="Discrete Elements">
     <Parameter name="Number of Particles" type="int" value="2"/>
+    <Parameter name="Radius" type="double" value="0.001"/>
     <ParameterList name="Bond">
       <Parameter name="Law" type="string" value="Linear"/>
-      <Parameter name="Normal Stiffness" type="double" value="1.0e7"/>
+      <Parameter name="Normal Stiffness" type="double" value="10000000.0"/>
     </ParameterList>
     <ParameterList name="Boundary Conditions">
       <ParameterList name="Clamp"><Parameter name="Type" type="string" value="Displacement"/>
@@ -17,7 +18,7 @@
         <Parameter name="Particles" type="Array(int)" value="{1}"/>
         <Parameter name="Components" type="Array(string)" value="{x}"/>
         <ParameterList name="Function"><Parameter name="Type" type="string" value="Ramp"/>
-          <Parameter name="Value" type="double" value="1.0e-3"/>
+          <Parameter name="Value" type="double" value="0.001"/>
           <Parameter name="Ramp Time" type="double" value="1.0"/></ParameterList></ParameterList>
     </ParameterList>
   </ParameterList>
@@ -26,6 +27,9 @@
     <ParameterList name="Load Stepping">
       <Parameter name="Number of Steps" type="int" value="1"/>
       <Parameter name="Final Time" type="double" value="1.0"/>
+    </ParameterList>
+    <ParameterList name="Newton">
+      <Parameter name="Relative Tolerance" type="double" value="1e-12"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Output"><Parameter name="Plot" type="bool" value="false"/></ParameterList>

@@ -1,10 +1,7 @@
-<!-- Stability at the extremes (issue 6): an FE region of one element
-     Micropolar cantilever of fe_cantilever_tip_load.xml (10 mm, 1 mm x 1 mm, clamped at x = 0,
-     tip force P = -0.1 N), Young-Poisson constants E = 2.9e10 Pa, nu = 0.25, kappa = 0.1 mu,
-     gamma = 2900 N, 1 Interdependent element(s) (nodally exact for a tip load).
-     lambda = E nu/((1+nu)(1-2nu)) = 1.160000e+10 Pa, mu = E/(2(1+nu)) / (1 + kappa/(2 mu)) = 1.104762e+10 Pa,
-     EA = (lambda + 2 mu + kappa) A = 3.480000e+04 N, GA = (mu + kappa) A = 1.215238e+04 N,
-     EI = (lambda + 2 mu + kappa) I + gamma A = 5.800000e-03 N m^2;
+<!-- Stability at the extremes (issue 6): an FE region of one element.
+     Micropolar cantilever (1 mm x 1 mm, length L = 0.01 m, clamped at x = 0, tip force P = -0.1 N), E = 2.9e10 Pa, nu = 0.25, kappa = 0.1 mu, gamma = 2900 N, 1
+     Interdependent element(s), nodally exact: lambda = E nu/((1+nu)(1-2nu)), mu = E/(2(1+nu)) / (1 + kappa/(2 mu)),
+     EA = (lambda + 2 mu + kappa) A = 3.480000e+04 N, GA = (mu + kappa) A = 1.215238e+04 N, EI = (lambda + 2 mu + kappa) I + gamma A = 5.800000e-03 N m^2;
      Timoshenko: v(L) = P L^3/(3 EI) + P L/GA, theta(L) = P L^2/(2 EI). -->
 <!-- check: nodes.csv id=-1 v = -5.829414838035528e-06 within 1e-9 -->
 <!-- check: nodes.csv id=-1 theta = -0.0008620689655172414 within 1e-9 -->
@@ -14,7 +11,7 @@
     <Parameter name="Shear Formulation" type="string" value="Interdependent"/>
     <ParameterList name="Material">
       <Parameter name="Elastic Constants" type="string" value="Young-Poisson"/>
-      <Parameter name="Young's Modulus" type="double" value="2.9e10"/>
+      <Parameter name="Young's Modulus" type="double" value="29000000000.0"/>
       <Parameter name="Poisson's Ratio" type="double" value="0.25"/>
       <Parameter name="Kappa" type="double" value="1104761904.7619047"/>
       <Parameter name="Gamma" type="double" value="2900.0"/>
@@ -26,25 +23,19 @@
     </ParameterList>
     <ParameterList name="Mesh">
       <Parameter name="Start" type="double" value="0.0"/>
-      <Parameter name="End" type="double" value="1.0e-2"/>
+      <Parameter name="End" type="double" value="0.01"/>
       <Parameter name="Number of Elements" type="int" value="1"/>
     </ParameterList>
     <ParameterList name="Boundary Conditions">
-      <ParameterList name="Clamp left end">
-        <Parameter name="Type" type="string" value="Displacement"/>
+      <ParameterList name="Clamp"><Parameter name="Type" type="string" value="Displacement"/>
         <Parameter name="Nodes" type="Array(int)" value="{0}"/>
-        <Parameter name="Components" type="Array(string)" value="{x, y, rotation}"/>
-      </ParameterList>
-      <ParameterList name="Tip force">
-        <Parameter name="Type" type="string" value="Force"/>
+        <Parameter name="Components" type="Array(string)" value="{x, y, rotation}"/></ParameterList>
+      <ParameterList name="Tip force"><Parameter name="Type" type="string" value="Force"/>
         <Parameter name="Nodes" type="Array(int)" value="{-1}"/>
         <Parameter name="Components" type="Array(string)" value="{y}"/>
-        <ParameterList name="Function">
-          <Parameter name="Type" type="string" value="Ramp"/>
+        <ParameterList name="Function"><Parameter name="Type" type="string" value="Ramp"/>
           <Parameter name="Value" type="double" value="-0.1"/>
-          <Parameter name="Ramp Time" type="double" value="1.0"/>
-        </ParameterList>
-      </ParameterList>
+          <Parameter name="Ramp Time" type="double" value="1.0"/></ParameterList></ParameterList>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Piro">
@@ -54,7 +45,7 @@
       <Parameter name="Final Time" type="double" value="1.0"/>
     </ParameterList>
     <ParameterList name="Newton">
-      <Parameter name="Relative Tolerance" type="double" value="1.0e-12"/>
+      <Parameter name="Relative Tolerance" type="double" value="1e-12"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Output"><Parameter name="Plot" type="bool" value="false"/></ParameterList>

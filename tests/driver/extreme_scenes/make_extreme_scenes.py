@@ -1,0 +1,235 @@
+#!/usr/bin/env python3
+"""Writes the scenes of tests/driver/extreme_scenes/ (issue 6, stability at the extremes).
+
+Each scene puts one parameter at an extreme and carries its expected answer as
+'<!-- check: FILE id=ID COLUMN = VALUE within REL -->' lines, computed HERE from closed forms
+(independent of grainbridge): tests/driver/run_scene.py runs the real executable and compares.
+Run from the repository root:  /usr/bin/python3 tests/driver/extreme_scenes/make_extreme_scenes.py
+"""
+import math
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+E_QUARTZ, NU_QUARTZ, RHO_QUARTZ = 2.9e10, 0.25, 2650.0
+
+
+def write(name, comment, checks, body, title):
+    lines = [f"<!-- Stability at the extremes (issue 6): {comment} -->"]
+    lines += [f"<!-- check: {c} -->" for c in checks]
+    lines.append('<ParameterList name="grainbridge">')
+    lines.append(f'  <Parameter name="Title" type="string" value="Extreme: {title}"/>')
+    lines.append(body.rstrip("\n"))
+    lines.append('  <ParameterList name="Output"><Parameter name="Plot" type="bool" value="false"/></ParameterList>')
+    lines.append("</ParameterList>")
+    with open(os.path.join(HERE, name + ".xml"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def static_piro(steps=1, rel_tol=1e-12):
+    return f'''  <ParameterList name="Piro">
+    <Parameter name="Solver Type" type="string" value="NOX"/>
+    <ParameterList name="Load Stepping">
+      <Parameter name="Number of Steps" type="int" value="{steps}"/>
+      <Parameter name="Final Time" type="double" value="1.0"/>
+    </ParameterList>
+    <ParameterList name="Newton">
+      <Parameter name="Relative Tolerance" type="double" value="{rel_tol!r}"/>
+    </ParameterList>
+  </ParameterList>
+'''
+
+
+def force(name, where, ids, comps, value, function="Ramp"):
+    extra = '\n          <Parameter name="Ramp Time" type="double" value="1.0"/>' if function == "Ramp" else ""
+    return f'''      <ParameterList name="{name}"><Parameter name="Type" type="string" value="Force"/>
+        <Parameter name="{where}" type="Array(int)" value="{{{ids}}}"/>
+        <Parameter name="Components" type="Array(string)" value="{{{comps}}}"/>
+        <ParameterList name="Function"><Parameter name="Type" type="string" value="{function}"/>
+          <Parameter name="Value" type="double" value="{value!r}"/>{extra}</ParameterList></ParameterList>
+'''
+
+
+def clamp(where, ids="0"):
+    return f'''      <ParameterList name="Clamp"><Parameter name="Type" type="string" value="Displacement"/>
+        <Parameter name="{where}" type="Array(int)" value="{{{ids}}}"/>
+        <Parameter name="Components" type="Array(string)" value="{{x, y, rotation}}"/></ParameterList>
+'''
+
+
+def fe_list(material, section, start, end, elements, bcs, formulation="Interdependent"):
+    return f'''  <ParameterList name="Micropolar Continuum">
+    <Parameter name="Shear Formulation" type="string" value="{formulation}"/>
+    <ParameterList name="Material">
+{material}    </ParameterList>
+    <ParameterList name="Cross Section">
+{section}    </ParameterList>
+    <ParameterList name="Mesh">
+      <Parameter name="Start" type="double" value="{start!r}"/>
+      <Parameter name="End" type="double" value="{end!r}"/>
+      <Parameter name="Number of Elements" type="int" value="{elements}"/>
+    </ParameterList>
+    <ParameterList name="Boundary Conditions">
+{bcs}    </ParameterList>
+  </ParameterList>
+'''
+
+
+SQUARE_MM = '''      <Parameter name="Shape" type="string" value="Rectangular"/>
+      <Parameter name="Width" type="double" value="1.0e-3"/>
+      <Parameter name="Height" type="double" value="1.0e-3"/>
+'''
+
+
+def fe_cantilever(name, desc, nu=0.25, kappa_over_mu=0.1, elements=10, length=1e-2):
+    """Micropolar cantilever, tip force; the Interdependent element is nodally exact (Timoshenko)."""
+    gamma, b, h = 2900.0, 1e-3, 1e-3
+    P = -0.1 * (1e-2 / length) ** 2  # keeps the tip rotation of the 10 mm beam's order
+    A, I = b * h, b * h ** 3 / 12
+    r = kappa_over_mu
+    mu = E_QUARTZ / (2 * (1 + nu)) / (1 + r / 2)  # Eringen: mu = E/(2(1+nu)) - kappa/2, kappa = r mu
+    kappa = r * mu
+    lam = E_QUARTZ * nu / ((1 + nu) * (1 - 2 * nu))
+    EA, GA = (lam + 2 * mu + kappa) * A, (mu + kappa) * A
+    EI = (lam + 2 * mu + kappa) * I + gamma * A
+    v = P * length ** 3 / (3 * EI) + P * length / GA
+    th = P * length ** 2 / (2 * EI)
+    material = f'''      <Parameter name="Elastic Constants" type="string" value="Young-Poisson"/>
+      <Parameter name="Young's Modulus" type="double" value="{E_QUARTZ!r}"/>
+      <Parameter name="Poisson's Ratio" type="double" value="{nu!r}"/>
+      <Parameter name="Kappa" type="double" value="{kappa!r}"/>
+      <Parameter name="Gamma" type="double" value="{gamma!r}"/>
+'''
+    comment = (f"{desc}.\n     Micropolar cantilever (1 mm x 1 mm, length L = {length:g} m, clamped at x = 0, tip "
+               f"force P = {P:g} N), E = 2.9e10 Pa, nu = {nu}, kappa = {r:g} mu, gamma = 2900 N, {elements}\n"
+               f"     Interdependent element(s), nodally exact: lambda = E nu/((1+nu)(1-2nu)), mu = E/(2(1+nu))"
+               f" / (1 + kappa/(2 mu)),\n     EA = (lambda + 2 mu + kappa) A = {EA:.6e} N, GA = (mu + kappa) A = "
+               f"{GA:.6e} N, EI = (lambda + 2 mu + kappa) I + gamma A = {EI:.6e} N m^2;\n"
+               f"     Timoshenko: v(L) = P L^3/(3 EI) + P L/GA, theta(L) = P L^2/(2 EI).")
+    body = fe_list(material, SQUARE_MM, 0.0, length, elements,
+                   clamp("Nodes") + force("Tip force", "Nodes", "-1", "y", P)) + static_piro()
+    write(name, comment, [f"nodes.csv id=-1 v = {v!r} within 1e-9", f"nodes.csv id=-1 theta = {th!r} within 1e-9"],
+          body, desc)
+
+
+def de_list(n, law_block, bcs, radius=1e-3, extra=""):
+    return f'''  <ParameterList name="Discrete Elements">
+    <Parameter name="Number of Particles" type="int" value="{n}"/>
+    <Parameter name="Radius" type="double" value="{radius!r}"/>
+{extra}    <ParameterList name="Bond">
+{law_block}    </ParameterList>
+    <ParameterList name="Boundary Conditions">
+{bcs}    </ParameterList>
+  </ParameterList>
+'''
+
+
+def linear_bond(kn=1e7, delta0=None):
+    s = '      <Parameter name="Law" type="string" value="Linear"/>\n'
+    s += f'      <Parameter name="Normal Stiffness" type="double" value="{kn!r}"/>\n'
+    if delta0 is not None:
+        s += f'      <Parameter name="Initial Overlap" type="double" value="{delta0!r}"/>\n'
+    return s
+
+
+def de_one_particle():
+    R, F, T = 1e-3, 1e-3, 1e-4
+    m = RHO_QUARTZ * 4 / 3 * math.pi * R ** 3
+    x = 0.5 * F / m * T ** 2
+    body = de_list(1, linear_bond(), force("Push", "Particles", "0", "x", F, "Constant"), R)
+    body += '''  <ParameterList name="Piro"><Parameter name="Solver Type" type="string" value="Central Difference"/>
+    <ParameterList name="Central Difference">
+      <Parameter name="Time Step" type="double" value="1.0e-6"/>
+      <Parameter name="Final Time" type="double" value="1.0e-4"/>
+    </ParameterList>
+  </ParameterList>
+'''
+    write("dem_one_particle",
+          f"a chain of ONE particle (no bond).\n     A constant force F = 1e-3 N in x on a free quartz "
+          f"sphere of R = 1 mm (m = rho 4/3 pi R^3 = {m:.6e} kg) for\n     T = 1e-4 s: free flight, x(T) = F T^2 / (2 m), "
+          "which central differences reproduce exactly for a constant force.",
+          [f"particles.csv id=0 qx = {x!r} within 1e-12"], body, "one particle in free flight")
+
+
+def de_two_particles():
+    kn, F = 1e7, 1e-3
+    body = de_list(2, linear_bond(kn), clamp("Particles") + force("Push", "Particles", "1", "x", F)) + static_piro()
+    write("dem_two_particles",
+          f"a chain of TWO particles (one Linear bond, k_n = {kn:g} N/m),\n     particle 0 clamped, "
+          f"an axial force F = {F:g} N on particle 1: u_1 = F / k_n.",
+          [f"particles.csv id=1 qx = {F / kn!r} within 1e-12"], body, "two particles, one bond")
+
+
+def de_hertz_radius(name, R, fraction=0.1, steps=1, what=None):
+    """Axial Hertz-Mindlin chain: every bond carries the tip force F = fraction F_n(delta0) (> 0 a push),
+    so F_n(delta) = F_n(delta0) + F and u_tip = -(n - 1) (delta - delta0) with
+    delta = delta0 (1 + fraction)^(2/3), exactly."""
+    n, nu = 5, NU_QUARTZ
+    delta0 = R / 1000
+    Estar = E_QUARTZ / (2 * (1 - nu ** 2))
+    Rstar = R / 2
+    Fn0 = 4 / 3 * Estar * math.sqrt(Rstar) * delta0 ** 1.5
+    F = fraction * Fn0
+    delta = delta0 * (1 + fraction) ** (2 / 3)
+    u = -(n - 1) * (delta - delta0)
+    law = ('      <Parameter name="Law" type="string" value="Hertz-Mindlin"/>\n'
+           f'      <Parameter name="Initial Overlap" type="double" value="{delta0!r}"/>\n')
+    body = de_list(n, law, clamp("Particles") + force("Push", "Particles", "-1", "x", -F), R)
+    body += static_piro(steps, 1e-12)
+    write(name,
+          f"{what or f'particle radius R = {R:g} m (unit scaling)'}: glued Hertz-Mindlin chain of {n}\n"
+          f"     quartz grains, R = {R:g} m, delta0 = R/1000, clamped at particle 0, the last pushed by F = {fraction:g} F_n(delta0) = {F:.6e} N\n"
+          f"     ({steps} load step(s)). Every bond carries F: F_n(delta) = F_n(delta0) + F, F_n = 4/3 E* sqrt(R*) delta^(3/2),\n"
+          f"     E* = E/(2(1-nu^2)), R* = R/2, so delta = delta0 (1 + {fraction:g})^(2/3) and u_tip = -(n-1) (delta - delta0).",
+          [f"particles.csv id=-1 qx = {u!r} within 1e-9"], body, what or f"radius {R:g} m")
+
+
+def coupled_contrast(name, contrast):
+    """Interface coupling of a Linear chain (k_n) and an FE bar (EA = k_n d / contrast): springs in
+    series, u_tip = F ((n - 1) / k_n + L_FE / EA) exactly (linear elements are exact axially)."""
+    n, kn, R, F = 11, 1e7, 5e-4, -1e-4
+    d = 2 * R  # Linear bonds without overlap
+    A = 1e-6
+    EA = kn * d / contrast
+    mu = EA / (2 * A)  # lambda = kappa = 0: EA = 2 mu A
+    L_fe = 8 * d
+    u = F * ((n - 1) / kn + L_fe / EA)
+    material = f'''      <Parameter name="Elastic Constants" type="string" value="Lame"/>
+      <Parameter name="Lambda" type="double" value="0.0"/>
+      <Parameter name="Mu" type="double" value="{mu!r}"/>
+      <Parameter name="Kappa" type="double" value="0.0"/>
+      <Parameter name="Gamma" type="double" value="{mu * 1e-6!r}"/>
+'''
+    body = de_list(n, linear_bond(kn, 0.0), clamp("Particles"), R)
+    body += fe_list(material, SQUARE_MM, (n - 1) * d, (n - 1) * d + L_fe, 4,
+                    force("Push right end", "Nodes", "-1", "x", F), "Reduced Integration")
+    body += '''  <ParameterList name="Coupling">
+    <Parameter name="Strategy" type="string" value="Interface"/>
+    <Parameter name="Continuum Calibration" type="string" value="None"/>
+  </ParameterList>
+'''
+    body += static_piro(1, 1e-12)
+    write(name,
+          f"stiffness contrast k_n d / EA = {contrast:g} between DE and FE.\n"
+          f"     {n} particles (Linear bonds, k_n = {kn:g} N/m, d = {d:g} m, particle 0 clamped) tied by the\n"
+          f"     Interface strategy to a 4-element bar of EA = k_n d / contrast = {EA:.6e} N (lambda = kappa = 0,\n"
+          f"     EA = 2 mu A), length 8 d, end force F = {F:g} N: springs in series,\n"
+          f"     u_tip = F ((n - 1) / k_n + L / EA).",
+          [f"nodes.csv id=-1 u = {u!r} within 1e-9"], body, f"DE/FE stiffness contrast {contrast:g}")
+
+
+if __name__ == "__main__":
+    de_one_particle()
+    de_two_particles()
+    de_hertz_radius("dem_radius_1e-6", 1e-6)
+    de_hertz_radius("dem_radius_1", 1.0)
+    de_hertz_radius("dem_hertz_near_zero_overlap", 1e-3, fraction=-0.99, steps=20,
+                    what="a Hertz-Mindlin bond pulled to 1 % of its preload (overlap 4.6 % of delta0)")
+    fe_cantilever("fe_one_element", "an FE region of one element", elements=1)
+    fe_cantilever("fe_poisson_zero", "Poisson ratio 0", nu=0.0)
+    fe_cantilever("fe_poisson_0499", "Poisson ratio 0.499 (nearly incompressible)", nu=0.499)
+    fe_cantilever("fe_kappa_zero", "micropolar kappa = 0 (classical limit)", kappa_over_mu=0.0)
+    fe_cantilever("fe_kappa_1e6_mu", "micropolar kappa = 1e6 mu", kappa_over_mu=1e6)
+    fe_cantilever("fe_slenderness_1e-2", "slenderness L/h = 1e-2 (a thick disc)", length=1e-5)
+    fe_cantilever("fe_slenderness_1e4", "slenderness L/h = 1e4", length=10.0)
+    coupled_contrast("coupled_contrast_1e-6", 1e-6)
+    coupled_contrast("coupled_contrast_1e6", 1e6)
