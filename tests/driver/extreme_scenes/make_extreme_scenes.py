@@ -183,31 +183,79 @@ def de_hertz_radius(name, R, fraction=0.1, steps=1, what=None):
           [f"particles.csv id=-1 qx = {u!r} within 1e-9"], body, what or f"radius {R:g} m")
 
 
-def coupled_contrast(name, contrast):
-    """Interface coupling of a Linear chain (k_n) and an FE bar (EA = k_n d / contrast): springs in
-    series, u_tip = F ((n - 1) / k_n + L_FE / EA) exactly (linear elements are exact axially)."""
-    n, kn, R, F = 11, 1e7, 5e-4, -1e-4
-    d = 2 * R  # Linear bonds without overlap
+def coupled_interface_body(n, kn, R, d, EA, F, function="Ramp", mass="", components="x"):
+    """An Interface-coupled chain + bar: n Linear-bonded particles (particle 0 clamped) tied to a
+    4-element micropolar bar of length 8 d and axial stiffness EA (lambda = kappa = 0), force F on
+    the bar's end."""
     A = 1e-6
-    EA = kn * d / contrast
     mu = EA / (2 * A)  # lambda = kappa = 0: EA = 2 mu A
-    L_fe = 8 * d
-    u = F * ((n - 1) / kn + L_fe / EA)
     material = f'''      <Parameter name="Elastic Constants" type="string" value="Lame"/>
       <Parameter name="Lambda" type="double" value="0.0"/>
       <Parameter name="Mu" type="double" value="{mu!r}"/>
       <Parameter name="Kappa" type="double" value="0.0"/>
       <Parameter name="Gamma" type="double" value="{mu * 1e-6!r}"/>
 '''
-    body = de_list(n, linear_bond(kn, 0.0), clamp("Particles"), R)
-    body += fe_list(material, SQUARE_MM, (n - 1) * d, (n - 1) * d + L_fe, 4,
-                    force("Push right end", "Nodes", "-1", "x", F), "Reduced Integration")
-    body += '''  <ParameterList name="Coupling">
+    fe = fe_list(material, SQUARE_MM, (n - 1) * d, (n - 1) * d + 8 * d, 4,
+                 force("Push right end", "Nodes", "-1", components, F, function), "Reduced Integration")
+    if mass:
+        fe = fe.replace('  <ParameterList name="Micropolar Continuum">\n',
+                        f'  <ParameterList name="Micropolar Continuum">\n    <Parameter name="Mass" type="string" value="{mass}"/>\n', 1)
+    return (de_list(n, linear_bond(kn, 0.0), clamp("Particles"), R) + fe + '''  <ParameterList name="Coupling">
     <Parameter name="Strategy" type="string" value="Interface"/>
     <Parameter name="Continuum Calibration" type="string" value="None"/>
   </ParameterList>
+''')
+
+
+def coupled_critical_step(fraction):
+    """Central differences on the coupled model at a fraction of ITS computed critical step:
+    0.99 must stay bounded, 1.01 must blow up (then the run stops at the first non-finite
+    energy) - the computed step is the coupled system's stability limit to within 1 %."""
+    n, kn, R = 11, 1e7, 5e-4
+    d = 2 * R
+    steps = 20000
+    final_time = 5e-3  # ~21000 steps of 0.99 x the computed critical step (2.36e-7 s)
+    # Force in x AND y: an axial load alone never excites the transverse modes (the straight
+    # chain's axial and transverse dynamics decouple exactly, zeros stay zeros), and the highest
+    # mode is a transverse one.
+    body = coupled_interface_body(n, kn, R, d, kn * d, -1e-4, "Constant", "Lumped", "x, y")
+    allow = '\n      <Parameter name="Allow Unstable Time Step" type="bool" value="true"/>' if fraction > 1 else ""
+    body += f'''  <ParameterList name="Piro"><Parameter name="Solver Type" type="string" value="Central Difference"/>
+    <ParameterList name="Central Difference">
+      <Parameter name="Critical Step Fraction" type="double" value="{fraction!r}"/>{allow}
+      <Parameter name="Final Time" type="double" value="{final_time!r}"/>
+    </ParameterList>
+  </ParameterList>
 '''
-    body += static_piro(1, 1e-12)
+    common = ("central differences on an Interface-coupled chain and bar (lumped masses) at\n"
+              f"     {fraction} of the critical step the driver computes from the COUPLED mass and stiffness")
+    if fraction < 1:
+        write("coupled_critical_step_099", common + f": {steps} steps must stay\n     bounded (finite outputs, "
+              "energy balance within the O(1) oscillation bound 1/(1 - 0.99^2) of central differences).",
+              ["max_relative_energy_error < 50"], body, "0.99 of the coupled critical step")
+    else:
+        path = os.path.join(os.path.dirname(HERE), "stopping_scenes", "coupled_critical_step_101")
+        lines = [f"<!-- Written by tests/driver/extreme_scenes/make_extreme_scenes.py. {common}: the highest mode\n"
+                 "     grows by |lambda| = 1.33 per step, the run must stop (exit 3) at the first non-finite energy\n"
+                 "     with the steps before it written. With coupled_critical_step_099 this brackets the coupled\n"
+                 "     system's stability limit within 1 % of the computed step. -->",
+                 "<!-- expect: non-finite -->", '<ParameterList name="grainbridge">',
+                 '  <Parameter name="Title" type="string" value="Extreme: 1.01 of the coupled critical step"/>',
+                 body.rstrip("\n"),
+                 '  <ParameterList name="Output"><Parameter name="Plot" type="bool" value="false"/>'
+                 '<Parameter name="Interval" type="int" value="100"/></ParameterList>', "</ParameterList>"]
+        with open(path + ".xml", "w") as f:
+            f.write("\n".join(lines) + "\n")
+
+
+def coupled_contrast(name, contrast):
+    """Interface coupling of a Linear chain (k_n) and an FE bar (EA = k_n d / contrast): springs in
+    series, u_tip = F ((n - 1) / k_n + L_FE / EA) exactly (linear elements are exact axially)."""
+    n, kn, R, F = 11, 1e7, 5e-4, -1e-4
+    d = 2 * R  # Linear bonds without overlap
+    EA = kn * d / contrast
+    u = F * ((n - 1) / kn + 8 * d / EA)
+    body = coupled_interface_body(n, kn, R, d, EA, F) + static_piro(1, 1e-12)
     write(name,
           f"stiffness contrast k_n d / EA = {contrast:g} between DE and FE.\n"
           f"     {n} particles (Linear bonds, k_n = {kn:g} N/m, d = {d:g} m, particle 0 clamped) tied by the\n"
@@ -233,3 +281,5 @@ if __name__ == "__main__":
     fe_cantilever("fe_slenderness_1e4", "slenderness L/h = 1e4", length=10.0)
     coupled_contrast("coupled_contrast_1e-6", 1e-6)
     coupled_contrast("coupled_contrast_1e6", 1e6)
+    coupled_critical_step(0.99)
+    coupled_critical_step(1.01)
