@@ -16,9 +16,9 @@ namespace grainbridge {
 ///
 /// Teuchos' XML reader converts a `<Parameter>` value by reading a number from its start and
 /// ignoring the rest: `type="double" value="0.5 mm"` becomes 0.5, `type="int" value="5.5"` 5,
-/// `type="double" value="abc"` 0, an array element `x` of an Array(int) 0; a name given twice in
-/// one list keeps the last (a sublist given twice is merged). A malformed bool or an array
-/// without braces gets a Trilinos message that names no parameter. This reader walks the
+/// `type="double" value="abc"` 0, an array element `x` of an Array(int) 0; a parameter given
+/// twice in one list keeps the last. A malformed bool, an array without braces or a sublist given
+/// twice gets a Trilinos message that names no parameter. This reader walks the
 /// `ParameterList` / `Parameter` elements of the tree (Teuchos::FileInputSource) before the
 /// conversion and throws InputError, naming the full path ("grainbridge->Discrete
 /// Elements->Radius") and what is expected, for the first
