@@ -97,4 +97,7 @@
       <Parameter name="Time Step" type="double" value="1.0e-7"/>
     </ParameterList>
   </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Energy Plot" type="bool" value="true"/>  <!-- energy.png: T, U, W_ext and their balance -->
+  </ParameterList>
 </ParameterList>

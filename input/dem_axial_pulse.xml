@@ -46,5 +46,6 @@
 
   <ParameterList name="Output">
     <Parameter name="Interval" type="int" value="10"/>
+    <Parameter name="Energy Plot" type="bool" value="true"/>  <!-- energy.png: T, U, W_ext and their balance -->
   </ParameterList>
 </ParameterList>

@@ -25,6 +25,8 @@
 #include "grainbridge/io/ChainOutputObserver.hpp"
 #include "grainbridge/io/CoupledOutputObserver.hpp"
 #include "grainbridge/io/DisplacementPlot.hpp"
+#include "grainbridge/io/EnergyPlot.hpp"
+#include "grainbridge/io/Gnuplot.hpp"
 #include "grainbridge/io/ProgressObserver.hpp"
 #include "grainbridge/io/RunSummary.hpp"
 #include "grainbridge/solvers/PartitionedSolver.hpp"
@@ -45,6 +47,7 @@ std::string SceneRunner::usage() {
          "  energy.csv     step,time,kinetic,potential,external_work,total  (coupled: and the\n"
          "                 DE, FE, overlap and constraint parts)\n"
          "  displacement.png  u, v, theta against x, particles and nodes (Output -> Plot)\n"
+         "  energy.png     T, U, W_ext and their balance against time (Output -> Energy Plot)\n"
          "  particles.pvd, nodes.pvd, vtk/*.vtu  the same steps for ParaView (Output -> VTK)\n"
          "  summary.json   scene, solver, dofs, steps, Newton iterations, wall time, status\n"
          "--set PATH=VALUE overrides one scene parameter, e.g.\n"
@@ -72,6 +75,9 @@ Teuchos::RCP<const Teuchos::ParameterList> SceneRunner::getValidParameters() {
   out.set("Directory", "", "Output directory; empty: out/<scene file name>");
   out.set("Interval", 1, "Write every this many steps (>= 1); the last step is always written");
   out.set("Plot", true, "Write displacement.png at the end (needs gnuplot; skipped with a note if absent)");
+  out.set("Energy Plot", false,
+          "Write energy.png, the energy history of energy.csv, at the end (needs gnuplot; skipped with a "
+          "note if absent)");
   out.set("VTK", false,
           "Also write VTK XML files for ParaView at the steps of the tables: particles.pvd and/or "
           "nodes.pvd, time series of vtk/particles_NNNNNN.vtu, vtk/nodes_NNNNNN.vtu (NNNNNN = step; "
@@ -262,7 +268,7 @@ int SceneRunner::main(int argc, char** argv) {
   std::ostringstream nullStream;  // the progress of ranks > 0 goes nowhere
   Teuchos::RCP<Thyra::ResponseOnlyModelEvaluatorBase<double>> solver;
   std::string outDir, solution = "Monolithic";
-  bool createdOutDir = false, plot = true, vtk = false;
+  bool createdOutDir = false, plot = true, energyPlot = false, vtk = false;
   try {
     if (!fs::exists(args.scene)) throw InputError("scene file " + args.scene + " does not exist");
     scene = StrictXmlSceneReader().readFile(args.scene);  // whole values, no name twice
@@ -271,6 +277,7 @@ int SceneRunner::main(int argc, char** argv) {
     validateAndSetDefaults(*scene, *getValidParameters());
     const int interval = getIntInRange(scene->sublist("Output"), "Interval", 1, 1 << 30);
     plot = scene->sublist("Output").get<bool>("Plot");
+    energyPlot = scene->sublist("Output").get<bool>("Energy Plot");
     vtk = scene->sublist("Output").get<bool>("VTK");
     auto present = [&](const char* name) {
       return scene->isSublist(name) && scene->sublist(name).numParams() > 0;
@@ -452,21 +459,28 @@ int SceneRunner::main(int argc, char** argv) {
   summary.set("potential_energy", U);
   summary.set("external_work", W);
   summary.set("max_relative_energy_error", energyError);
-  // The plot, from the tables just written (rank 0; a missing gnuplot is a note, not a failure).
-  std::string plotNote;
-  if (root && plot) {
-    if (!io::DisplacementPlot::available()) {
-      plotNote = "skipped: gnuplot not found (./tools/dev install installs it)";
+  // The plots, from the tables just written (rank 0; a missing gnuplot is a note, not a failure).
+  const auto drawPlot = [&](bool wanted, const char* key, const char* image, const auto& draw) {
+    std::string note;
+    if (!root || !wanted) return note;
+    if (!io::Gnuplot::available()) {
+      note = "skipped: gnuplot not found (./tools/dev install installs it)";
     } else {
       try {
-        io::DisplacementPlot(outDir, scene->get<std::string>("Title")).write();
-        plotNote = "displacement.png";
+        draw();
+        note = image;
       } catch (const std::exception& e) {
-        plotNote = std::string("failed: ") + e.what();
+        note = std::string("failed: ") + e.what();
       }
     }
-    summary.set("plot", plotNote);
-  }
+    summary.set(key, note);
+    return note;
+  };
+  const std::string title = scene->get<std::string>("Title");
+  const std::string plotNote = drawPlot(plot, "plot", io::DisplacementPlot::kImageFile,
+                                        [&] { io::DisplacementPlot(outDir, title).write(); });
+  const std::string energyPlotNote = drawPlot(energyPlot, "energy_plot", io::EnergyPlot::kImageFile,
+                                              [&] { io::EnergyPlot(outDir, title).write(); });
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.set("wall_time_s", wall);
@@ -491,6 +505,7 @@ int SceneRunner::main(int argc, char** argv) {
     os << "\n  energy  |T + U - W_ext - E_0| / max(T + U) = " << std::setprecision(3) << energyError << "\n"
        << "  outputs " << outDir << "/{" << tables << ", energy.csv, summary.json}\n";
     if (plot) os << "  plot    " << plotNote << "\n";
+    if (energyPlot) os << "  energy plot " << energyPlotNote << "\n";
     if (code != kExitSuccess) os << "grainbridge: run stopped: " << message << "\n";
   }
   return code;

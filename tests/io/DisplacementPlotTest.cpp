@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "TemporaryDirectoryTest.hpp"
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/io/DisplacementPlot.hpp"
 
@@ -22,33 +23,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// A fresh, empty directory per test, removed afterwards.
-class DisplacementPlotTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("grainbridge_displacement_plot_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);  // kept for inspection when a check failed
-  }
-  fs::path dir_;
-};
+class DisplacementPlotTest : public grainbridge::test::TemporaryDirectoryTest {};
 
-void writeFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-}
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using grainbridge::test::readFile;
+using grainbridge::test::writeFile;
 
 // Step 0 at rest; step 3 (t = 0.75) with values that identify the point: particle i has
 // qx = -(i+1) 1e-9, qy = (i+1) 2e-10, omega = (i+1) 3e-7; node j has u = -(j+1) 1.5e-9,
