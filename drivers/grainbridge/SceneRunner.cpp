@@ -1,5 +1,6 @@
 #include "SceneRunner.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -484,6 +485,17 @@ int SceneRunner::main(int argc, char** argv) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.set("wall_time_s", wall);
+  {
+    // Peak resident memory of the run (getrusage: KiB on Linux), the largest rank and all ranks.
+    struct rusage usage {};
+    ::getrusage(RUSAGE_SELF, &usage);
+    const double mib = static_cast<double>(usage.ru_maxrss) / 1024.0;
+    double maxMib = 0.0, sumMib = 0.0;
+    Teuchos::reduceAll<int, double>(*comm, Teuchos::REDUCE_MAX, mib, Teuchos::outArg(maxMib));
+    Teuchos::reduceAll<int, double>(*comm, Teuchos::REDUCE_SUM, mib, Teuchos::outArg(sumMib));
+    summary.set("peak_memory_mib", maxMib);
+    summary.set("peak_memory_mib_all_ranks", sumMib);
+  }
   summary.set("status", code == kExitSuccess ? "completed" : "stopped");
   if (code != kExitSuccess) summary.set("message", message);
   if (root) summary.write(outDir + "/summary.json");

@@ -93,6 +93,13 @@ def check_outputs(outdir, status="completed"):
             fail(f"summary.json lacks {key}")
     if s["status"] != status:
         fail(f"summary.json status {s['status']}")
+    # What the run cost: a process holds at least its code, so a peak resident memory below 1 MiB
+    # (or missing) would be a wrong reading.
+    for key in ("peak_memory_mib", "peak_memory_mib_all_ranks"):
+        if not isinstance(s.get(key), (int, float)) or not s[key] >= 1.0:
+            fail(f"summary.json {key} = {s.get(key)!r}, expected a peak resident memory >= 1 MiB")
+    if s["peak_memory_mib_all_ranks"] < s["peak_memory_mib"]:
+        fail("summary.json: the memory of all ranks is below that of the largest one")
     return s
 
 
