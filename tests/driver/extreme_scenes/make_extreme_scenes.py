@@ -248,6 +248,43 @@ def coupled_critical_step(fraction):
             f.write("\n".join(lines) + "\n")
 
 
+def coupled_layout(name, desc, overrides):
+    """A degenerate overlap layout of input/coupled_axial_bridging_scale.xml (Homogenized Bridging
+    Scale, axial end force): the coupled bar is one uniform bar of EA = k_n d, so u(x) = F x / (k_n d)
+    whatever the regions, with k_n = 2 E* sqrt(R* delta0); the Hertz stiffening under the load
+    changes it by ~2e-4 (the template's own check allows 1e-3)."""
+    import xml.etree.ElementTree as ET
+    template = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(HERE))), "input",
+                            "coupled_axial_bridging_scale.xml")
+    root = ET.parse(template).getroot()
+
+    def entry(path):
+        node = root
+        for part in path[:-1]:
+            node = next(c for c in node if c.tag == "ParameterList" and c.get("name") == part)
+        return next(c for c in node if c.tag == "Parameter" and c.get("name") == path[-1])
+
+    for path, value in overrides.items():
+        entry(path.split("/")).set("value", repr(value) if isinstance(value, float) else str(value))
+    R, delta0, F = 5e-4, 5e-7, -1e-4
+    Estar = E_QUARTZ / (2 * (1 - NU_QUARTZ ** 2))
+    kn = 2 * Estar * math.sqrt(R / 2 * delta0)
+    d = 2 * R - delta0
+    u_end = F * 12 * d / (kn * d)
+    u3 = F * 3 / kn
+    entry(["Title"]).set("value", "Extreme: " + desc)
+    body = "\n".join("  " + ET.tostring(c, encoding="unicode").strip() for c in root if c.get("name") != "Title")
+    body = body.replace("\n    ", "\n    ")
+    lines = [f"<!-- Stability at the extremes (issue 6): {desc}.\n     {coupled_layout.__doc__.strip()}\n"
+             f"     Changed from the template: " + ", ".join(f"{k} = {v}" for k, v in overrides.items()) + " -->",
+             f"<!-- check: nodes.csv id=-1 u = {u_end!r} within 1e-3 -->",
+             f"<!-- check: particles.csv id=3 qx = {u3!r} within 1e-3 -->",
+             '<ParameterList name="grainbridge">',
+             f'  <Parameter name="Title" type="string" value="Extreme: {desc}"/>', body, "</ParameterList>"]
+    with open(os.path.join(HERE, name + ".xml"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
 def coupled_contrast(name, contrast):
     """Interface coupling of a Linear chain (k_n) and an FE bar (EA = k_n d / contrast): springs in
     series, u_tip = F ((n - 1) / k_n + L_FE / EA) exactly (linear elements are exact axially)."""
@@ -281,5 +318,12 @@ if __name__ == "__main__":
     fe_cantilever("fe_slenderness_1e4", "slenderness L/h = 1e4", length=10.0)
     coupled_contrast("coupled_contrast_1e-6", 1e-6)
     coupled_contrast("coupled_contrast_1e6", 1e6)
+    d = 2 * 5e-4 - 5e-7
+    coupled_layout("coupled_overlap_one_particle", "an overlap with one ghost particle",
+                   {"Discrete Elements/Number of Particles": 7, "Micropolar Continuum/Mesh/Number of Elements": 8,
+                    "Coupling/Regions/Ghost Overlap Start": 5 * d, "Coupling/Regions/Ghost Overlap End": 6 * d})
+    coupled_layout("coupled_overlap_everything", "an overlap covering the whole chain (no particle-only region)",
+                   {"Micropolar Continuum/Mesh/Start": 0.0, "Micropolar Continuum/Mesh/Number of Elements": 6,
+                    "Coupling/Regions/Prescribed Overlap Start": 0.0, "Coupling/Regions/Ghost Overlap Start": 2 * d})
     coupled_critical_step(0.99)
     coupled_critical_step(1.01)
