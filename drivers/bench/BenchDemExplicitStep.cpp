@@ -37,6 +37,7 @@
 #include <Tpetra_Core.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include "BenchCommon.hpp"
 #include "grainbridge/dem/ParticleChainModel.hpp"
 #include "grainbridge/solvers/CriticalTimeStep.hpp"
 #include "grainbridge/solvers/MassMatrixInverse.hpp"
@@ -47,108 +48,21 @@ using grainbridge::GO;
 using grainbridge::LO;
 using grainbridge::RCP;
 using grainbridge::dem::ParticleChainModel;
-using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, grainbridge::Node>;
-using ThyraVector = Thyra::VectorBase<double>;
 
-// The chain of the benchmark: Linear bonds, quartz-like spheres, left end clamped.
-constexpr double kRadius = 5.0e-4;           // m
-constexpr double kDensity = 2650.0;          // kg/m^3
-constexpr double kOverlap = 1.0e-6;          // m, "Initial Overlap" (default)
-constexpr double kNormalStiffness = 1.0e7;   // N/m
-constexpr double kTangentStiffness = 1.0e7;  // N/m
-constexpr double kBendingStiffness = 1.0;    // N m / rad
-constexpr double kPi = 3.14159265358979323846;
+using namespace grainbridge::bench;
 constexpr int kCheckSteps = 10;
 constexpr double kCheckTolerance = 1.0e-12;
-
-/// The "Discrete Elements" list of the scene, with the keys of input/dem_axial_pulse.xml.
-Teuchos::ParameterList chainParameters(long long n) {
-  Teuchos::ParameterList de("Discrete Elements");
-  de.set("Number of Particles", static_cast<int>(n));
-  de.set("Radius", kRadius);
-  de.set("Density", kDensity);
-  de.set("Young's Modulus", 2.9e10);
-  de.set("Poisson's Ratio", 0.25);
-  Teuchos::ParameterList& bond = de.sublist("Bond");
-  bond.set("Law", std::string("Linear"));
-  bond.set("Initial Overlap", kOverlap);
-  bond.set("Normal Stiffness", kNormalStiffness);
-  bond.set("Tangential Stiffness", kTangentStiffness);
-  bond.set("Bending Stiffness", kBendingStiffness);
-  Teuchos::ParameterList& clamp = de.sublist("Boundary Conditions").sublist("Clamp left end");
-  clamp.set("Type", std::string("Displacement"));
-  clamp.set("Particles", Teuchos::Array<int>(1, 0));
-  clamp.set("Components", Teuchos::Array<std::string>(Teuchos::tuple<std::string>("x", "y", "rotation")));
-  return de;
-}
-
-/// Initial velocity of dof \p component of particle \p p (a smooth, deterministic field).
-double initialVelocity(long long p, int component) {
-  const double s = static_cast<double>(p);
-  switch (component) {
-    case 0: return 1.0e-3 * std::sin(0.37 * s);
-    case 1: return 1.0e-3 * std::cos(0.23 * s);
-    default: return 1.0e-3 / kRadius * std::sin(0.11 * s + 0.5);
-  }
-}
-
-// ---------------------------------------------------------------------------------------------
-// Memory measurement
-
-long long residentBytes() {
-  std::ifstream statm("/proc/self/statm");
-  long long size = 0, resident = 0;
-  statm >> size >> resident;
-  return resident * static_cast<long long>(sysconf(_SC_PAGESIZE));
-}
-
-/// Resets the peak resident set (VmHWM); false if the kernel does not allow it.
-bool resetPeakResident() {
-  std::ofstream clear("/proc/self/clear_refs");
-  if (!clear) return false;
-  clear << "5";
-  clear.flush();
-  return static_cast<bool>(clear);
-}
-
-long long peakResidentBytes() {
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key) {
-    if (key == "VmHWM:") {
-      long long kb = 0;
-      status >> kb;
-      return kb * 1024;
-    }
-    status.ignore(1 << 20, '\n');
-  }
-  return -1;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Path 1: through the Thyra::ModelEvaluator
 
 struct ModelEvaluatorPath {
   RCP<ParticleChainModel> model;
-  RCP<ThyraVector> x, v, a, f, zero, minv;
-  Thyra::ModelEvaluatorBase::InArgs<double> in;
-  Thyra::ModelEvaluatorBase::OutArgs<double> out;
-  double dt = 0.0, t = 0.0;
+  std::unique_ptr<ExplicitStepper> stepper;  // drivers/bench/BenchCommon.hpp
 
-  ModelEvaluatorPath(long long n, double timeStep) : dt(timeStep) {
+  ModelEvaluatorPath(long long n, double timeStep) {
     Teuchos::ParameterList de = chainParameters(n);
     model = Teuchos::rcp(new ParticleChainModel(de, Tpetra::getDefaultComm()));
-    const auto space = model->get_x_space();
-    x = Thyra::createMember(space);
-    v = Thyra::createMember(space);
-    a = Thyra::createMember(space);
-    f = Thyra::createMember(space);
-    zero = Thyra::createMember(space);
-    minv = Thyra::createMember(space);
-    Thyra::assign(x.ptr(), 0.0);
-    Thyra::assign(a.ptr(), 0.0);
-    Thyra::assign(f.ptr(), 0.0);
-    Thyra::assign(zero.ptr(), 0.0);
     {
       // The mass is diagonal (lumped particle masses): keep its inverse diagonal.
       const grainbridge::solvers::MassMatrixInverse massInverse(*model, model->getNominalValues(),
@@ -157,11 +71,13 @@ struct ModelEvaluatorPath {
         std::fprintf(stderr, "bench_dem_explicit_step: the DE chain mass is not diagonal\n");
         std::abort();
       }
+      auto minv = Thyra::createMember(model->get_x_space());
       Thyra::reciprocal(*massInverse.diagonal(), minv.ptr());
+      stepper = std::make_unique<ExplicitStepper>(model, *minv, timeStep);
     }
     {
       const auto& split = model->dofSplit();
-      auto vt = Extract::getTpetraVector(v);
+      auto vt = Extract::getTpetraVector(stepper->v);
       auto view = vt->getLocalViewHost(Tpetra::Access::OverwriteAll);
       for (long long p = 0; p < n; ++p)
         for (int k = 0; k < grainbridge::kDofsPerPoint; ++k) {
@@ -169,30 +85,10 @@ struct ModelEvaluatorPath {
           if (!split.isPrescribed(lid)) view(split.splitLid(lid), 0) = initialVelocity(p, k);
         }
     }
-    in = model->createInArgs();
-    in.set_x(x);
-    in.set_x_dot_dot(zero);
-    in.set_t(t);
-    out = model->createOutArgs();
-    out.set_f(f);
-    accelerate();
+    stepper->accelerate();
   }
 
-  /// a = -M^-1 f(x, x'' = 0, t)
-  void accelerate() {
-    model->evalModel(in, out);
-    Thyra::assign(a.ptr(), 0.0);
-    Thyra::ele_wise_prod(-1.0, *minv, *f, a.ptr());
-  }
-
-  void step() {
-    Thyra::Vp_StV(v.ptr(), 0.5 * dt, *a);
-    Thyra::Vp_StV(x.ptr(), dt, *v);
-    t += dt;
-    in.set_t(t);
-    accelerate();
-    Thyra::Vp_StV(v.ptr(), 0.5 * dt, *a);
-  }
+  void step() { stepper->step(); }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -322,9 +218,9 @@ Fixture& fixture(long long n) {
     fx->plain->step();
     fx->me->step();
   }
-  const double dq = relativeDifference(*fx->plain, *fx->me, fx->plain->q, *fx->me->x);
-  const double dv = relativeDifference(*fx->plain, *fx->me, fx->plain->v, *fx->me->v);
-  const double da = relativeDifference(*fx->plain, *fx->me, fx->plain->a, *fx->me->a);
+  const double dq = relativeDifference(*fx->plain, *fx->me, fx->plain->q, *fx->me->stepper->x);
+  const double dv = relativeDifference(*fx->plain, *fx->me, fx->plain->v, *fx->me->stepper->v);
+  const double da = relativeDifference(*fx->plain, *fx->me, fx->plain->a, *fx->me->stepper->a);
   std::fprintf(stderr,
                "check N=%lld: after %d steps, max-norm relative difference ME vs plain: "
                "x %.2e, v %.2e, a %.2e (tolerance %.0e)\n",

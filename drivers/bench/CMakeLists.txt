@@ -5,3 +5,14 @@ add_executable(bench_dem_explicit_step BenchDemExplicitStep.cpp)
 target_link_libraries(bench_dem_explicit_step PRIVATE
   grainbridge::dem grainbridge::solvers benchmark::benchmark)
 target_compile_options(bench_dem_explicit_step PRIVATE -Wall -Wextra -Wno-stringop-overflow)
+
+# Google Benchmark of the cost growth with N (issue 6): residual, explicit step and Newton linear
+# solve of the DE chain, the micropolar beam and the coupled model at 1e3..1e6 dofs; the
+# exponents are fitted by fit_exponent.py from --benchmark_format=json (docs/performance.md,
+# "Cost growth"). Not a timing test: the ctest bench_cost_growth_smoke (tests/driver) only runs
+# the smallest size once.
+add_executable(bench_cost_growth BenchCostGrowth.cpp)
+target_link_libraries(bench_cost_growth PRIVATE
+  grainbridge::dem grainbridge::micropolar grainbridge::coupling grainbridge::solvers
+  benchmark::benchmark)
+target_compile_options(bench_cost_growth PRIVATE -Wall -Wextra -Wno-stringop-overflow)

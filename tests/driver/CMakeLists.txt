@@ -140,3 +140,12 @@ add_test(NAME study_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/drivers/study/check_study.py
           $<TARGET_FILE:grainbridge> ${GB_OUT}/study_quick)
 set_tests_properties(study_quick PROPERTIES TIMEOUT 120 LABELS "regression")
+
+# Cost growth benchmark (issue 6, drivers/bench/BenchCostGrowth.cpp): not a timing test, only the
+# smallest size (N = 1000 dofs) once, so that the benchmark keeps building and running; the
+# complexity fit of a single size is not asked for. Fails if a benchmark reports an error other
+# than the documented skip of the coupled explicit step (non-diagonal mass).
+add_test(NAME bench_cost_growth_smoke
+  COMMAND $<TARGET_FILE:bench_cost_growth> --benchmark_filter=/1000$ --benchmark_min_time=0.001)
+set_tests_properties(bench_cost_growth_smoke PROPERTIES TIMEOUT 60 LABELS "regression"
+  FAIL_REGULAR_EXPRESSION "ERROR OCCURRED: '(the|[^s])")

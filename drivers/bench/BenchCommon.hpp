@@ -1,0 +1,156 @@
+#pragma once
+/// \file BenchCommon.hpp
+/// \brief Setup shared by the benchmarks of drivers/bench: the benchmark DE chain (Linear bonds,
+/// quartz-like spheres, particle 0 clamped), its initial velocity field, resident-set readings,
+/// and one explicit central-difference step through any Thyra::ModelEvaluator with a diagonal
+/// mass (v += dt/2 a; x += dt v; f = f(x, x'' = 0, t); a = -M^-1 f; v += dt/2 a).
+
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include <Teuchos_Array.hpp>
+#include <Teuchos_ParameterList.hpp>
+#include <Thyra_ModelEvaluator.hpp>
+#include <Thyra_ModelEvaluatorBase.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Thyra_VectorStdOps.hpp>
+
+#include "grainbridge/core/Types.hpp"
+
+namespace grainbridge::bench {
+
+using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>;
+using ThyraVector = Thyra::VectorBase<double>;
+
+// The chain of the benchmarks: Linear bonds, quartz-like spheres, left end clamped.
+constexpr double kRadius = 5.0e-4;           // m
+constexpr double kDensity = 2650.0;          // kg/m^3
+constexpr double kOverlap = 1.0e-6;          // m, "Initial Overlap" (default)
+constexpr double kNormalStiffness = 1.0e7;   // N/m
+constexpr double kTangentStiffness = 1.0e7;  // N/m
+constexpr double kBendingStiffness = 1.0;    // N m / rad
+constexpr double kPi = 3.14159265358979323846;
+
+/// The "Discrete Elements" list of an \p n particle chain, with the keys of
+/// input/dem_axial_pulse.xml (Linear bonds, particle 0 clamped).
+inline Teuchos::ParameterList chainParameters(long long n) {
+  Teuchos::ParameterList de("Discrete Elements");
+  de.set("Number of Particles", static_cast<int>(n));
+  de.set("Radius", kRadius);
+  de.set("Density", kDensity);
+  de.set("Young's Modulus", 2.9e10);
+  de.set("Poisson's Ratio", 0.25);
+  Teuchos::ParameterList& bond = de.sublist("Bond");
+  bond.set("Law", std::string("Linear"));
+  bond.set("Initial Overlap", kOverlap);
+  bond.set("Normal Stiffness", kNormalStiffness);
+  bond.set("Tangential Stiffness", kTangentStiffness);
+  bond.set("Bending Stiffness", kBendingStiffness);
+  Teuchos::ParameterList& clamp = de.sublist("Boundary Conditions").sublist("Clamp left end");
+  clamp.set("Type", std::string("Displacement"));
+  clamp.set("Particles", Teuchos::Array<int>(1, 0));
+  clamp.set("Components", Teuchos::Array<std::string>(Teuchos::tuple<std::string>("x", "y", "rotation")));
+  return de;
+}
+
+/// Initial velocity of dof \p component of particle \p p (a smooth, deterministic field).
+inline double initialVelocity(long long p, int component) {
+  const double s = static_cast<double>(p);
+  switch (component) {
+    case 0: return 1.0e-3 * std::sin(0.37 * s);
+    case 1: return 1.0e-3 * std::cos(0.23 * s);
+    default: return 1.0e-3 / kRadius * std::sin(0.11 * s + 0.5);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Memory measurement
+
+inline long long residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  long long size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * static_cast<long long>(sysconf(_SC_PAGESIZE));
+}
+
+/// Resets the peak resident set (VmHWM); false if the kernel does not allow it.
+inline bool resetPeakResident() {
+  std::ofstream clear("/proc/self/clear_refs");
+  if (!clear) return false;
+  clear << "5";
+  clear.flush();
+  return static_cast<bool>(clear);
+}
+
+inline long long peakResidentBytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      long long kb = 0;
+      status >> kb;
+      return kb * 1024;
+    }
+    status.ignore(1 << 20, '\n');
+  }
+  return -1;
+}
+
+// ---------------------------------------------------------------------------------------------
+// One explicit central-difference step through a Thyra::ModelEvaluator
+
+/// The state and work vectors of an explicit step of \p model with the inverse mass diagonal
+/// \p minv (on the x space; the caller checks that the mass is diagonal). x, v start at 0 (set
+/// them before calling accelerate()); InArgs/OutArgs are reused.
+struct ExplicitStepper {
+  Teuchos::RCP<const Thyra::ModelEvaluator<double>> model;
+  Teuchos::RCP<ThyraVector> x, v, a, f, zero, minv;
+  Thyra::ModelEvaluatorBase::InArgs<double> in;
+  Thyra::ModelEvaluatorBase::OutArgs<double> out;
+  double dt = 0.0, t = 0.0;
+
+  ExplicitStepper(const Teuchos::RCP<const Thyra::ModelEvaluator<double>>& me,
+                  const ThyraVector& inverseMassDiagonal, double timeStep)
+      : model(me), dt(timeStep) {
+    const auto space = model->get_x_space();
+    x = Thyra::createMember(space);
+    v = Thyra::createMember(space);
+    a = Thyra::createMember(space);
+    f = Thyra::createMember(space);
+    zero = Thyra::createMember(space);
+    minv = Thyra::createMember(space);
+    Thyra::assign(x.ptr(), 0.0);
+    Thyra::assign(v.ptr(), 0.0);
+    Thyra::assign(a.ptr(), 0.0);
+    Thyra::assign(f.ptr(), 0.0);
+    Thyra::assign(zero.ptr(), 0.0);
+    Thyra::copy(inverseMassDiagonal, minv.ptr());
+    in = model->createInArgs();
+    in.set_x(x);
+    in.set_x_dot_dot(zero);
+    in.set_t(t);
+    out = model->createOutArgs();
+    out.set_f(f);
+  }
+
+  /// a = -M^-1 f(x, x'' = 0, t)
+  void accelerate() {
+    model->evalModel(in, out);
+    Thyra::assign(a.ptr(), 0.0);
+    Thyra::ele_wise_prod(-1.0, *minv, *f, a.ptr());
+  }
+
+  void step() {
+    Thyra::Vp_StV(v.ptr(), 0.5 * dt, *a);
+    Thyra::Vp_StV(x.ptr(), dt, *v);
+    t += dt;
+    in.set_t(t);
+    accelerate();
+    Thyra::Vp_StV(v.ptr(), 0.5 * dt, *a);
+  }
+};
+
+}  // namespace grainbridge::bench
