@@ -1,7 +1,8 @@
 /// \file BenchCostGrowth.cpp
 /// \brief Cost growth with the number of dofs N (issue 6): for the DE chain, the micropolar FE
-/// beam and the coupled model (Bridging Scale, Homogenized, DE window of 10 % of the points at
-/// the clamped end), at N = 1e3 .. 1e6 dofs (3 dofs per particle / node), the time of
+/// beam and the coupled model (Bridging Scale, DE window of 10 % of the points at the clamped
+/// end; calibration Homogenized, and None as "CoupledNone" because Homogenized refuses the
+/// window at 1e6 dofs), at N = 1e3 .. 1e6 dofs (3 dofs per particle / node), the time of
 ///   Residual      one residual evaluation f(x, x'' = 0, t) at a fixed non-zero state x;
 ///   ExplicitStep  one central-difference step (residual + M^-1 apply, drivers/bench/
 ///                 BenchCommon.hpp), only when the model's mass is diagonal (else skipped with
@@ -53,8 +54,13 @@ using grainbridge::RCP;
 using namespace grainbridge::bench;
 using MEB = Thyra::ModelEvaluatorBase;
 
-enum class Kind { DE, FE, Coupled };
-const char* kindName(Kind k) { return k == Kind::DE ? "DE" : k == Kind::FE ? "FE" : "Coupled"; }
+/// Coupled: Bridging Scale, Homogenized; CoupledNone: the same with Continuum Calibration None
+/// (the same operators and sparsity, other constants), because Homogenized refuses windows of
+/// more than ~4500 particles (docs/performance.md, "Cost growth").
+enum class Kind { DE, FE, Coupled, CoupledNone };
+const char* kindName(Kind k) {
+  return k == Kind::DE ? "DE" : k == Kind::FE ? "FE" : k == Kind::Coupled ? "Coupled" : "CoupledNone";
+}
 
 constexpr double kWindowFraction = 0.1;  // DE window of the coupled model, share of the points
 
@@ -98,8 +104,17 @@ struct Problem {
   RCP<ThyraVector> minv;                // null: the mass is not diagonal
   RCP<ThyraVector> xState, zero, f, rhs;
   std::unique_ptr<ExplicitStepper> stepper;
-  std::string note;
+  std::string note;  // why a part is missing
 };
+
+/// Skips the benchmark if the model could not be built (true: skipped).
+bool skipUnbuilt(benchmark::State& state, const Problem& pb) {
+  if (nonnull(pb.model)) return false;
+  state.SkipWithError(pb.note.c_str());
+  for (auto _ : state) {
+  }
+  return true;
+}
 
 RCP<Thyra::ModelEvaluator<double>> buildModel(Kind kind, long long nDofs) {
   const auto comm = Tpetra::getDefaultComm();
@@ -143,7 +158,7 @@ RCP<Thyra::ModelEvaluator<double>> buildModel(Kind kind, long long nDofs) {
   Teuchos::ParameterList de = chainParameters(nw);
   Teuchos::ParameterList coupling("Coupling");
   coupling.set("Strategy", std::string("Bridging Scale"));
-  coupling.set("Continuum Calibration", std::string("Homogenized"));
+  coupling.set("Continuum Calibration", std::string(kind == Kind::Coupled ? "Homogenized" : "None"));
   Teuchos::ParameterList& regions = coupling.sublist("Regions");
   regions.set("Prescribed Overlap Start", xp[iA]);
   regions.set("Ghost Overlap Start", xp[iB]);
@@ -172,13 +187,18 @@ void setState(ThyraVector& x) {
     view(i, 0) = 1.0e-9 * std::sin(0.37 * static_cast<double>(xt->getMap()->getGlobalElement(i)) + 0.1);
 }
 
-double g_dt[3] = {0.0, 0.0, 0.0};  // per kind: half the critical step of the 999-dof model
+double g_dt[4] = {0.0, 0.0, 0.0, 0.0};  // per kind: half the critical step of the 999-dof model
 
 std::unique_ptr<Problem> buildProblem(Kind kind, long long nDofs) {
   auto pb = std::make_unique<Problem>();
   pb->kind = kind;
   pb->nominalDofs = nDofs;
-  pb->model = buildModel(kind, nDofs);
+  try {
+    pb->model = buildModel(kind, nDofs);
+  } catch (const std::exception& e) {
+    pb->note = std::string("not built: ") + e.what();
+    return pb;
+  }
   const auto space = pb->model->get_x_space();
   pb->dofs = space->dim();
   pb->xState = Thyra::createMember(space);
@@ -249,6 +269,7 @@ void setCounters(benchmark::State& state, const Problem& pb) {
 
 void BM_Residual(benchmark::State& state, Kind kind) {
   Problem& pb = problem(kind, state.range(0));
+  if (skipUnbuilt(state, pb)) return;
   auto in = pb.model->createInArgs();
   in.set_x(pb.xState);
   in.set_x_dot_dot(pb.zero);
@@ -264,6 +285,7 @@ void BM_Residual(benchmark::State& state, Kind kind) {
 
 void BM_ExplicitStep(benchmark::State& state, Kind kind) {
   Problem& pb = problem(kind, state.range(0));
+  if (skipUnbuilt(state, pb)) return;
   if (!pb.stepper) {
     state.SkipWithError("skipped: the mass of this model is not diagonal (no explicit step)");
     for (auto _ : state) {
@@ -281,6 +303,7 @@ void BM_ExplicitStep(benchmark::State& state, Kind kind) {
 
 void BM_NewtonSolve(benchmark::State& state, Kind kind, std::string solver) {
   Problem& pb = problem(kind, state.range(0));
+  if (skipUnbuilt(state, pb)) return;
   Teuchos::ParameterList pl("Stratimikos");
   if (solver == "KLU2") pl.set("Linear Solver Type", std::string("Amesos2"));
   const auto lowsFactory = grainbridge::solvers::createLinearSolveFactory(pl, 1);
@@ -345,7 +368,7 @@ int main(int argc, char** argv) {
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     try {
       const std::vector<long long> sizes = {1000, 10000, 100000, 1000000};
-      for (Kind kind : {Kind::DE, Kind::FE, Kind::Coupled}) {
+      for (Kind kind : {Kind::DE, Kind::FE, Kind::Coupled, Kind::CoupledNone}) {
         const std::string prefix = std::string("BM_CostGrowth/") + kindName(kind) + "/";
         std::vector<benchmark::internal::Benchmark*> family = {
             benchmark::RegisterBenchmark((prefix + "Residual").c_str(), BM_Residual, kind),
