@@ -39,6 +39,7 @@
 #include <Thyra_ModelEvaluatorBase.hpp>
 #include <Thyra_VectorStdOps.hpp>
 #include <Tpetra_Core.hpp>
+#include <Tpetra_CrsMatrix.hpp>
 
 #include "BenchCommon.hpp"
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
@@ -350,6 +351,9 @@ void BM_NewtonSolve(benchmark::State& state, Kind kind, std::string solver) {
   state.counters["solve_ms"] = 1e3 * solve / n;
   if (solver == "Belos") state.counters["gmres_iterations"] = iterations / n;
   state.counters["rel_residual"] = rel;
+  const auto Wt = Teuchos::rcp_dynamic_cast<const grainbridge::CrsMatrix>(
+      Extract::getConstTpetraOperator(W.getConst()));
+  if (nonnull(Wt)) state.counters["W_nonzeros"] = static_cast<double>(Wt->getGlobalNumEntries());
   state.counters["converged"] = converged ? 1.0 : 0.0;
 }
 

@@ -98,7 +98,8 @@ def main(argv):
     for family in sorted(set(medians) | set(skipped)):
         by_n = {n: t for n, t in medians.get(family, {}).items() if n >= min_n}
         if not by_n:
-            line = "skipped: " + skipped.get(family, "no runs")
+            reason = skipped.get(family, "no runs")
+            line = reason if reason.startswith("skipped") else "skipped: " + reason
             print(("| %s | " % family + " | ".join("-" for _ in sizes) + " | - | %s |" % line)
                   if markdown else "%-40s %s" % (family, line))
             continue
