@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <functional>
 #include <string>
 #include <vector>
@@ -406,6 +407,24 @@ TEST(ContinuumCalibration, ReducedIntegrationBeamOnTheParticlesHasTheChainStiffn
         EXPECT_NEAR(Kfe[i * n + j], Kde[i * n + j], 1e-12 * scale) << i << " " << j;
       }
   }
+}
+
+// A long chain of equal grains is uniform although its spacings, differences of positions up to
+// 100 m, carry round-off of ~eps x / d ~ 2e-11 relative (above the plain 1e-12 tolerance: the
+// benchmark's 33333-particle window was refused). Homogenized must accept it.
+TEST(ContinuumCalibration, ALongChainOfEqualGrainsIsUniformDespiteTheRoundOffOfItsSpacings) {
+  const double R = 5e-4, delta0 = 5e-7, d = 2 * R - delta0;
+  auto m = chainModel(chainList(100001, R, "Hertz-Mindlin", delta0));
+  const auto& chain = m->chain();
+  double worst = 0.0;
+  for (long long b = 0; b + 1 < chain.numParticles(); ++b)
+    worst = std::max(worst, std::abs(chain.position(b + 1) - chain.position(b) - d) / d);
+  EXPECT_GT(worst, 1e-12) << "the chain is not long enough to show the round-off";
+  const auto s = ContinuumCalibration::chainStiffness(chain);
+  EXPECT_TRUE(s.uniform) << "largest spacing round-off " << worst;
+  // The mean spacing is (x_n - x_0) / (n - 1), and x_n is a sum of n - 1 spacings: relative
+  // round-off up to (n - 1) eps (measured 4e-12).
+  EXPECT_NEAR(s.spacing, d, 1e5 * std::numeric_limits<double>::epsilon() * d);
 }
 
 TEST(ContinuumCalibration, UnequalRadiiChainStiffnessIncludesTheLeverArmsAndIsRefusedForHomogenized) {

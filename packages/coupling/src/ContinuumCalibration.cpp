@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "grainbridge/core/Errors.hpp"
@@ -27,9 +28,8 @@ const Teuchos::Array<std::string>& modeNames() {
   throw InputError("parameter \"" + path + "\" = \"" + mode + "\" cannot be applied: " + why);
 }
 
-bool alike(double a, double b) {
-  return std::abs(a - b) <= kUniformTolerance * std::max(std::abs(a), std::abs(b));
-}
+/// a and b agree to the relative tolerance \p tol.
+bool alike(double a, double b, double tol) { return std::abs(a - b) <= tol * std::max(std::abs(a), std::abs(b)); }
 
 }  // namespace
 
@@ -86,9 +86,14 @@ ContinuumCalibration::ChainStiffness ContinuumCalibration::chainStiffness(const 
   ChainStiffness s;
   s.uniform = true;
   double length = 0.0;
-  double first[3] = {0, 0, 0};
+  double first[3] = {0, 0, 0}, firstTol = 0.0;
   for (long long b = 0; b + 1 < n; ++b) {
     const double d = chain.position(b + 1) - chain.position(b);
+    // d is a difference of positions: it carries round-off of up to ~eps (|x_b| + |x_b+1|), which
+    // on a long chain (x / d ~ 1e5) exceeds kUniformTolerance; bonds alike up to that round-off
+    // are alike (the stiffnesses are linear in d, the lever-arm offset is a length like d).
+    const double tol = kUniformTolerance + 4.0 * std::numeric_limits<double>::epsilon() *
+                                               (std::abs(chain.position(b)) + std::abs(chain.position(b + 1))) / d;
     double la = 0.0, lb = 0.0;
     chain.leverArms(b, la, lb);
     // The law linearised at the glued reference state dn = dt = dw = 0: its Hessian there.
@@ -109,10 +114,12 @@ ContinuumCalibration::ChainStiffness ContinuumCalibration::chainStiffness(const 
     length += d;
     if (b == 0) {
       first[0] = EA, first[1] = GA, first[2] = EI;
-    } else if (!alike(EA, first[0]) || !alike(GA, first[1]) || !alike(EI, first[2])) {
+    } else if (!alike(EA, first[0], tol + firstTol) || !alike(GA, first[1], tol + firstTol) ||
+               !alike(EI, first[2], tol + firstTol)) {
       s.uniform = false;
     }
-    if (std::abs(e) > kUniformTolerance * d) s.uniform = false;
+    if (b == 0) firstTol = tol;
+    if (std::abs(e) > tol * d) s.uniform = false;
   }
   s.EA /= length;
   s.GA /= length;
