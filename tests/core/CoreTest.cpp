@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include <Teuchos_Array.hpp>
 #include <Tpetra_Core.hpp>
@@ -60,6 +61,48 @@ TEST(TimeFunction, RejectsBadParameters) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("Ramp Tim"), std::string::npos);
   }
+}
+
+// Table: piecewise-linear through (0, 0), (1, 2), (3, -2), held outside; values and slopes by
+// hand at the knots, inside the segments and outside.
+TEST(TimeFunction, TableInterpolatesLinearlyAndHoldsItsEnds) {
+  Teuchos::ParameterList pl("Function");
+  pl.set("Type", "Table");
+  pl.set("Times", Teuchos::Array<double>(std::vector<double>{0.0, 1.0, 3.0}));
+  pl.set("Values", Teuchos::Array<double>(std::vector<double>{0.0, 2.0, -2.0}));
+  const auto g = TimeFunction::create(pl);
+  const double cases[][3] = {{-1.0, 0.0, 0.0}, {0.0, 0.0, 2.0}, {0.25, 0.5, 2.0}, {1.0, 2.0, -2.0},
+                             {2.0, 0.0, -2.0}, {2.5, -1.0, -2.0}, {3.0, -2.0, 0.0}, {7.0, -2.0, 0.0}};
+  for (const auto& c : cases) {
+    EXPECT_DOUBLE_EQ(g->value(c[0]), c[1]) << "t = " << c[0];
+    EXPECT_DOUBLE_EQ(g->rate(c[0]), c[2]) << "t = " << c[0];
+    EXPECT_EQ(g->acceleration(c[0]), 0.0);
+  }
+  Teuchos::ParameterList one("Function");
+  one.set("Type", "Table");
+  one.set("Times", Teuchos::Array<double>(1, 0.5));
+  one.set("Values", Teuchos::Array<double>(1, 3.0));
+  EXPECT_EQ(TimeFunction::create(one)->value(-1.0), 3.0);
+  EXPECT_EQ(TimeFunction::create(one)->value(9.0), 3.0);
+}
+
+TEST(TimeFunction, TableRefusesInconsistentPointsNamingTheParameter) {
+  const auto refused = [](const std::vector<double>& t, const std::vector<double>& v) {
+    Teuchos::ParameterList pl("Function");
+    pl.set("Type", "Table");
+    pl.set("Times", Teuchos::Array<double>(t));
+    pl.set("Values", Teuchos::Array<double>(v));
+    try {
+      TimeFunction::create(pl);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refused({}, {}).find("\"Function->Times\" is empty"), std::string::npos);
+  EXPECT_NE(refused({0.0, 1.0}, {1.0}).find("one value per time"), std::string::npos);
+  EXPECT_NE(refused({0.0, 1.0, 1.0}, {1.0, 2.0, 3.0}).find("not strictly increasing: entry 2"), std::string::npos);
+  EXPECT_NE(refused({0.0, 2.0, 1.0}, {1.0, 2.0, 3.0}).find("not strictly increasing"), std::string::npos);
 }
 
 TEST(ChainTopology, EveryPointAndCellIsOwnedOnce) {

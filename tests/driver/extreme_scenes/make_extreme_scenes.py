@@ -159,6 +159,24 @@ def de_two_particles():
           [f"particles.csv id=1 qx = {F / kn!r} within 1e-12"], body, "two particles, one bond")
 
 
+def de_table_load():
+    """Two particles, one Linear bond, loaded by a Table function of (pseudo-)time: 4 load steps at
+    t = 0.25 ... 1 through the points (0, 0), (0.5, 2 F), (1, F); the last step is u = F / k_n."""
+    kn, F = 1e7, 1e-3
+    table = f'''      <ParameterList name="Push"><Parameter name="Type" type="string" value="Force"/>
+        <Parameter name="Particles" type="Array(int)" value="{{1}}"/>
+        <Parameter name="Components" type="Array(string)" value="{{x}}"/>
+        <ParameterList name="Function"><Parameter name="Type" type="string" value="Table"/>
+          <Parameter name="Times" type="Array(double)" value="{{0.0, 0.5, 1.0}}"/>
+          <Parameter name="Values" type="Array(double)" value="{{0.0, {2 * F!r}, {F!r}}}"/></ParameterList></ParameterList>
+'''
+    body = de_list(2, linear_bond(kn), clamp("Particles") + table) + static_piro(4)
+    write("dem_table_load",
+          f"a load given as a Table function (piecewise linear, up to 2 F and back to F = {F:g} N) on a\n"
+          f"     two-particle chain (one Linear bond, k_n = {kn:g} N/m) in 4 load steps: u_1 = F / k_n at the end.",
+          [f"particles.csv id=1 qx = {F / kn!r} within 1e-12"], body, "a Table load")
+
+
 def de_hertz_radius(name, R, fraction=0.1, steps=1, what=None):
     """Axial Hertz-Mindlin chain: every bond carries the tip force F = fraction F_n(delta0) (> 0 a push),
     so F_n(delta) = F_n(delta0) + F and u_tip = -(n - 1) (delta - delta0) with
@@ -305,6 +323,7 @@ def coupled_contrast(name, contrast):
 if __name__ == "__main__":
     de_one_particle()
     de_two_particles()
+    de_table_load()
     de_hertz_radius("dem_radius_1e-6", 1e-6)
     de_hertz_radius("dem_radius_1", 1.0)
     de_hertz_radius("dem_hertz_near_zero_overlap", 1e-3, fraction=-0.99, steps=20,
