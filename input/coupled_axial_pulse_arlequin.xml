@@ -2,9 +2,9 @@
      free end of the seed's coupled bar, then free vibration; implicit Newmark, average
      acceleration, dt = 0.1 us, 20 us) with the Arlequin strategy of coupled_axial_arlequin.xml:
      particles and continuum both live in the overlap [4d, 10d] with energy weights, and q = u^h at
-     the nodes seen by overlap particles is enforced by Lagrange multipliers. Newmark's first
-     solve, the initial acceleration M a0 = -f, takes the constraint at acceleration level (the
-     mass matrix alone would leave the KKT matrix singular: docs/theory/coupling.md).
+     the nodes seen by overlap particles is enforced by Lagrange multipliers. The bar starts at
+     rest in equilibrium, so Newmark takes a0 = 0 without solving with the mass matrix alone,
+     which the massless multipliers make singular (docs/theory/coupling.md).
      The multipliers do no work on a state that satisfies the constraint, so T + U - W_ext is
      conserved as for the bridging-scale pulse, up to the Hertz nonlinearity and the Newton
      tolerance. -->

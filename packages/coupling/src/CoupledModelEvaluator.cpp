@@ -562,15 +562,7 @@ void CoupledModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
     const auto WD = moduleJacobian(*fe_.model, d, t, beta, coeff, p);
     sumRowsInto(*product(*de_.Bt, false, *product(*WQ, false, *de_.B)), 1.0, *W);
     sumRowsInto(*product(*fe_.Bt, false, *product(*WD, false, *fe_.B)), 1.0, *W);
-    // The constraint rows (and, for multipliers, their columns) are d(f_lambda)/dx = S C B,
-    // times beta. With beta = 0, the mass matrix alone (the initial acceleration M a0 = -f of
-    // Newmark), they would vanish and leave the KKT matrix singular; the constraint C B x = g is
-    // linear in x, so C B x'' = g'' holds too, and its acceleration-level form (factor coeff)
-    // gives the consistent initial acceleration and multiplier. Penalty: beta = 0 means the mass
-    // alone, without the penalty stiffness.
-    const bool multipliers = layout_.enforcement == CouplingLayout::Enforcement::LagrangeMultipliers;
-    const double constraintFactor = beta != 0.0 || !multipliers ? beta : coeff;
-    if (nonnull(constraintJacobian_)) sumRowsInto(*constraintJacobian_, constraintFactor, *W);
+    if (nonnull(constraintJacobian_)) sumRowsInto(*constraintJacobian_, beta, *W);
     W->fillComplete();
   }
 }

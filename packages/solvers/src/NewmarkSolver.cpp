@@ -78,9 +78,17 @@ void NewmarkSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
     auto out = model_->createOutArgs();
     out.set_f(r);
     model_->evalModel(in, out);
-    MassMatrixInverse Minv(*model_, in, lows_);
-    Minv.apply(*r, *a);
-    Thyra::scale(-1.0, a.ptr());
+    // A start in equilibrium (f = 0 exactly, e.g. at rest before the loads begin) has a_0 = 0
+    // without a solve: the mass matrix alone may be singular (the Lagrange multipliers of a
+    // constrained coupling have no mass), and a_0 = 0 satisfies the constraints' acceleration
+    // form C B a_0 = 0 too.
+    if (Thyra::norm_inf(*r) == 0.0) {
+      Thyra::assign(a.ptr(), 0.0);
+    } else {
+      MassMatrixInverse Minv(*model_, in, lows_);
+      Minv.apply(*r, *a);
+      Thyra::scale(-1.0, a.ptr());
+    }
   }
   observe(*x, *v, *a, t0);
 
