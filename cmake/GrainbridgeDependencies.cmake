@@ -17,6 +17,11 @@ find_package(Trilinos 13.2 QUIET COMPONENTS ${GB_TRILINOS_COMPONENTS})
 gb_require(Trilinos_FOUND "Trilinos 13.2 (${GB_TRILINOS_COMPONENTS})"
            "trilinos-all-dev libptscotch-dev libscotch-dev")
 
+# LAPACK (Debian's reference LAPACK, which Trilinos links too): the banded Cholesky of the
+# bridging-scale projection (dpbtrf/dpbtrs, not wrapped by Teuchos::LAPACK).
+find_package(LAPACK QUIET)
+gb_require(LAPACK_FOUND "LAPACK" "liblapack-dev")
+
 find_package(METIS QUIET)
 gb_require(METIS_FOUND "METIS" "libmetis-dev")
 

@@ -13,4 +13,4 @@ gb_add_package(NAME coupling
     src/PartitionWeights.cpp
     src/SparseOperators.cpp
     src/WeightedCellKernel.cpp
-  DEPENDS grainbridge::core grainbridge::dem grainbridge::micropolar)
+  DEPENDS grainbridge::core grainbridge::dem grainbridge::micropolar LAPACK::LAPACK)

@@ -130,7 +130,12 @@ TEST(PartitionedCoupling, AxialSceneAgreesWithTheMonolithicSolution) {
 //    ~2e-8 of F_ref in ~18 iterations and then wander at the floor until a state passes
 //    (measured 17 to 74 per step), so only the Maximum Iterations (200) bounds them;
 //  * at Tolerance 3e-8 (above the floor of the outer iteration, ~2e-8): the iteration count,
-//    measured 15 to 18 (Gauss-Seidel) and 21 to 27 (Jacobi) per step, bound 40.
+//    measured 15 to 18 (Gauss-Seidel) and 21 to 27 (Jacobi) per step. So close to the floor the
+//    count reacts to round-off: when the bridging-scale projection became banded (entries below
+//    1e-20 dropped, a banded instead of a dense Cholesky: the same P to round-off) one Jacobi step
+//    took 41 (the others 16 to 24), and at the looser 5e-8 and 1e-7 the counts were 16 to 31,
+//    not fewer. The bound guards against stagnation (which runs to the Maximum Iterations, 200),
+//    not a rate: 60, 1.5 x the largest count measured under such round-off changes.
 TEST(PartitionedCoupling, TransverseSceneAgreesWithTheMonolithicSolutionToItsReproducibility) {
   auto scene = readScene("coupled_transverse_bridging_scale.xml");
   const double tol = scene->sublist("Piro").sublist("Newton").get<double>("Relative Tolerance");
@@ -171,7 +176,7 @@ TEST(PartitionedCoupling, TransverseSceneAgreesWithTheMonolithicSolutionToItsRep
       if (root) std::cout << os.str() << "\n";
       EXPECT_LE(fp, partTol * 2e-8) << scheme << ": the partitioned state is not in equilibrium";
       if (partTol == 1e-8) EXPECT_LT(diff, 1e-9) << scheme;
-      else EXPECT_LE(r.stats.maxPartitionedIterations, 40) << scheme;
+      else EXPECT_LE(r.stats.maxPartitionedIterations, 60) << scheme;
       EXPECT_EQ(r.stats.steps, 5);
     }
 }

@@ -21,9 +21,16 @@ namespace grainbridge::coupling {
 /// N is the element interpolation the ghosts follow (GhostParticleInterpolation::shapeMatrix:
 /// linear u and theta, v linear plus the shear-free quadratic term in the nodal rotations), so a
 /// particle motion the elements can represent (rigid, stretch, uniform curvature) is recovered
-/// exactly; a particle contributes only to the prescribed nodes of the element containing it. The normal matrix is solved densely once (the overlap is small) and P is
-/// stored as a Tpetra CrsMatrix: rows the prescribed nodes' dofs (distributed like the FE module),
-/// domain the DE chain's owned all-dof map. If the particles do not determine every prescribed
+/// exactly; a particle contributes only to the prescribed nodes of the element containing it.
+///
+/// The normal matrix N^T M N is banded (nodes couple only through a shared element) and is
+/// factored once by LAPACK's banded Cholesky; P is solved for blocks of columns. Its inverse is
+/// dense but decays geometrically away from the diagonal, so entries below 2^-53 / (number of
+/// particle dofs) are dropped: every row reproduces constants (|P_i|_1 >= 1), so what is dropped
+/// changes D-hat by less than the unit round-off of P Q itself, and P is stored with a bandwidth
+/// that does not grow with the overlap (docs/theory/coupling.md, "Sparse projection"). Setup costs
+/// O(n_A n_S kd) flops and O(nnz(P)) memory. P is a Tpetra CrsMatrix: rows the prescribed nodes'
+/// dofs (distributed like the FE module), domain the DE chain's owned all-dof map. If the particles do not determine every prescribed
 /// node (a node without a particle in its elements, or a single particle position for two
 /// unknowns) the projection is refused with an InputError naming the node.
 class BridgingScaleProjection {
