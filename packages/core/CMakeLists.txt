@@ -7,4 +7,5 @@ gb_add_package(NAME core
     src/ParameterChecks.cpp
     src/StrictXmlSceneReader.cpp
     src/TimeFunction.cpp
+    src/UnknownDescription.cpp
   DEPENDS grainbridge::trilinos METIS::METIS)

@@ -1,5 +1,6 @@
 gb_add_package(NAME io
   SOURCES
+    src/BlowUpLocation.cpp
     src/ChainOutputObserver.cpp
     src/CoupledOutputObserver.cpp
     src/EnergyBalance.cpp

@@ -4,11 +4,13 @@
 
 #include <cmath>
 
+#include <Thyra_TpetraThyraWrappers.hpp>
 #include <Tpetra_Core.hpp>
 
 #include "CoupledScenes.hpp"
 #include "ModelTesting.hpp"
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/UnknownDescription.hpp"
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
 
 using namespace grainbridge;
@@ -127,6 +129,20 @@ TEST(CoupledModel, SeedLayoutHasTheUnknownsOfFigure4) {
   EXPECT_EQ(m->particleRoles()[7], "ghost");
   EXPECT_EQ(m->nodeRoles()[1], "prescribed");
   EXPECT_EQ(m->nodeRoles()[2], "free");
+}
+
+// A solver names a bad unknown through UnknownDescription (issue 6): the module, the component
+// and the point, whichever rank owns it. Same layout: x = [Q: particles 1..6; D: nodes 2..4].
+TEST(CoupledModel, DescribesEachUnknownAsItsModuleDof) {
+  CoupledSceneSpec spec;
+  spec.deConditions = clamp("Particles", 0);
+  const auto m = build(spec);
+  const auto& comm = *Tpetra::getDefaultComm();
+  const auto map = Thyra::TpetraOperatorVectorExtraction<double, LO, GO>::getTpetraMap(m->get_x_space());
+  const auto describe = [&](GO g) { return describeUnknown(comm, m.get(), g, map->isNodeGlobalElement(g)); };
+  EXPECT_EQ(describe(0), "DE chain: dof x of particle 1 (free dof 0)");
+  EXPECT_EQ(describe(17), "DE chain: dof rotation of particle 6 (free dof 17)");
+  EXPECT_EQ(describe(18 + 4), "Micropolar FE: dof y of node 3 (free dof 22)");
 }
 
 TEST(CoupledModel, RefusesAConditionOnAGhostParticle) {

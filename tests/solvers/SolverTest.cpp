@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include <Piro_InvertMassMatrixDecorator.hpp>
@@ -282,6 +283,31 @@ TEST(CentralDifferenceSolver, RefusesAnUnstableStepAndDetectsBlowUpWhenAllowed) 
     FAIL() << "the blow-up must be detected";
   } catch (const RunError& e) {
     EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
+}
+
+// A NaN in a state stops the run naming the module, the component and the point (issue 6), here
+// a velocity (the model checks displacements itself; the solver checks the rates), on 1 rank and,
+// through solvers_test_np2, with the bad dof owned by one rank of two.
+TEST(CentralDifferenceSolver, NamesTheModuleAndPointOfANonFiniteVelocity) {
+  auto de = test::chainList(11, "Linear", 5e-4);
+  test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+  auto model = makeModel(de);
+  auto v = Thyra::createMember(model->get_x_space());
+  std::vector<double> vs(static_cast<size_t>(v->space()->dim()), 1e-6);
+  vs[3 * 7 + 1] = std::numeric_limits<double>::quiet_NaN();  // free dofs start at particle 1: y of particle 8
+  test::scatterAll(vs, *v);
+  model->setNominalState(Teuchos::null, v);
+  Teuchos::ParameterList piro("Piro");
+  piro.set("Solver Type", "Central Difference");
+  piro.sublist("Central Difference").set("Final Time", 10 * 0.5 * criticalStep(*model));
+  try {
+    solve(model, piro);
+    FAIL() << "a NaN velocity must stop the run";
+  } catch (const RunError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("non-finite velocity at DE chain: dof y of particle 8"), std::string::npos) << what;
+    EXPECT_NE(what.find("free dof 22"), std::string::npos) << what;
   }
 }
 

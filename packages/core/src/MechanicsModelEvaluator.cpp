@@ -430,6 +430,13 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
   }
 }
 
+std::string MechanicsModelEvaluator::describeDof(GO allDofGid) const {
+  return moduleName_ + ": dof " + componentName(static_cast<int>(allDofGid % kDofsPerPoint)) + " of " +
+         kernel_->pointWord() + " " + std::to_string(allDofGid / kDofsPerPoint);
+}
+
+std::string MechanicsModelEvaluator::describeOwnedUnknown(GO xGid) const { return describeDof(allDofOfFree(xGid)); }
+
 GO MechanicsModelEvaluator::allDofOfFree(GO freeGid) const {
   const LO freeLid = split_->freeMap()->getLocalElement(freeGid);
   for (size_t i = 0; i < prescribedBy_.size(); ++i)

@@ -399,6 +399,14 @@ MEB::OutArgs<double> CoupledModelEvaluator::createOutArgsImpl() const {
   return secondOrderOutArgs("Coupled (" + strategyName_ + ")", 0);
 }
 
+std::string CoupledModelEvaluator::describeOwnedUnknown(GO xGid) const {
+  for (const auto& [freeDof, x] : deIdentity_)
+    if (x == xGid) return de_.model->describeOwnedUnknown(freeDof);
+  for (const auto& [freeDof, x] : feIdentity_)
+    if (x == xGid) return fe_.model->describeOwnedUnknown(freeDof);
+  return strategyName_ + ": Lagrange multiplier " + std::to_string(xGid - nQ_ - nD_);
+}
+
 std::vector<std::vector<LO>> CoupledModelEvaluator::blocks() const {
   std::vector<std::vector<LO>> b(nL_ > 0 ? 3 : 2);
   for (LO i = 0; i < localQ_; ++i) b[0].push_back(i);

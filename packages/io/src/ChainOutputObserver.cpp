@@ -8,6 +8,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/io/BlowUpLocation.hpp"
 
 namespace grainbridge::io {
 
@@ -58,7 +59,8 @@ void ChainOutputObserver::observeState(const Thyra::VectorBase<double>& x,
                                           const Thyra::VectorBase<double>& xDotDot, double t) {
   ChainFields f = model_->evaluateFields(x, &xDot, &xDotDot, t);
   ++step_;
-  balance_.update({f.q}, {environmentForce(f)}, f.energies.kinetic + f.energies.potential);
+  balance_.update({f.q}, {environmentForce(f)}, f.energies.kinetic + f.energies.potential,
+                  [&] { return largestWorkDof({{model_.get(), f.q.get(), f.internal.get()}}); });
   last_ = f;
   if (step_ % interval_ == 0) write(f, t);
 }

@@ -8,6 +8,7 @@
 
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/coupling/WeightedCellKernel.hpp"
+#include "grainbridge/io/BlowUpLocation.hpp"
 
 namespace grainbridge::io {
 namespace {
@@ -58,7 +59,10 @@ void CoupledOutputObserver::observeState(const Thyra::VectorBase<double>& x,
   balance_.update({s.particles.q, s.nodes.q},
                   {environmentForce(s.particles, [&](LO i) { return model_->particleDofHeld(i); }),
                    environmentForce(s.nodes, [&](LO i) { return model_->nodeDofHeld(i); })},
-                  s.kinetic + s.potential);
+                  s.kinetic + s.potential, [&] {
+                    return largestWorkDof({{&model_->particleModule(), s.particles.q.get(), s.particles.internal.get()},
+                                           {&model_->continuumModule(), s.nodes.q.get(), s.nodes.internal.get()}});
+                  });
   last_ = s;
   if (step_ % interval_ == 0) write(s, t);
 }

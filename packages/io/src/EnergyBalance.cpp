@@ -10,12 +10,16 @@
 namespace grainbridge::io {
 
 void EnergyBalance::update(const std::vector<RCP<const Vector>>& q,
-                           const std::vector<RCP<const Vector>>& F, double mechanical) {
+                           const std::vector<RCP<const Vector>>& F, double mechanical,
+                           const std::function<std::string()>& where) {
+  const auto blowingUp = [&where] {
+    const std::string place = where ? where() : "";
+    return std::string(" (the state is blowing up") + (place.empty() ? "" : "; largest at " + place) + ")";
+  };
   // A finite but exploding state (e.g. an unstable time step the scene allowed) overflows its
   // energies first: stop before anything non-finite is recorded or written.
   if (!std::isfinite(mechanical))
-    throw RunError("non-finite mechanical energy T + U = " + std::to_string(mechanical) +
-                   " (the state is blowing up)");
+    throw RunError("non-finite mechanical energy T + U = " + std::to_string(mechanical) + blowingUp());
   double work = work_;
   if (!first_)
     for (size_t m = 0; m < q.size(); ++m) {
@@ -25,7 +29,7 @@ void EnergyBalance::update(const std::vector<RCP<const Vector>>& q,
       work += Fm.dot(dq);
     }
   if (!std::isfinite(work))
-    throw RunError("non-finite external work W_ext = " + std::to_string(work) + " (the state is blowing up)");
+    throw RunError("non-finite external work W_ext = " + std::to_string(work) + blowingUp());
   work_ = work;
   total_ = mechanical - work_;
   if (first_) total0_ = total_;

@@ -13,6 +13,7 @@
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/core/Types.hpp"
+#include "grainbridge/core/UnknownDescription.hpp"
 #include "grainbridge/solvers/NewtonLog.hpp"
 
 namespace grainbridge::solvers {
@@ -95,7 +96,10 @@ void PiroStyleSolver::checkedObserve(const Thyra::VectorBase<double>& x, const T
                                        Teuchos::outArg(first));
     if (first != std::numeric_limits<long long>::max()) {
       std::ostringstream os;
-      os << stats_.origin << ": non-finite " << name << " at free dof " << first << " (t = " << t << ")";
+      const std::string where = describeUnknown(*tv->getMap()->getComm(),
+                                                dynamic_cast<const UnknownDescription*>(model_.get()), first,
+                                                bad == first);
+      os << stats_.origin << ": non-finite " << name << " at " << where << " (t = " << t << ")";
       throw RunError(os.str());
     }
   }

@@ -257,7 +257,8 @@ def coupled_critical_step(fraction):
                  "     grows by |lambda| = 1.33 per step, the run must stop (exit 3) at the first non-finite energy\n"
                  "     with the steps before it written. With coupled_critical_step_099 this brackets the coupled\n"
                  "     system's stability limit within 1 % of the computed step. -->",
-                 "<!-- expect: non-finite -->", '<ParameterList name="grainbridge">',
+                 "<!-- expect: non-finite -->", "<!-- expect: largest at DE chain: dof -->",
+                 '<ParameterList name="grainbridge">',
                  '  <Parameter name="Title" type="string" value="Extreme: 1.01 of the coupled critical step"/>',
                  body.rstrip("\n"),
                  '  <ParameterList name="Output"><Parameter name="Plot" type="bool" value="false"/>'

@@ -4,6 +4,7 @@
      with the steps before it written. With coupled_critical_step_099 this brackets the coupled
      system's stability limit within 1 % of the computed step. -->
 <!-- expect: non-finite -->
+<!-- expect: largest at DE chain: dof -->
 <ParameterList name="grainbridge">
   <Parameter name="Title" type="string" value="Extreme: 1.01 of the coupled critical step"/>
   <ParameterList name="Discrete Elements">

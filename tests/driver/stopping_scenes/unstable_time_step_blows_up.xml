@@ -6,6 +6,7 @@
      a Hertz-Mindlin bond would separate first (tests/driver/stopping_scenes/bond_breaks.xml). -->
 <!-- expect: in step -->
 <!-- expect: non-finite mechanical energy -->
+<!-- expect: largest at DE chain: dof -->
 <ParameterList name="grainbridge">
   <ParameterList name="Discrete Elements">
     <Parameter name="Number of Particles" type="int" value="5"/>

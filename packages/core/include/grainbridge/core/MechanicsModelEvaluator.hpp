@@ -14,6 +14,7 @@
 #include "grainbridge/core/CellKernel.hpp"
 #include "grainbridge/core/ChainTopology.hpp"
 #include "grainbridge/core/DofSplit.hpp"
+#include "grainbridge/core/UnknownDescription.hpp"
 
 namespace grainbridge {
 
@@ -45,7 +46,7 @@ struct ChainFields {
 /// Responses: g0 = [kinetic, potential] energy (kinetic needs x_dot), g1 = resultant reaction
 /// [R_x, R_y, R_rotation] summed over the prescribed dofs.
 /// Vectors and maps are Tpetra, distributed as the ChainTopology says.
-class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
+class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>, public UnknownDescription {
  public:
   MechanicsModelEvaluator(const RCP<const ChainTopology>& topology,
                           std::shared_ptr<const CellKernel> kernel,
@@ -85,6 +86,10 @@ class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double
   /// The module's boundary conditions (Displacement and Force).
   const BoundaryConditionSet& conditions() const { return conditions_; }
   const std::string& moduleName() const { return moduleName_; }
+  /// "<module>: dof <component> of <particle|node> <index>" for the owned free dof \p xGid.
+  std::string describeOwnedUnknown(GO xGid) const override;
+  /// The same words for the owned all-dof \p allDofGid.
+  std::string describeDof(GO allDofGid) const;
 
  private:
   Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override;

@@ -36,7 +36,7 @@ namespace grainbridge::coupling {
 ///
 /// exact and symmetric (docs/theory/coupling.md). The modules are the ordinary
 /// MechanicsModelEvaluators of packages/core with every dof free and the strategy's weights.
-class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> {
+class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>, public UnknownDescription {
  public:
   /// \param deList, feList the scene's module lists (validated here by the modules);
   /// \param coupling the scene's Coupling list (validated here).
@@ -92,6 +92,8 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double> 
   long long numFreeNodeDofs() const { return nD_; }
   long long numMultipliers() const { return nL_; }
   const CouplingLayout& layout() const { return layout_; }
+  /// The module dof (or the multiplier) that the owned unknown \p xGid is.
+  std::string describeOwnedUnknown(GO xGid) const override;
 
  private:
   Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override;

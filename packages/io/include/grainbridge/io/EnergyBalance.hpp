@@ -2,6 +2,8 @@
 /// \file EnergyBalance.hpp
 /// \brief The work done on a system by its surroundings, accumulated step by step.
 
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "grainbridge/core/Types.hpp"
@@ -16,9 +18,11 @@ namespace grainbridge::io {
 class EnergyBalance {
  public:
   /// Records a step: per module its displacement and environment force (owned all-dof maps),
-  /// and the total mechanical energy T + U of the system.
+  /// and the total mechanical energy T + U of the system. A non-finite energy or work stops the
+  /// run (RunError) before anything is recorded; \p where, if given, names the place of the
+  /// blow-up in that message (e.g. largestWorkDof()).
   void update(const std::vector<RCP<const Vector>>& q, const std::vector<RCP<const Vector>>& F,
-              double mechanical);
+              double mechanical, const std::function<std::string()>& where = {});
   double externalWork() const { return work_; }
   /// T + U - W_ext of the last step.
   double total() const { return total_; }
