@@ -3,13 +3,18 @@
 /// \brief Setup shared by the benchmarks of drivers/bench: the benchmark DE chain (Linear bonds,
 /// quartz-like spheres, particle 0 clamped), its initial velocity field, resident-set readings,
 /// and one explicit central-difference step through any Thyra::ModelEvaluator with a diagonal
-/// mass (v += dt/2 a; x += dt v; f = f(x, x'' = 0, t); a = -M^-1 f; v += dt/2 a).
+/// mass (v += dt/2 a; x += dt v; f = f(x, x'' = 0, t); a = -M^-1 f; v += dt/2 a), and the main
+/// of a one-rank benchmark driver.
 
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
+#include <exception>
 #include <fstream>
 #include <string>
+
+#include <benchmark/benchmark.h>
 
 #include <Teuchos_Array.hpp>
 #include <Teuchos_ParameterList.hpp>
@@ -17,6 +22,7 @@
 #include <Thyra_ModelEvaluatorBase.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
 #include <Thyra_VectorStdOps.hpp>
+#include <Tpetra_Core.hpp>
 
 #include "grainbridge/core/Types.hpp"
 
@@ -152,5 +158,37 @@ struct ExplicitStepper {
     Thyra::Vp_StV(v.ptr(), 0.5 * dt, *a);
   }
 };
+
+/// The main of a benchmark driver that runs on one MPI rank: the MPI and Kokkos scope, a refusal
+/// on more rank (\p name: \p why), Google Benchmark's command line, \p registerBenchmarks(), the
+/// run, \p afterRun() (e.g. a summary table) and \p release(), which must drop every Tpetra object
+/// the benchmarks kept before Kokkos and MPI are finalized. An exception stops the driver with its
+/// message. Returns the exit status.
+template <class Register, class AfterRun, class Release>
+int runSerialBenchmarks(int argc, char** argv, const char* name, const char* why, Register registerBenchmarks,
+                        AfterRun afterRun, Release release) {
+  Tpetra::ScopeGuard mpi(&argc, &argv);
+  int status = 0;
+  {
+    const auto comm = Tpetra::getDefaultComm();
+    if (comm->getSize() != 1) {
+      if (comm->getRank() == 0) std::fprintf(stderr, "%s: run on one MPI rank (%s)\n", name, why);
+      return 1;
+    }
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    try {
+      registerBenchmarks();
+      benchmark::RunSpecifiedBenchmarks();
+      benchmark::Shutdown();
+      afterRun();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: %s\n", name, e.what());
+      status = 1;
+    }
+    release();
+  }
+  return status;
+}
 
 }  // namespace grainbridge::bench

@@ -360,43 +360,28 @@ void BM_NewtonSolve(benchmark::State& state, Kind kind, std::string solver) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Tpetra::ScopeGuard mpi(&argc, &argv);
-  int status = 0;
-  {
-    const auto comm = Tpetra::getDefaultComm();
-    if (comm->getSize() != 1) {
-      if (comm->getRank() == 0) std::fprintf(stderr, "bench_cost_growth: run on one MPI rank\n");
-      return 1;
-    }
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-    try {
-      const std::vector<long long> sizes = {1000, 10000, 100000, 1000000};
-      for (Kind kind : {Kind::DE, Kind::FE, Kind::Coupled, Kind::CoupledNone}) {
-        const std::string prefix = std::string("BM_CostGrowth/") + kindName(kind) + "/";
-        std::vector<benchmark::internal::Benchmark*> family = {
-            benchmark::RegisterBenchmark((prefix + "Residual").c_str(), BM_Residual, kind),
-            benchmark::RegisterBenchmark((prefix + "ExplicitStep").c_str(), BM_ExplicitStep, kind),
-            benchmark::RegisterBenchmark((prefix + "NewtonSolve/Belos").c_str(), BM_NewtonSolve, kind,
-                                         std::string("Belos")),
-            benchmark::RegisterBenchmark((prefix + "NewtonSolve/KLU2").c_str(), BM_NewtonSolve, kind,
-                                         std::string("KLU2"))};
-        // A family whose runs all skip must not ask for a complexity fit (Benchmark 1.7.1
-        // crashes on it): the explicit step is fitted only if the mass is diagonal (999 dofs).
-        const bool diagonalMass = nonnull(inverseMassDiagonal(*buildModel(kind, 999)));
-        for (auto* b : family) {
-          for (long long n : sizes) b->Arg(n);
-          b->Unit(benchmark::kMicrosecond);
-          if (diagonalMass || b != family[1]) b->Complexity(benchmark::oN);
+  return runSerialBenchmarks(
+      argc, argv, "bench_cost_growth", "the growth with N is measured serially",
+      [] {
+        const std::vector<long long> sizes = {1000, 10000, 100000, 1000000};
+        for (Kind kind : {Kind::DE, Kind::FE, Kind::Coupled, Kind::CoupledNone}) {
+          const std::string prefix = std::string("BM_CostGrowth/") + kindName(kind) + "/";
+          std::vector<benchmark::internal::Benchmark*> family = {
+              benchmark::RegisterBenchmark((prefix + "Residual").c_str(), BM_Residual, kind),
+              benchmark::RegisterBenchmark((prefix + "ExplicitStep").c_str(), BM_ExplicitStep, kind),
+              benchmark::RegisterBenchmark((prefix + "NewtonSolve/Belos").c_str(), BM_NewtonSolve, kind,
+                                           std::string("Belos")),
+              benchmark::RegisterBenchmark((prefix + "NewtonSolve/KLU2").c_str(), BM_NewtonSolve, kind,
+                                           std::string("KLU2"))};
+          // A family whose runs all skip must not ask for a complexity fit (Benchmark 1.7.1
+          // crashes on it): the explicit step is fitted only if the mass is diagonal (999 dofs).
+          const bool diagonalMass = nonnull(inverseMassDiagonal(*buildModel(kind, 999)));
+          for (auto* b : family) {
+            for (long long n : sizes) b->Arg(n);
+            b->Unit(benchmark::kMicrosecond);
+            if (diagonalMass || b != family[1]) b->Complexity(benchmark::oN);
+          }
         }
-      }
-      benchmark::RunSpecifiedBenchmarks();
-      benchmark::Shutdown();
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "bench_cost_growth: %s\n", e.what());
-      status = 1;
-    }
-    g_problems.clear();  // Tpetra objects must go before Kokkos and MPI are finalized
-  }
-  return status;
+      },
+      [] {}, [] { g_problems.clear(); });
 }

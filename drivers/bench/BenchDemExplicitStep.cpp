@@ -308,35 +308,18 @@ void printTable() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Tpetra::ScopeGuard mpi(&argc, &argv);
-  int status = 0;
-  {
-    const auto comm = Tpetra::getDefaultComm();
-    if (comm->getSize() != 1) {
-      if (comm->getRank() == 0)
-        std::fprintf(stderr, "bench_dem_explicit_step: run on one MPI rank (the plain loop is serial)\n");
-      return 1;
-    }
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-    try {
-      g_dt = stableTimeStep();
-      std::fprintf(stderr, "time step dt = %.6e s (half the critical step)\n", g_dt);
-      // Plain loop before the model evaluator for each N, so the ME run can report the ratio.
-      for (long long n : {1000LL, 10000LL, 100000LL, 1000000LL}) {
-        benchmark::RegisterBenchmark("BM_PlainLoopStep", BM_PlainLoopStep)
-            ->Arg(n)->Unit(benchmark::kMicrosecond);
-        benchmark::RegisterBenchmark("BM_ModelEvaluatorStep", BM_ModelEvaluatorStep)
-            ->Arg(n)->Unit(benchmark::kMicrosecond);
-      }
-      benchmark::RunSpecifiedBenchmarks();
-      benchmark::Shutdown();
-      printTable();
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "bench_dem_explicit_step: %s\n", e.what());
-      status = 1;
-    }
-    g_fixture.reset();  // Tpetra objects must go before Kokkos and MPI are finalized
-  }
-  return status;
+  return runSerialBenchmarks(
+      argc, argv, "bench_dem_explicit_step", "the plain loop is serial",
+      [] {
+        g_dt = stableTimeStep();
+        std::fprintf(stderr, "time step dt = %.6e s (half the critical step)\n", g_dt);
+        // Plain loop before the model evaluator for each N, so the ME run can report the ratio.
+        for (long long n : {1000LL, 10000LL, 100000LL, 1000000LL}) {
+          benchmark::RegisterBenchmark("BM_PlainLoopStep", BM_PlainLoopStep)->Arg(n)->Unit(benchmark::kMicrosecond);
+          benchmark::RegisterBenchmark("BM_ModelEvaluatorStep", BM_ModelEvaluatorStep)
+              ->Arg(n)
+              ->Unit(benchmark::kMicrosecond);
+        }
+      },
+      printTable, [] { g_fixture.reset(); });
 }

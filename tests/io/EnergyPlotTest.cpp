@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "InputErrorOf.hpp"
 #include "TemporaryDirectoryTest.hpp"
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/io/EnergyPlot.hpp"
@@ -24,6 +25,7 @@ using grainbridge::InputError;
 using grainbridge::RunError;
 using grainbridge::io::EnergyPlot;
 using grainbridge::io::Gnuplot;
+using grainbridge::test::inputErrorOf;
 namespace fs = std::filesystem;
 
 namespace {
@@ -50,16 +52,6 @@ void writeEnergy(const fs::path& dir, bool parts) {
     os << "\n";
   }
   writeFile(dir / "energy.csv", os.str());
-}
-
-template <class F>
-std::string inputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace

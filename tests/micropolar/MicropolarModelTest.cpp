@@ -11,6 +11,7 @@
 #include <Teuchos_XMLParameterListHelpers.hpp>
 
 #include "BeamTestSupport.hpp"
+#include "InputErrorOf.hpp"
 #include "grainbridge/core/Errors.hpp"
 
 using namespace grainbridge;
@@ -316,12 +317,7 @@ namespace {
 
 /// Builds the model from \p p and returns the InputError message ("" if none was thrown).
 std::string inputErrorOf(Teuchos::ParameterList p) {
-  try {
-    makeModel(p);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::inputErrorOf([&] { makeModel(p); });
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include <Tpetra_Core.hpp>
 
 #include "../dem/ChainFixtures.hpp"
+#include "InputErrorOf.hpp"
 #include "ModelTesting.hpp"
 #include "SolverTesting.hpp"
 #include "grainbridge/core/Errors.hpp"
@@ -204,16 +205,6 @@ void checkAgainstMonolithic(const Scene& scene, const Teuchos::ParameterList& pa
             part.get<std::string>("Relaxation") == "IQN-ILS" ? 1 : r.stats.partitionedIterations);
 }
 
-template <class F>
-std::string inputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
-
 }  // namespace
 
 // Measured (1 rank): 29 outer iterations for the linear cantilever; 9, 4, 6, 6 for the Hertz
@@ -288,7 +279,7 @@ TEST(PartitionedSolver, BadParametersAndBlocksAreInputErrorsNamingThem) {
   auto with = [&](const std::string& name, auto value) {
     Teuchos::ParameterList p("Partitioned");
     p.set(name, value);
-    return inputErrorOf([&] { build(p, halves(*model), piro); });
+    return test::inputErrorOf([&] { build(p, halves(*model), piro); });
   };
   for (const auto& [msg, name] : std::vector<std::pair<std::string, std::string>>{
            {with("Scheme", std::string("Foo")), "Scheme"},
@@ -313,13 +304,13 @@ TEST(PartitionedSolver, BadParametersAndBlocksAreInputErrorsNamingThem) {
   auto outside = blocks;
   outside[0].push_back(1000000);
   // Every rank owns some of the chain, so every case is wrong on some rank.
-  EXPECT_NE(inputErrorOf([&] { build(ok, overlapping, piro); }).find("invalid blocks"), std::string::npos);
-  EXPECT_NE(inputErrorOf([&] { build(ok, incomplete, piro); }).find("invalid blocks"), std::string::npos);
-  EXPECT_NE(inputErrorOf([&] { build(ok, outside, piro); }).find("invalid blocks"), std::string::npos);
-  EXPECT_NE(inputErrorOf([&] { build(ok, {}, piro); }).find("at least one block"), std::string::npos);
+  EXPECT_NE(test::inputErrorOf([&] { build(ok, overlapping, piro); }).find("invalid blocks"), std::string::npos);
+  EXPECT_NE(test::inputErrorOf([&] { build(ok, incomplete, piro); }).find("invalid blocks"), std::string::npos);
+  EXPECT_NE(test::inputErrorOf([&] { build(ok, outside, piro); }).find("invalid blocks"), std::string::npos);
+  EXPECT_NE(test::inputErrorOf([&] { build(ok, {}, piro); }).find("at least one block"), std::string::npos);
   auto transient = piro;
   transient.set("Solver Type", "Newmark");
-  EXPECT_NE(inputErrorOf([&] { build(ok, blocks, transient); }).find("Solver Type"), std::string::npos);
+  EXPECT_NE(test::inputErrorOf([&] { build(ok, blocks, transient); }).find("Solver Type"), std::string::npos);
 }
 
 TEST(PartitionedSolver, TwoRanksGiveTheSameAnswerAsOne) {
@@ -432,7 +423,7 @@ TEST(PartitionedSolver, BadIqnIlsParametersAreInputErrorsNamingThem) {
     Teuchos::ParameterList p("Partitioned");
     p.set("Relaxation", "IQN-ILS");
     p.set(name, value);
-    return inputErrorOf([&] {
+    return test::inputErrorOf([&] {
       solvers::PartitionedSolver(Teuchos::rcp(new Teuchos::ParameterList(piro)),
                                  Teuchos::rcp(new Teuchos::ParameterList(p)), model, halves(*model),
                                  Teuchos::null);
