@@ -24,6 +24,7 @@
 #include <Thyra_VectorStdOps.hpp>
 #include <Tpetra_Core.hpp>
 
+#include "grainbridge/core/AllocatorPolicy.hpp"
 #include "grainbridge/core/Types.hpp"
 
 namespace grainbridge::bench {
@@ -167,6 +168,11 @@ struct ExplicitStepper {
 template <class Register, class AfterRun, class Release>
 int runSerialBenchmarks(int argc, char** argv, const char* name, const char* why, Register registerBenchmarks,
                         AfterRun afterRun, Release release) {
+  // The drivers' heap policy, so that what is measured is what a run does
+  // (GRAINBRIDGE_DEFAULT_MALLOC=1 measures glibc's default instead).
+  const bool reused = reuseFreedMemory();
+  std::fprintf(stderr, "%s: heap policy %s\n", name,
+               reused ? "reuse freed memory (mmap off)" : "C library default");
   Tpetra::ScopeGuard mpi(&argc, &argv);
   int status = 0;
   {

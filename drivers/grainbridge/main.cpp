@@ -5,6 +5,7 @@
 #include <Tpetra_Core.hpp>
 
 #include "SceneRunner.hpp"
+#include "grainbridge/core/AllocatorPolicy.hpp"
 
 int main(int argc, char** argv) {
   // Answer --help before Kokkos sees the command line (it would print its own help first).
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
       grainbridge::app::SceneRunner::printReference(std::cout);
       return 0;
     }
+  grainbridge::reuseFreedMemory();  // before the first large allocation
   Tpetra::ScopeGuard mpi(&argc, &argv);
   return grainbridge::app::SceneRunner::main(argc, argv);
 }

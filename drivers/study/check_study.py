@@ -29,7 +29,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 COLUMNS = ["case", "N", "model", "strategy", "calibration", "window_fraction", "window_particles",
-           "probe_particles", "particles", "nodes", "dofs", "free_dofs", "steps",
+           "probe_window", "probe_particles", "particles", "nodes", "dofs", "free_dofs", "steps",
            "newton_iterations", "partitioned_iterations", "wall_time_s", "cpu_time_s",
            "driver_wall_time_s", "peak_rss_mb", "err_disp_max", "err_disp_rms", "err_rot_max",
            "err_rot_rms", "err_reaction", "err_energy", "tip_vs_linear_theory", "status"]

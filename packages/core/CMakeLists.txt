@@ -1,5 +1,6 @@
 gb_add_package(NAME core
   SOURCES
+    src/AllocatorPolicy.cpp
     src/BoundaryConditions.cpp
     src/ChainTopology.cpp
     src/DofSplit.cpp
