@@ -44,6 +44,14 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> createLinearSolveFacto
                      std::to_string(numRanks) +
                      " ranks: Debian's Trilinos 13.2 Amesos2 (KLU2) returns wrong solutions for "
                      "distributed matrices (docs/solvers.md); use Belos (the default) or 1 rank");
+  if (pl.get<std::string>("Linear Solver Type") == "Amesos2") {
+    // Our W keeps its sparsity pattern for the whole run, so the symbolic factorization (the
+    // fill-reducing ordering) of the first Newton iteration serves every later one; KLU2 still
+    // pivots in each numeric factorization. Thyra's default repeats the symbolic phase each time.
+    Teuchos::ParameterList& amesos2 = pl.sublist("Linear Solver Types").sublist("Amesos2");
+    if (!amesos2.isParameter("Refactorization Policy"))
+      amesos2.set("Refactorization Policy", "NoPivotOnRefactorization");
+  }
   try {
     builder.setParameterList(Teuchos::rcp(new Teuchos::ParameterList(pl)));
     return builder.createLinearSolveStrategy("");

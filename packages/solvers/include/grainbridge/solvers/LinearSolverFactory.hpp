@@ -15,7 +15,10 @@ namespace grainbridge::solvers {
 /// the default is Belos block GMRES (relative tolerance 1e-14) preconditioned by Ifpack2 RILUK
 /// with level of fill 4 (exact LU of a chain's banded matrix on one rank). Amesos2 (KLU2) is
 /// refused on more than one rank: in Debian's 13.2 it returns wrong solutions for distributed
-/// matrices (measured; docs/solvers.md). Invalid entries are an InputError naming the parameter.
+/// matrices (measured; docs/solvers.md). For Amesos2 the "Refactorization Policy" defaults to
+/// NoPivotOnRefactorization (set into \p pl unless given): the symbolic factorization is done
+/// once for the W object and reused, since W keeps its pattern; each numeric factorization still
+/// pivots. Invalid entries are an InputError naming the parameter.
 Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> createLinearSolveFactory(
     Teuchos::ParameterList& stratimikosList, int numRanks);
 
