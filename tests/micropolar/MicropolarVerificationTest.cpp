@@ -11,6 +11,9 @@
 #include <iostream>
 
 #include "BeamTestSupport.hpp"
+#include "grainbridge/solvers/CriticalTimeStep.hpp"
+#include "grainbridge/solvers/LinearSolverFactory.hpp"
+#include "grainbridge/solvers/MassMatrixInverse.hpp"
 
 using namespace grainbridge;
 using namespace grainbridge::mptest;
@@ -313,5 +316,30 @@ TEST(MicropolarVerification, SimplySupportedEigenfrequencies) {
                 << " mass, 64 elements: analytic (rad/s) " << list(exact, 6) << "; relative errors "
                 << list(rel, 3) << "\n";
     }
+  }
+}
+
+// The explicit solvers take a consistent (non-diagonal) mass: the critical step is then that of
+// the pencil (K, M), 2 / omega_max with K x = omega^2 M x. Checked against the dense SYGV spectrum
+// of this file (independent of the code path under test) on 64 elements (192 free dofs: the
+// code's own dense SYGV) and on 200 elements (600 free dofs: Anasazi on M^-1 K in the M inner
+// product, tolerance 1e-10 on omega^2, so 1e-9 on dt with margin).
+TEST(MicropolarVerification, CriticalStepOfAConsistentMassIsThatOfThePencil) {
+  for (const int elements : {64, 200}) {
+    auto p = beamList(1.0, elements, 0.1);
+    p.set("Mass", "Consistent");
+    prescribe(p, "Clamp", {0}, {"x", "y", "rotation"});
+    auto model = makeModel(p);
+    const auto in = model->getNominalValues();
+    Teuchos::ParameterList stratimikos = solvers::defaultStratimikosParameters();
+    solvers::MassMatrixInverse Minv(*model, in, solvers::createLinearSolveFactory(stratimikos, 1));
+    ASSERT_FALSE(Minv.isDiagonal());
+    const auto w = discreteFrequencies(*model);
+    const double expected = 2.0 / *std::max_element(w.begin(), w.end());
+    const double dt = solvers::criticalTimeStep(*model, in, Minv);
+    std::cout << "[verification] consistent-mass cantilever, " << elements << " elements ("
+              << numFree(*model) << " free dofs): dt_crit = " << dt << " s, dense SYGV " << expected
+              << " s, relative difference " << std::abs(dt / expected - 1.0) << "\n";
+    EXPECT_NEAR(dt, expected, 1e-9 * expected) << elements << " elements";
   }
 }

@@ -35,7 +35,7 @@ Teuchos::RCP<const Teuchos::ParameterList> MicropolarBeamModel::getValidParamete
   Teuchos::setStringToIntegralParameter<int>(
       "Mass", "Consistent",
       "Consistent: element mass matrices of eq. (20); Lumped: row-sum diagonal nodal masses "
-      "(for explicit dynamics)",
+      "(explicit dynamics then needs no mass solve)",
       Teuchos::tuple<std::string>("Consistent", "Lumped"), valid.get());
   valid->sublist("Material", false, "Micropolar elastic constants (eqs. 11-12), density, micro-inertia")
       .setParameters(*MicropolarMaterial::getValidParameters());

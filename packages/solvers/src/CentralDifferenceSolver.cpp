@@ -52,10 +52,11 @@ void CentralDifferenceSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
   auto out = model_->createOutArgs();
   out.set_f(r);
 
+  // A diagonal M is inverted entry by entry; any other (a consistent FE mass, the coupled B^T M B
+  // with ghosts inside elements) is factored once and solved in every step, and the critical step
+  // is that of the pencil (K, M).
   MassMatrixInverse Minv(*model_, in, lows_);
-  if (!Minv.isDiagonal())
-    throw InputError("\"" + stats_.solver + "\" is explicit and needs a diagonal (lumped) mass matrix");
-  stats_.criticalTimeStep = criticalTimeStep(*model_, in, *Minv.diagonal());
+  stats_.criticalTimeStep = criticalTimeStep(*model_, in, Minv);
   const double dtUser = params_.get<double>("Time Step");
   double dt = dtUser > 0.0 ? dtUser : params_.get<double>("Critical Step Fraction") * stats_.criticalTimeStep;
   if (!std::isfinite(dt)) dt = t1 - t0;

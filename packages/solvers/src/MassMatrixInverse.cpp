@@ -1,5 +1,8 @@
 #include "grainbridge/solvers/MassMatrixInverse.hpp"
 
+#include <sstream>
+#include <string>
+
 #include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
 #include <Thyra_LinearOpWithSolveHelpers.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
@@ -35,6 +38,15 @@ bool isDiagonalMatrix(const CrsMatrix& M) {
   int all = 0;
   Teuchos::reduceAll<int, int>(*rowMap.getComm(), Teuchos::REDUCE_MIN, diagonal, Teuchos::outArg(all));
   return all == 1;
+}
+
+/// The last non-empty line of \p text.
+std::string lastLine(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t") != std::string::npos) last = line;
+  return last;
 }
 
 }  // namespace
@@ -74,7 +86,21 @@ void MassMatrixInverse::apply(const Thyra::VectorBase<double>& r, Thyra::VectorB
     return;
   }
   Thyra::assign(Teuchos::ptrFromRef(a), 0.0);
-  Thyra::solve<double>(*lows_, Thyra::NOTRANS, r, Teuchos::ptrFromRef(a));
+  // A state that blows up (an unstable step the scene allowed) overflows inside the iterative
+  // solve before any vector of ours is non-finite: say so, with the size of the right-hand side.
+  const auto failed = [&r](const std::string& why) {
+    std::ostringstream os;
+    os << "the solve with the mass matrix, M a = r, failed (|r|_inf = " << Thyra::norm_inf(r)
+       << "; the state is blowing up if that is huge): " << why;
+    return RunError(os.str());
+  };
+  Thyra::SolveStatus<double> status;
+  try {
+    status = Thyra::solve<double>(*lows_, Thyra::NOTRANS, r, Teuchos::ptrFromRef(a));
+  } catch (const std::exception& e) {
+    throw failed(lastLine(e.what()));  // Trilinos' own messages end with the reason
+  }
+  if (status.solveStatus == Thyra::SOLVE_STATUS_UNCONVERGED) throw failed("the linear solver did not converge");
 }
 
 }  // namespace grainbridge::solvers

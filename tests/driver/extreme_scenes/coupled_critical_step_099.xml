@@ -1,4 +1,4 @@
-<!-- Stability at the extremes (issue 6): central differences on an Interface-coupled chain and bar (lumped masses) at
+<!-- Stability at the extremes (issue 6): central differences on an Interface-coupled chain and bar (lumped FE mass) at
      0.99 of the critical step the driver computes from the COUPLED mass and stiffness: 20000 steps must stay
      bounded (finite outputs, energy balance within the O(1) oscillation bound 1/(1 - 0.99^2) of central differences). -->
 <!-- check: max_relative_energy_error < 50 -->

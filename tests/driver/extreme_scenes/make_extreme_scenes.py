@@ -225,10 +225,12 @@ def coupled_interface_body(n, kn, R, d, EA, F, function="Ramp", mass="", compone
 ''')
 
 
-def coupled_critical_step(fraction):
+def coupled_critical_step(fraction, mass="Lumped"):
     """Central differences on the coupled model at a fraction of ITS computed critical step:
     0.99 must stay bounded, 1.01 must blow up (then the run stops at the first non-finite
-    energy) - the computed step is the coupled system's stability limit to within 1 %."""
+    energy) - the computed step is the coupled system's stability limit to within 1 %. With
+    mass = "Consistent" the coupled mass is not diagonal: each step solves with it, and the
+    critical step is that of the pencil (K, M)."""
     n, kn, R = 11, 1e7, 5e-4
     d = 2 * R
     steps = 20000
@@ -236,7 +238,7 @@ def coupled_critical_step(fraction):
     # Force in x AND y: an axial load alone never excites the transverse modes (the straight
     # chain's axial and transverse dynamics decouple exactly, zeros stay zeros), and the highest
     # mode is a transverse one.
-    body = coupled_interface_body(n, kn, R, d, kn * d, -1e-4, "Constant", "Lumped", "x, y")
+    body = coupled_interface_body(n, kn, R, d, kn * d, -1e-4, "Constant", mass, "x, y")
     allow = '\n      <Parameter name="Allow Unstable Time Step" type="bool" value="true"/>' if fraction > 1 else ""
     body += f'''  <ParameterList name="Piro"><Parameter name="Solver Type" type="string" value="Central Difference"/>
     <ParameterList name="Central Difference">
@@ -245,19 +247,22 @@ def coupled_critical_step(fraction):
     </ParameterList>
   </ParameterList>
 '''
-    common = ("central differences on an Interface-coupled chain and bar (lumped masses) at\n"
+    common = (f"central differences on an Interface-coupled chain and bar ({mass.lower()} FE mass) at\n"
               f"     {fraction} of the critical step the driver computes from the COUPLED mass and stiffness")
+    suffix = "" if mass == "Lumped" else "_" + mass.lower() + "_mass"
     if fraction < 1:
-        write("coupled_critical_step_099", common + f": {steps} steps must stay\n     bounded (finite outputs, "
+        write("coupled_critical_step" + suffix + "_099", common + f": {steps} steps must stay\n     bounded (finite outputs, "
               "energy balance within the O(1) oscillation bound 1/(1 - 0.99^2) of central differences).",
               ["max_relative_energy_error < 50"], body, "0.99 of the coupled critical step")
     else:
-        path = os.path.join(os.path.dirname(HERE), "stopping_scenes", "coupled_critical_step_101")
+        path = os.path.join(os.path.dirname(HERE), "stopping_scenes", "coupled_critical_step" + suffix + "_101")
         lines = [f"<!-- Written by tests/driver/extreme_scenes/make_extreme_scenes.py. {common}: the highest mode\n"
                  "     grows by |lambda| = 1.33 per step, the run must stop (exit 3) at the first non-finite energy\n"
-                 "     with the steps before it written. With coupled_critical_step_099 this brackets the coupled\n"
+                 f"     with the steps before it written. With coupled_critical_step{suffix}_099 this brackets the coupled\n"
                  "     system's stability limit within 1 % of the computed step. -->",
-                 "<!-- expect: non-finite -->", "<!-- expect: largest at DE chain: dof -->",
+                 *(["<!-- expect: non-finite -->", "<!-- expect: largest at DE chain: dof -->"] if mass == "Lumped" else
+                   # the mass solve overflows first (inside Belos) and says so
+                   ["<!-- expect: the solve with the mass matrix -->", "<!-- expect: the state is blowing up -->"]),
                  '<ParameterList name="grainbridge">',
                  '  <Parameter name="Title" type="string" value="Extreme: 1.01 of the coupled critical step"/>',
                  body.rstrip("\n"),
@@ -347,3 +352,5 @@ if __name__ == "__main__":
                     "Coupling/Regions/Prescribed Overlap Start": 0.0, "Coupling/Regions/Ghost Overlap Start": 2 * d})
     coupled_critical_step(0.99)
     coupled_critical_step(1.01)
+    coupled_critical_step(0.99, "Consistent")
+    coupled_critical_step(1.01, "Consistent")

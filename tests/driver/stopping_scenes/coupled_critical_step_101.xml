@@ -1,4 +1,4 @@
-<!-- Written by tests/driver/extreme_scenes/make_extreme_scenes.py. central differences on an Interface-coupled chain and bar (lumped masses) at
+<!-- Written by tests/driver/extreme_scenes/make_extreme_scenes.py. central differences on an Interface-coupled chain and bar (lumped FE mass) at
      1.01 of the critical step the driver computes from the COUPLED mass and stiffness: the highest mode
      grows by |lambda| = 1.33 per step, the run must stop (exit 3) at the first non-finite energy
      with the steps before it written. With coupled_critical_step_099 this brackets the coupled
