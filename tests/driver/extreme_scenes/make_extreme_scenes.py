@@ -272,14 +272,13 @@ def coupled_critical_step(fraction, mass="Lumped"):
             f.write("\n".join(lines) + "\n")
 
 
-def coupled_layout(name, desc, overrides):
+def coupled_layout(name, desc, overrides, checks=None, doc=None, template="coupled_axial_bridging_scale.xml"):
     """A degenerate overlap layout of input/coupled_axial_bridging_scale.xml (Homogenized Bridging
     Scale, axial end force): the coupled bar is one uniform bar of EA = k_n d, so u(x) = F x / (k_n d)
     whatever the regions, with k_n = 2 E* sqrt(R* delta0); the Hertz stiffening under the load
     changes it by ~2e-4 (the template's own check allows 1e-3)."""
     import xml.etree.ElementTree as ET
-    template = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(HERE))), "input",
-                            "coupled_axial_bridging_scale.xml")
+    template = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(HERE))), "input", template)
     root = ET.parse(template).getroot()
 
     def entry(path):
@@ -299,10 +298,11 @@ def coupled_layout(name, desc, overrides):
     entry(["Title"]).set("value", "Extreme: " + desc)
     body = "\n".join("  " + ET.tostring(c, encoding="unicode").strip() for c in root if c.get("name") != "Title")
     body = body.replace("\n    ", "\n    ")
-    lines = [f"<!-- Stability at the extremes (issue 6): {desc}.\n     {coupled_layout.__doc__.strip()}\n"
+    if checks is None:
+        checks = [f"nodes.csv id=-1 u = {u_end!r} within 1e-3", f"particles.csv id=3 qx = {u3!r} within 1e-3"]
+    lines = [f"<!-- Stability at the extremes (issue 6): {desc}.\n     {(doc or coupled_layout.__doc__).strip()}\n"
              f"     Changed from the template: " + ", ".join(f"{k} = {v}" for k, v in overrides.items()) + " -->",
-             f"<!-- check: nodes.csv id=-1 u = {u_end!r} within 1e-3 -->",
-             f"<!-- check: particles.csv id=3 qx = {u3!r} within 1e-3 -->",
+             *[f"<!-- check: {c} -->" for c in checks],
              '<ParameterList name="grainbridge">',
              f'  <Parameter name="Title" type="string" value="Extreme: {desc}"/>', body, "</ParameterList>"]
     with open(os.path.join(HERE, name + ".xml"), "w") as f:
@@ -326,6 +326,31 @@ def coupled_contrast(name, contrast):
           [f"nodes.csv id=-1 u = {u!r} within 1e-9"], body, f"DE/FE stiffness contrast {contrast:g}")
 
 
+def coupled_contrast_overlap(name, strategy, contrast):
+    """A DE/FE stiffness contrast across a real overlap (Bridging Scale, Arlequin), where no closed
+    form of the displacements exists (the partition of unity shares the overlap's stiffness): the
+    template input/coupled_axial_bridging_scale.xml with calibration None and every FE constant
+    (Lambda, Mu, Kappa, Gamma) scaled so that k_n d / EA_FE = contrast. Static equilibrium is the
+    check: the clamp of particle 0 carries the end force exactly (fx = -F), and the run converges
+    with finite outputs. Arlequin from input/coupled_axial_arlequin.xml (the same chain, mesh and
+    constants; Lagrange multipliers)."""
+    R, delta0, F = 5e-4, 5e-7, -1e-4
+    Estar = E_QUARTZ / (2 * (1 - NU_QUARTZ ** 2))
+    kn = 2 * Estar * math.sqrt(R / 2 * delta0)
+    d = 2 * R - delta0
+    lam, mu, kappa, gamma, r_disc = 1.16e10, 1.16e10, 5.8e9, 2900.0, 1.1e-5
+    # calibration None: the template's constants on its disc; the micropolar axial modulus is
+    # lambda + 2 mu + kappa (docs/theory/calibration.md)
+    EA = (lam + 2 * mu + kappa) * math.pi * r_disc ** 2
+    s = kn * d / (contrast * EA)
+    overrides = {"Coupling/Continuum Calibration": "None",
+                 "Micropolar Continuum/Material/Lambda": lam * s, "Micropolar Continuum/Material/Mu": mu * s,
+                 "Micropolar Continuum/Material/Kappa": kappa * s, "Micropolar Continuum/Material/Gamma": gamma * s}
+    template = {"Bridging Scale": "coupled_axial_bridging_scale.xml", "Arlequin": "coupled_axial_arlequin.xml"}[strategy]
+    coupled_layout(name, f"DE/FE stiffness contrast {contrast:g} across the overlap, {strategy}", overrides,
+                   [f"particles.csv id=0 fx = {-F!r} within 1e-9"], coupled_contrast_overlap.__doc__, template)
+
+
 if __name__ == "__main__":
     de_one_particle()
     de_two_particles()
@@ -343,6 +368,9 @@ if __name__ == "__main__":
     fe_cantilever("fe_slenderness_1e4", "slenderness L/h = 1e4", length=10.0)
     coupled_contrast("coupled_contrast_1e-6", 1e-6)
     coupled_contrast("coupled_contrast_1e6", 1e6)
+    for c, tag in ((1e-6, "1e-6"), (1e6, "1e6")):
+        coupled_contrast_overlap("coupled_contrast_bridging_scale_" + tag, "Bridging Scale", c)
+        coupled_contrast_overlap("coupled_contrast_arlequin_" + tag, "Arlequin", c)
     d = 2 * 5e-4 - 5e-7
     coupled_layout("coupled_overlap_one_particle", "an overlap with one ghost particle",
                    {"Discrete Elements/Number of Particles": 7, "Micropolar Continuum/Mesh/Number of Elements": 8,
