@@ -93,6 +93,13 @@ def check_outputs(outdir, status="completed"):
             fail(f"summary.json lacks {key}")
     if s["status"] != status:
         fail(f"summary.json status {s['status']}")
+    # Every table ends with the last completed step under its own number: for a stopped run that
+    # is the last good state (written at the stop, whatever the output interval).
+    for name, _ in point_tables(outdir) + [("energy.csv", ENERGY_HEADER)]:
+        with open(os.path.join(outdir, name)) as f:
+            last = f.read().splitlines()[-1]
+        if int(last.split(",")[0]) != s["steps"]:
+            fail(f"{name} ends at step {last.split(',')[0]}, summary.json says {s['steps']} steps completed")
     # What the run cost: a process holds at least its code, so a peak resident memory below 1 MiB
     # (or missing) would be a wrong reading.
     for key in ("peak_memory_mib", "peak_memory_mib_all_ranks"):

@@ -58,9 +58,11 @@ void ChainOutputObserver::observeState(const Thyra::VectorBase<double>& x,
                                           const Thyra::VectorBase<double>& xDot,
                                           const Thyra::VectorBase<double>& xDotDot, double t) {
   ChainFields f = model_->evaluateFields(x, &xDot, &xDotDot, t);
-  ++step_;
+  // A state the balance refuses (non-finite energy) is not a step: step_ and last_ stay at the
+  // last good one, which finish() writes under its own number.
   balance_.update({f.q}, {environmentForce(f)}, f.energies.kinetic + f.energies.potential,
                   [&] { return largestWorkDof({{model_.get(), f.q.get(), f.internal.get()}}); });
+  ++step_;
   last_ = f;
   if (step_ % interval_ == 0) write(f, t);
 }

@@ -55,7 +55,7 @@ void CoupledOutputObserver::observeState(const Thyra::VectorBase<double>& x,
   s.constraint = model_->constraintEnergy(x, t, 1.0);
   s.kinetic = s.particles.energies.kinetic + s.nodes.energies.kinetic;
   s.potential = s.particles.energies.potential + s.nodes.energies.potential + s.constraint;
-  ++step_;
+  // As in ChainOutputObserver: a refused state is not a step.
   balance_.update({s.particles.q, s.nodes.q},
                   {environmentForce(s.particles, [&](LO i) { return model_->particleDofHeld(i); }),
                    environmentForce(s.nodes, [&](LO i) { return model_->nodeDofHeld(i); })},
@@ -63,6 +63,7 @@ void CoupledOutputObserver::observeState(const Thyra::VectorBase<double>& x,
                     return largestWorkDof({{&model_->particleModule(), s.particles.q.get(), s.particles.internal.get()},
                                            {&model_->continuumModule(), s.nodes.q.get(), s.nodes.internal.get()}});
                   });
+  ++step_;
   last_ = s;
   if (step_ % interval_ == 0) write(s, t);
 }
