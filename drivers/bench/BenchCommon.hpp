@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -26,6 +27,7 @@
 
 #include "grainbridge/core/AllocatorPolicy.hpp"
 #include "grainbridge/core/Types.hpp"
+#include "grainbridge/solvers/MassMatrixInverse.hpp"
 
 namespace grainbridge::bench {
 
@@ -109,18 +111,32 @@ inline long long peakResidentBytes() {
 // ---------------------------------------------------------------------------------------------
 // One explicit central-difference step through a Thyra::ModelEvaluator
 
-/// The state and work vectors of an explicit step of \p model with the inverse mass diagonal
-/// \p minv (on the x space; the caller checks that the mass is diagonal). x, v start at 0 (set
-/// them before calling accelerate()); InArgs/OutArgs are reused.
+/// The state and work vectors of an explicit step of \p model, with either the inverse mass
+/// diagonal \p minv (on the x space; a = -minv .* f) or, for a mass that is not diagonal, the
+/// factored mass \p massInverse (a = -M^-1 f, one solve per step, as CentralDifferenceSolver
+/// does). x, v start at 0 (set them before calling accelerate()); InArgs/OutArgs are reused.
 struct ExplicitStepper {
   Teuchos::RCP<const Thyra::ModelEvaluator<double>> model;
   Teuchos::RCP<ThyraVector> x, v, a, f, zero, minv;
+  std::shared_ptr<const solvers::MassMatrixInverse> massInverse;
   Thyra::ModelEvaluatorBase::InArgs<double> in;
   Thyra::ModelEvaluatorBase::OutArgs<double> out;
   double dt = 0.0, t = 0.0;
 
   ExplicitStepper(const Teuchos::RCP<const Thyra::ModelEvaluator<double>>& me,
                   const ThyraVector& inverseMassDiagonal, double timeStep)
+      : ExplicitStepper(me, timeStep) {
+    minv = Thyra::createMember(model->get_x_space());
+    Thyra::copy(inverseMassDiagonal, minv.ptr());
+  }
+  ExplicitStepper(const Teuchos::RCP<const Thyra::ModelEvaluator<double>>& me,
+                  std::shared_ptr<const solvers::MassMatrixInverse> mass, double timeStep)
+      : ExplicitStepper(me, timeStep) {
+    massInverse = std::move(mass);
+  }
+
+ private:
+  ExplicitStepper(const Teuchos::RCP<const Thyra::ModelEvaluator<double>>& me, double timeStep)
       : model(me), dt(timeStep) {
     const auto space = model->get_x_space();
     x = Thyra::createMember(space);
@@ -128,13 +144,11 @@ struct ExplicitStepper {
     a = Thyra::createMember(space);
     f = Thyra::createMember(space);
     zero = Thyra::createMember(space);
-    minv = Thyra::createMember(space);
     Thyra::assign(x.ptr(), 0.0);
     Thyra::assign(v.ptr(), 0.0);
     Thyra::assign(a.ptr(), 0.0);
     Thyra::assign(f.ptr(), 0.0);
     Thyra::assign(zero.ptr(), 0.0);
-    Thyra::copy(inverseMassDiagonal, minv.ptr());
     in = model->createInArgs();
     in.set_x(x);
     in.set_x_dot_dot(zero);
@@ -143,9 +157,16 @@ struct ExplicitStepper {
     out.set_f(f);
   }
 
+
+ public:
   /// a = -M^-1 f(x, x'' = 0, t)
   void accelerate() {
     model->evalModel(in, out);
+    if (massInverse) {
+      massInverse->apply(*f, *a);
+      Thyra::scale(-1.0, a.ptr());
+      return;
+    }
     Thyra::assign(a.ptr(), 0.0);
     Thyra::ele_wise_prod(-1.0, *minv, *f, a.ptr());
   }

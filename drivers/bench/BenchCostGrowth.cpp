@@ -1,12 +1,12 @@
 /// \file BenchCostGrowth.cpp
 /// \brief Cost growth with the number of dofs N (issue 6): for the DE chain, the micropolar FE
 /// beam and the coupled model (Bridging Scale, DE window of 10 % of the points at the clamped
-/// end; calibration Homogenized, and None as "CoupledNone" because Homogenized refuses the
-/// window at 1e6 dofs), at N = 1e3 .. 1e6 dofs (3 dofs per particle / node), the time of
+/// end; calibration Homogenized, and None as "CoupledNone", which Homogenized refused at 1e6
+/// dofs before its bond comparison became round-off aware), at N = 1e3 .. 1e6 dofs (3 dofs per particle / node), the time of
 ///   Residual      one residual evaluation f(x, x'' = 0, t) at a fixed non-zero state x;
 ///   ExplicitStep  one central-difference step (residual + M^-1 apply, drivers/bench/
-///                 BenchCommon.hpp), only when the model's mass is diagonal (else skipped with
-///                 the reason: the coupled mass B^T M B is not diagonal);
+///                 BenchCommon.hpp): a diagonal mass inverted entry by entry, the coupled mass
+///                 B^T M B (not diagonal) factored once by KLU2 and solved in every step;
 ///   NewtonSolve   one Newton linear solve as NOX does it: assemble W = df/dx (alpha = 0,
 ///                 beta = 1, W_x_dot_dot_coeff = 0, the static Jacobian of LoadSteppingSolver) at
 ///                 x into the model's W_op, initialize the linear solver on it (preconditioner
@@ -218,20 +218,27 @@ std::unique_ptr<Problem> buildProblem(Kind kind, long long nDofs) {
     pb->model->evalModel(in, out);
     Thyra::V_StV(pb->rhs.ptr(), -1.0, *pb->f);
   }
+  // The explicit step: a diagonal mass is inverted entry by entry; any other (the coupled
+  // B^T M B) is factored once with KLU2 and solved in every step, as CentralDifferenceSolver does.
   pb->minv = inverseMassDiagonal(*pb->model);
-  if (is_null(pb->minv)) {
-    pb->note = "mass not diagonal";
-    return pb;
-  }
   const int k = static_cast<int>(kind);
+  const auto massInverseOf = [](const Thyra::ModelEvaluator<double>& model) {
+    Teuchos::ParameterList klu2("Stratimikos");
+    klu2.set("Linear Solver Type", std::string("Amesos2"));
+    return std::make_shared<const grainbridge::solvers::MassMatrixInverse>(
+        model, model.getNominalValues(), grainbridge::solvers::createLinearSolveFactory(klu2, 1));
+  };
   if (g_dt[k] == 0.0) {
     const auto small = buildModel(kind, 999);
-    const grainbridge::solvers::MassMatrixInverse mi(*small, small->getNominalValues(), Teuchos::null);
-    g_dt[k] = 0.5 * grainbridge::solvers::criticalTimeStep(*small, small->getNominalValues(), *mi.diagonal());
-    std::fprintf(stderr, "%s: explicit time step dt = %.6e s (half the critical step at 999 dofs)\n",
-                 kindName(kind), g_dt[k]);
+    const auto mi = massInverseOf(*small);
+    g_dt[k] = 0.5 * grainbridge::solvers::criticalTimeStep(*small, small->getNominalValues(), *mi);
+    std::fprintf(stderr, "%s: explicit time step dt = %.6e s (half the critical step at 999 dofs, %s mass)\n",
+                 kindName(kind), g_dt[k], mi->isDiagonal() ? "diagonal" : "non-diagonal");
   }
-  pb->stepper = std::make_unique<ExplicitStepper>(pb->model, *pb->minv, g_dt[k]);
+  if (nonnull(pb->minv))
+    pb->stepper = std::make_unique<ExplicitStepper>(pb->model, *pb->minv, g_dt[k]);
+  else
+    pb->stepper = std::make_unique<ExplicitStepper>(pb->model, massInverseOf(*pb->model), g_dt[k]);
   Thyra::copy(*pb->xState, pb->stepper->x.ptr());
   pb->stepper->accelerate();
   return pb;
@@ -287,12 +294,6 @@ void BM_Residual(benchmark::State& state, Kind kind) {
 void BM_ExplicitStep(benchmark::State& state, Kind kind) {
   Problem& pb = problem(kind, state.range(0));
   if (skipUnbuilt(state, pb)) return;
-  if (!pb.stepper) {
-    state.SkipWithError("skipped: the mass of this model is not diagonal (no explicit step)");
-    for (auto _ : state) {
-    }
-    return;
-  }
   for (auto _ : state) {
     pb.stepper->step();
     benchmark::ClobberMemory();
@@ -373,13 +374,10 @@ int main(int argc, char** argv) {
                                            std::string("Belos")),
               benchmark::RegisterBenchmark((prefix + "NewtonSolve/KLU2").c_str(), BM_NewtonSolve, kind,
                                            std::string("KLU2"))};
-          // A family whose runs all skip must not ask for a complexity fit (Benchmark 1.7.1
-          // crashes on it): the explicit step is fitted only if the mass is diagonal (999 dofs).
-          const bool diagonalMass = nonnull(inverseMassDiagonal(*buildModel(kind, 999)));
           for (auto* b : family) {
             for (long long n : sizes) b->Arg(n);
             b->Unit(benchmark::kMicrosecond);
-            if (diagonalMass || b != family[1]) b->Complexity(benchmark::oN);
+            b->Complexity(benchmark::oN);
           }
         }
       },
