@@ -8,6 +8,7 @@ Run from the repository root:  /usr/bin/python3 tests/driver/extreme_scenes/make
 """
 import math
 import os
+import re
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 E_QUARTZ, NU_QUARTZ, RHO_QUARTZ = 2.9e10, 0.25, 2650.0
@@ -272,6 +273,50 @@ def coupled_critical_step(fraction, mass="Lumped"):
             f.write("\n".join(lines) + "\n")
 
 
+def coupled_bridging_critical_step(fraction):
+    """Central differences on the seed's Bridging Scale coupling (input/coupled_axial_pulse_bridging_scale.xml:
+    Hertz-Mindlin chain, ghosts inside elements, so the coupled mass B^T M B is not diagonal) at a
+    fraction of the critical step computed from that mass and the coupled stiffness, the pulse in x
+    and y (an axial pulse alone never excites the highest, transverse, modes). 0.99 must stay
+    bounded over ~10000 steps; at 1.01 the highest mode grows until a glued bond separates, within
+    ~100 steps, and the run stops there with the steps before written."""
+    template = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(HERE))), "input",
+                            "coupled_axial_pulse_bridging_scale.xml")
+    text = open(template).read()
+    allow = '<Parameter name="Allow Unstable Time Step" type="bool" value="true"/>' if fraction > 1 else ""
+    for old, new in [
+            ('<Parameter name="Solver Type" type="string" value="Newmark"/>',
+             '<Parameter name="Solver Type" type="string" value="Central Difference"/>'),
+            ('<ParameterList name="Newmark">', '<ParameterList name="Central Difference">' + allow),
+            ('<Parameter name="Final Time" type="double" value="2.0e-5"/>',
+             '<Parameter name="Final Time" type="double" value="4.0e-4"/>'),
+            ('<Parameter name="Time Step" type="double" value="1.0e-7"/>',
+             f'<Parameter name="Critical Step Fraction" type="double" value="{fraction!r}"/>'),
+            ('<Parameter name="Components" type="Array(string)" value="{x}"/>',
+             '<Parameter name="Components" type="Array(string)" value="{x, y}"/>')]:
+        assert text.count(old) == 1, old
+        text = text.replace(old, new)
+    body = text[text.index("<ParameterList name=\"grainbridge\">"):]
+    body = re.sub(r"[ \t]*<!--.*?-->", "", body, flags=re.S)  # the template's comments speak of Newmark
+    body = re.sub(r'(<Parameter name="Title" type="string" value=")[^"]*"',
+                  r'\g<1>Extreme: %g of the coupled critical step, Bridging Scale with ghosts inside elements"' % fraction,
+                  body, count=1)
+    body = body.replace('<Parameter name="Energy Plot" type="bool" value="true"/>',
+                        '<Parameter name="Interval" type="int" value="1000"/>\n    '
+                        '<Parameter name="Plot" type="bool" value="false"/>')
+    doc = coupled_bridging_critical_step.__doc__.strip()
+    if fraction < 1:
+        head = [f"<!-- Stability at the extremes (issue 6), written by make_extreme_scenes.py: {doc} -->",
+                "<!-- check: max_relative_energy_error < 50 -->"]
+        path = os.path.join(HERE, "coupled_critical_step_bridging_scale_099.xml")
+    else:
+        head = [f"<!-- Written by tests/driver/extreme_scenes/make_extreme_scenes.py. {doc} -->",
+                "<!-- expect: in step -->", "<!-- expect: has separated -->"]
+        path = os.path.join(os.path.dirname(HERE), "stopping_scenes", "coupled_critical_step_bridging_scale_101.xml")
+    with open(path, "w") as f:
+        f.write("\n".join(head) + "\n" + body)
+
+
 def coupled_layout(name, desc, overrides, checks=None, doc=None, template="coupled_axial_bridging_scale.xml"):
     """A degenerate overlap layout of input/coupled_axial_bridging_scale.xml (Homogenized Bridging
     Scale, axial end force): the coupled bar is one uniform bar of EA = k_n d, so u(x) = F x / (k_n d)
@@ -382,3 +427,5 @@ if __name__ == "__main__":
     coupled_critical_step(1.01)
     coupled_critical_step(0.99, "Consistent")
     coupled_critical_step(1.01, "Consistent")
+    coupled_bridging_critical_step(0.99)
+    coupled_bridging_critical_step(1.01)
