@@ -102,7 +102,6 @@ struct Problem {
   Kind kind;
   long long nominalDofs = 0, dofs = 0;  // requested N; dimension of x (free dofs, multipliers)
   RCP<Thyra::ModelEvaluator<double>> model;
-  RCP<ThyraVector> minv;                // null: the mass is not diagonal
   RCP<ThyraVector> xState, zero, f, rhs;
   std::unique_ptr<ExplicitStepper> stepper;
   std::string note;  // why a part is missing
@@ -168,16 +167,13 @@ RCP<Thyra::ModelEvaluator<double>> buildModel(Kind kind, long long nDofs) {
   return Teuchos::rcp(new grainbridge::coupling::CoupledModelEvaluator(de, fe, coupling, comm));
 }
 
-/// The inverse mass diagonal, or null when the mass is not diagonal.
-RCP<ThyraVector> inverseMassDiagonal(const Thyra::ModelEvaluator<double>& model) {
-  try {
-    const grainbridge::solvers::MassMatrixInverse massInverse(model, model.getNominalValues(), Teuchos::null);
-    auto minv = Thyra::createMember(model.get_x_space());
-    Thyra::reciprocal(*massInverse.diagonal(), minv.ptr());
-    return minv;
-  } catch (const std::logic_error&) {
-    return Teuchos::null;  // MassMatrixInverse needs a linear solver: M is not diagonal
-  }
+/// M^-1 of the model: a diagonal mass inverted entry by entry, any other (the coupled B^T M B)
+/// factored once with KLU2, as CentralDifferenceSolver does with the scene's solver.
+std::shared_ptr<const grainbridge::solvers::MassMatrixInverse> massInverseOf(const Thyra::ModelEvaluator<double>& model) {
+  Teuchos::ParameterList klu2("Stratimikos");
+  klu2.set("Linear Solver Type", std::string("Amesos2"));
+  return std::make_shared<const grainbridge::solvers::MassMatrixInverse>(
+      model, model.getNominalValues(), grainbridge::solvers::createLinearSolveFactory(klu2, 1));
 }
 
 /// A fixed non-zero state: x_i = 1e-9 sin(0.37 i + 0.1) (m or rad), so that f != 0.
@@ -218,16 +214,9 @@ std::unique_ptr<Problem> buildProblem(Kind kind, long long nDofs) {
     pb->model->evalModel(in, out);
     Thyra::V_StV(pb->rhs.ptr(), -1.0, *pb->f);
   }
-  // The explicit step: a diagonal mass is inverted entry by entry; any other (the coupled
-  // B^T M B) is factored once with KLU2 and solved in every step, as CentralDifferenceSolver does.
-  pb->minv = inverseMassDiagonal(*pb->model);
+  // The explicit step: with the diagonal of M^-1 when the mass is diagonal, else one solve with
+  // the factored mass per step.
   const int k = static_cast<int>(kind);
-  const auto massInverseOf = [](const Thyra::ModelEvaluator<double>& model) {
-    Teuchos::ParameterList klu2("Stratimikos");
-    klu2.set("Linear Solver Type", std::string("Amesos2"));
-    return std::make_shared<const grainbridge::solvers::MassMatrixInverse>(
-        model, model.getNominalValues(), grainbridge::solvers::createLinearSolveFactory(klu2, 1));
-  };
   if (g_dt[k] == 0.0) {
     const auto small = buildModel(kind, 999);
     const auto mi = massInverseOf(*small);
@@ -235,10 +224,11 @@ std::unique_ptr<Problem> buildProblem(Kind kind, long long nDofs) {
     std::fprintf(stderr, "%s: explicit time step dt = %.6e s (half the critical step at 999 dofs, %s mass)\n",
                  kindName(kind), g_dt[k], mi->isDiagonal() ? "diagonal" : "non-diagonal");
   }
-  if (nonnull(pb->minv))
-    pb->stepper = std::make_unique<ExplicitStepper>(pb->model, *pb->minv, g_dt[k]);
+  const auto mass = massInverseOf(*pb->model);
+  if (mass->isDiagonal())
+    pb->stepper = std::make_unique<ExplicitStepper>(pb->model, *mass->inverseDiagonal(), g_dt[k]);
   else
-    pb->stepper = std::make_unique<ExplicitStepper>(pb->model, massInverseOf(*pb->model), g_dt[k]);
+    pb->stepper = std::make_unique<ExplicitStepper>(pb->model, mass, g_dt[k]);
   Thyra::copy(*pb->xState, pb->stepper->x.ptr());
   pb->stepper->accelerate();
   return pb;

@@ -71,9 +71,7 @@ struct ModelEvaluatorPath {
         std::fprintf(stderr, "bench_dem_explicit_step: the DE chain mass is not diagonal\n");
         std::abort();
       }
-      auto minv = Thyra::createMember(model->get_x_space());
-      Thyra::reciprocal(*massInverse.diagonal(), minv.ptr());
-      stepper = std::make_unique<ExplicitStepper>(model, *minv, timeStep);
+      stepper = std::make_unique<ExplicitStepper>(model, *massInverse.inverseDiagonal(), timeStep);
     }
     {
       const auto& split = model->dofSplit();

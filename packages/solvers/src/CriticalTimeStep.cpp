@@ -148,9 +148,8 @@ double maxSquaredFrequency(const Thyra::ModelEvaluator<double>& model,
                            const Thyra::ModelEvaluatorBase::InArgs<double>& point, const MassMatrixInverse& Minv) {
   if (Minv.isDiagonal()) return maxSquaredFrequency(model, point, *Minv.diagonal());
   auto Kop = evaluateW(model, point, 0.0, 1.0, 0.0);  // W = K
-  auto Mop = evaluateW(model, point, 0.0, 0.0, 1.0);  // W = M
   auto K = Teuchos::rcp_dynamic_cast<const CrsMatrix>(Extract::getConstTpetraOperator(Kop), true);
-  auto M = Teuchos::rcp_dynamic_cast<const CrsMatrix>(Extract::getConstTpetraOperator(Mop), true);
+  auto M = Teuchos::rcp_dynamic_cast<const CrsMatrix>(Extract::getConstTpetraOperator(Minv.mass()), true);
   if (K->getRowMap()->getGlobalNumElements() <= kDenseLimit) return denseLargestEigenvalue(*K, M.get());
   return krylovLargestEigenvalue(rcp(new MassInverseTimesStiffness(K, Minv, model.get_x_space())), M);
 }

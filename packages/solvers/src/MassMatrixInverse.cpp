@@ -76,6 +76,7 @@ MassMatrixInverse::MassMatrixInverse(
   }
   TEUCHOS_TEST_FOR_EXCEPTION(is_null(lowsFactory), std::logic_error,
                              "MassMatrixInverse: a non-diagonal mass needs a linear solver");
+  mass_ = Mop;  // kept anyway by its factorization
   lows_ = Thyra::linearOpWithSolve<double>(*lowsFactory, Mop);
 }
 

@@ -23,10 +23,14 @@ class MassMatrixInverse {
   /// a = M^-1 r
   void apply(const Thyra::VectorBase<double>& r, Thyra::VectorBase<double>& a) const;
   bool isDiagonal() const { return nonnull(diagonal_); }
-  /// The diagonal of M (null unless isDiagonal()).
+  /// The diagonal of M and its reciprocal (null unless isDiagonal()).
   Teuchos::RCP<const Thyra::VectorBase<double>> diagonal() const { return diagonal_; }
+  Teuchos::RCP<const Thyra::VectorBase<double>> inverseDiagonal() const { return inverseDiagonal_; }
+  /// M itself, as evaluated at construction (null if isDiagonal(): the diagonal says it all).
+  const Teuchos::RCP<const Thyra::LinearOpBase<double>>& mass() const { return mass_; }
 
  private:
+  Teuchos::RCP<const Thyra::LinearOpBase<double>> mass_;
   Teuchos::RCP<Thyra::VectorBase<double>> diagonal_, inverseDiagonal_;
   Teuchos::RCP<Thyra::LinearOpWithSolveBase<double>> lows_;
 };
