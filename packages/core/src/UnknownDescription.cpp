@@ -1,7 +1,5 @@
 #include "grainbridge/core/UnknownDescription.hpp"
 
-#include <vector>
-
 #include <Teuchos_CommHelpers.hpp>
 
 namespace grainbridge {
@@ -18,10 +16,9 @@ std::string describeUnknown(const Teuchos::Comm<int>& comm, const UnknownDescrip
   std::string text = comm.getRank() == owner ? model->describeOwnedUnknown(xGid) + " (" + fallback + ")" : "";
   int length = static_cast<int>(text.size());
   Teuchos::broadcast<int, int>(comm, owner, Teuchos::outArg(length));
-  std::vector<char> buffer(text.begin(), text.end());
-  buffer.resize(static_cast<size_t>(length));
-  if (length > 0) Teuchos::broadcast<int, char>(comm, owner, length, buffer.data());
-  return std::string(buffer.begin(), buffer.end());
+  text.resize(static_cast<size_t>(length));
+  if (length > 0) Teuchos::broadcast<int, char>(comm, owner, length, text.data());
+  return text;
 }
 
 }  // namespace grainbridge
