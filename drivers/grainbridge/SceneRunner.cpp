@@ -454,6 +454,7 @@ int SceneRunner::main(int argc, char** argv) {
     }
     if (st.timeStep > 0) summary.set("time_step", st.timeStep);
     if (st.criticalTimeStep > 0) summary.set("critical_time_step", st.criticalTimeStep);
+    if (!st.criticalStepMethod.empty()) summary.set("critical_step_method", st.criticalStepMethod);
     summary.set("final_time", st.finalTime);
     if (!st.lastResidualHistory.empty()) summary.set("last_residual_history", st.lastResidualHistory);
   }
@@ -512,8 +513,8 @@ int SceneRunner::main(int argc, char** argv) {
       if (st.newtonIterations) os << ", " << st.newtonIterations << " Newton iterations";
       if (st.partitionedIterations) os << ", " << st.partitionedIterations << " block iterations";
       if (st.criticalTimeStep > 0)
-        os << "\n  critical time step " << std::setprecision(6) << st.criticalTimeStep
-           << " s, time step " << st.timeStep << " s";
+        os << "\n  critical time step " << std::setprecision(6) << st.criticalTimeStep << " s ("
+           << st.criticalStepMethod << "), time step " << st.timeStep << " s";
     }
     os << "\n  energy  |T + U - W_ext - E_0| / max(T + U) = " << std::setprecision(3) << energyError << "\n"
        << "  outputs " << outDir << "/{" << tables << ", energy.csv, summary.json}\n";

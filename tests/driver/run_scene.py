@@ -4,6 +4,8 @@
   run_scene.py EXE SCENE OUTDIR            the scene runs (exit 0) and writes complete outputs, and
                                            every '<!-- check: KEY < VALUE -->' of the scene holds
                                            for summary.json (a physics expectation of the scene),
+                                           every '<!-- check: KEY = VALUE within REL -->' and
+                                           '<!-- check: KEY is TEXT -->' too,
                                            every '<!-- check: FILE id=ID COLUMN = VALUE within REL -->'
                                            for the last step of FILE (|got - VALUE| <= REL |VALUE|;
                                            ID < 0 counts from the last point)
@@ -193,6 +195,18 @@ def main():
                 print(f"  check {key} = {value} < {bound}")
                 if not value < float(bound):
                     fail(f"{key} = {value} is not below {bound}")
+            f.seek(0)
+            text = f.read()
+            for key, expected, rel in re.findall(
+                    r"<!--\s*check:\s*(\w+)\s*=\s*([0-9.eE+-]+)\s+within\s+([0-9.eE+-]+)\s*-->", text):
+                value = summary[key]
+                print(f"  check {key} = {value!r}, expected {expected} within {rel}")
+                if not abs(value - float(expected)) <= float(rel) * abs(float(expected)):
+                    fail(f"{key} = {value!r}, expected {expected} within {rel} relative")
+            for key, expected in re.findall(r"<!--\s*check:\s*(\w+)\s+is\s+(.*?)\s*-->", text):
+                print(f"  check {key} = {summary.get(key)!r}, expected {expected!r}")
+                if summary.get(key) != expected:
+                    fail(f"{key} = {summary.get(key)!r}, expected {expected!r}")
             f.seek(0)
             pattern = r"<!--\s*check:\s*(\w+\.csv)\s+id=(-?\d+)\s+(\w+)\s*=\s*([0-9.eE+-]+)\s+within\s+([0-9.eE+-]+)\s*-->"
             for name, pid, column, expected, rel in re.findall(pattern, f.read()):

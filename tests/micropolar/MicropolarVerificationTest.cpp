@@ -341,5 +341,12 @@ TEST(MicropolarVerification, CriticalStepOfAConsistentMassIsThatOfThePencil) {
               << numFree(*model) << " free dofs): dt_crit = " << dt << " s, dense SYGV " << expected
               << " s, relative difference " << std::abs(dt / expected - 1.0) << "\n";
     EXPECT_NEAR(dt, expected, 1e-9 * expected) << elements << " elements";
+    // The O(N) Gershgorin bound (issue 16) bounds omega_max^2 from above, and so dt_crit from
+    // below, for this non-diagonal mass too (lambda_min of the scaled mass bounded by Gershgorin).
+    const double bound = solvers::maxSquaredFrequencyBound(*model, in, Minv);
+    const double wmax = *std::max_element(w.begin(), w.end());
+    std::cout << "[verification] consistent-mass cantilever, " << elements
+              << " elements: Gershgorin bound / omega_max^2 = " << bound / (wmax * wmax) << "\n";
+    EXPECT_GE(bound, wmax * wmax * (1 - 1e-12)) << elements << " elements";
   }
 }

@@ -199,6 +199,124 @@ TEST(CriticalTimeStep, MatchesTheSpectrumOfAFixedFreeSpringChain) {
   }
 }
 
+// The O(N) Gershgorin bound of omega_max^2 (issue 16): for the same fixed-free axial chain every
+// interior row of D^-1/2 K D^-1/2 sums to (k + 2k + k)/m, so the bound is the infinite chain's
+// 4 k/m (the transverse and rotation rows carry 1e-8 of it), above the exact top eigenvalue by
+// 1 - sin^2(...) = O(1/N^2). Checked at 30 free dofs (where Automatic takes the exact LAPACK
+// eigenvalue) and at 600 and 30000 (where Automatic takes the bound and Eigenvalue runs Anasazi).
+TEST(CriticalTimeStep, GershgorinBoundOfASpringChainIsFourKOverM) {
+  for (int N : {11, 201, 10001}) {
+    const double R = 5e-4, kn = 1e6;
+    auto de = test::chainList(N, "Linear", R);
+    de.sublist("Bond").set("Tangential Stiffness", 1e-8 * kn);
+    de.sublist("Bond").set("Bending Stiffness", 1e-16);
+    test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+    auto model = makeModel(de);
+    const double m = model->chain().mass(0), n = N - 1;
+    const double s = std::sin((2 * n - 1) * kPi / (2 * (2 * n + 1)));
+    const double exact = 4 * kn / m * s * s;
+    auto in = model->getNominalValues();
+    solvers::MassMatrixInverse Minv(*model, in, Teuchos::null);
+    const double bound = solvers::maxSquaredFrequencyBound(*model, in, Minv);
+    std::cout << "[verification] Gershgorin bound, " << N << " particles: bound / (4 k/m) - 1 = "
+              << bound / (4 * kn / m) - 1 << ", bound / exact - 1 = " << bound / exact - 1 << "\n";
+    // The transverse rows add at most 2.5e-8 k/m (k_t R^2 / (2/5 m R^2)): far below 4 k/m.
+    EXPECT_NEAR(bound, 4 * kn / m, 1e-7 * 4 * kn / m) << N;
+    EXPECT_GE(bound, exact * (1 - 1e-14)) << N;
+
+    using solvers::CriticalStepMethod;
+    const auto automatic = solvers::estimateCriticalTimeStep(*model, in, Minv, CriticalStepMethod::Automatic);
+    const auto bounded = solvers::estimateCriticalTimeStep(*model, in, Minv, CriticalStepMethod::Bound);
+    EXPECT_EQ(bounded.method, "Gershgorin bound");
+    EXPECT_FALSE(bounded.exact);
+    EXPECT_NEAR(bounded.timeStep, 2.0 / std::sqrt(bound), 1e-15 * bounded.timeStep);
+    if (N < 100) {
+      EXPECT_EQ(automatic.method, "LAPACK eigenvalue");
+      EXPECT_TRUE(automatic.exact);
+      EXPECT_NEAR(automatic.timeStep, 2.0 / std::sqrt(exact), 1e-12 * automatic.timeStep);
+    } else {
+      EXPECT_EQ(automatic.method, "Gershgorin bound");
+      EXPECT_EQ(automatic.timeStep, bounded.timeStep);
+    }
+    if (N == 201) {  // Anasazi converges here (its budget is what a 10001-chain's top cluster exceeds)
+      const auto eig = solvers::estimateCriticalTimeStep(*model, in, Minv, CriticalStepMethod::Eigenvalue);
+      EXPECT_EQ(eig.method, "Anasazi eigenvalue");
+      EXPECT_NEAR(eig.timeStep, 2.0 / std::sqrt(exact), 1e-8 * eig.timeStep);
+    }
+  }
+}
+
+// The bound holds wherever the spectrum is not known in closed form: Hertz-Mindlin bonds between
+// particles of radii varying by a factor 4 (every bond and mass different), against the exact
+// eigenvalue, and the lower bound it gives for dt never exceeds the true limit.
+TEST(CriticalTimeStep, GershgorinBoundIsAboveTheTopEigenvalueOfAHeterogeneousChain) {
+  for (int N : {11, 61}) {  // 30 and 180 free dofs: the exact eigenvalue is LAPACK's
+    auto de = test::chainList(N, "Hertz-Mindlin");
+    Teuchos::Array<double> radii(N);
+    for (int i = 0; i < N; ++i) radii[i] = 2.5e-4 * (1.0 + 3.0 * (0.5 + 0.5 * std::sin(1.7 * i)));
+    de.set("Radii", radii);
+    test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+    auto model = makeModel(de);
+    auto in = model->getNominalValues();
+    solvers::MassMatrixInverse Minv(*model, in, Teuchos::null);
+    const double exact = solvers::maxSquaredFrequency(*model, in, *Minv.diagonal());
+    const double bound = solvers::maxSquaredFrequencyBound(*model, in, Minv);
+    std::cout << "[verification] Gershgorin bound, heterogeneous Hertz chain of " << N
+              << " particles: bound / exact = " << bound / exact << "\n";
+    EXPECT_GE(bound, exact * (1 - 1e-14)) << N;
+  }
+}
+
+// Issue 16: a given Time Step is checked against the estimate unless Check Time Step is false,
+// and then nothing is estimated at all; a step above the bound is refused naming the way out.
+TEST(CentralDifferenceSolver, EstimatesTheCriticalStepOnlyWhenItIsNeeded) {
+  // The axial chain of GershgorinBoundOfASpringChainIsFourKOverM: exact dt_crit = bound / s with
+  // s = sin(399 pi / 802) = 1 - 6.9e-5.
+  auto de = test::chainList(201, "Linear", 5e-4);
+  de.sublist("Bond").set("Tangential Stiffness", 1e-2);
+  de.sublist("Bond").set("Bending Stiffness", 1e-16);
+  test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+  auto model = makeModel(de);
+  auto in = model->getNominalValues();
+  solvers::MassMatrixInverse Minv(*model, in, Teuchos::null);
+  const double bound = 2.0 / std::sqrt(solvers::maxSquaredFrequencyBound(*model, in, Minv));
+  Teuchos::ParameterList piro("Piro");
+  piro.set("Solver Type", "Central Difference");
+  auto& cd = piro.sublist("Central Difference");
+  cd.set("Final Time", 10 * 0.5 * bound);
+  solvers::SolverStatistics st;
+  solve(model, piro, &st);
+  EXPECT_EQ(st.criticalStepMethod, "Gershgorin bound");
+  EXPECT_NEAR(st.criticalTimeStep, bound, 1e-15 * bound);
+  EXPECT_NEAR(st.timeStep, 0.5 * bound, 1e-12 * bound);
+
+  // Above the bound: refused, naming the Eigenvalue estimate. (The window holds 4 such steps less
+  // a hair, so the step is not shrunk below the bound to fit it.)
+  cd.set("Time Step", 1.00003 * bound);
+  cd.set("Final Time", 4 * 1.00003 * bound * (1 - 1e-9));
+  try {
+    solve(model, piro);
+    FAIL() << "a step above the bound must be refused";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("Gershgorin bound"), std::string::npos) << what;
+    EXPECT_NE(what.find("\"Critical Step Estimate\" to Eigenvalue"), std::string::npos) << what;
+  }
+  cd.set("Critical Step Estimate", "Eigenvalue");  // the exact limit is 1.000069 x the bound
+  solve(model, piro, &st);
+  EXPECT_EQ(st.criticalStepMethod, "Anasazi eigenvalue");
+  EXPECT_GT(st.criticalTimeStep, 1.00003 * bound);
+
+  cd.set("Critical Step Estimate", "Automatic");
+  cd.set("Time Step", 0.5 * bound);
+  cd.set("Final Time", 10 * 0.5 * bound);
+  cd.set("Check Time Step", false);
+  solve(model, piro, &st);
+  EXPECT_EQ(st.criticalTimeStep, 0.0);
+  EXPECT_EQ(st.criticalStepMethod.rfind("not computed", 0), 0u) << st.criticalStepMethod;
+  EXPECT_EQ(st.steps, 10);
+}
+
 TEST(CentralDifferenceSolver, ConservesItsDiscreteEnergyOver10000Steps) {
   for (const std::string law : {"Linear", "Hertz-Mindlin"}) {
     auto de = test::chainList(11, law, 5e-4);

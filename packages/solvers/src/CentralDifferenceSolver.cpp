@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include <Teuchos_StandardParameterEntryValidators.hpp>
 #include <Thyra_VectorStdOps.hpp>
 
 #include "grainbridge/core/Errors.hpp"
@@ -21,6 +22,18 @@ Teuchos::RCP<const Teuchos::ParameterList> CentralDifferenceSolver::getValidPara
   valid->set("Time Step", 0.0,
              "dt in s; 0 means Critical Step Fraction * dt_crit. Shrunk to fit t_end exactly");
   valid->set("Critical Step Fraction", 0.5, "dt / dt_crit when Time Step is 0 (> 0)");
+  Teuchos::setStringToIntegralParameter<CriticalStepMethod>(
+      "Critical Step Estimate", "Automatic",
+      "How dt_crit is obtained: Automatic (the exact eigenvalue, LAPACK, up to 400 free dofs; above "
+      "that the O(N) Gershgorin lower bound of dt_crit), Eigenvalue (exact at any size: Anasazi above "
+      "400 dofs, the bound if it does not converge) or Gershgorin Bound (the bound at any size)",
+      Teuchos::tuple<std::string>("Automatic", "Eigenvalue", "Gershgorin Bound"),
+      Teuchos::tuple<CriticalStepMethod>(CriticalStepMethod::Automatic, CriticalStepMethod::Eigenvalue,
+                                         CriticalStepMethod::Bound),
+      valid.get());
+  valid->set("Check Time Step", true,
+             "With a given Time Step: estimate dt_crit anyway and refuse dt > dt_crit; false skips the "
+             "estimate (nothing is computed before the first step)");
   valid->set("Allow Unstable Time Step", false,
              "Run even if dt > dt_crit (the run then stops at the first non-finite state)");
   return valid;
@@ -56,17 +69,33 @@ void CentralDifferenceSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
   // with ghosts inside elements) is factored once and solved in every step, and the critical step
   // is that of the pencil (K, M).
   MassMatrixInverse Minv(*model_, in, lows_);
-  stats_.criticalTimeStep = criticalTimeStep(*model_, in, Minv);
   const double dtUser = params_.get<double>("Time Step");
-  double dt = dtUser > 0.0 ? dtUser : params_.get<double>("Critical Step Fraction") * stats_.criticalTimeStep;
+  // A given step is checked unless the scene says not to; only then is nothing estimated.
+  const bool estimate = dtUser == 0.0 || params_.get<bool>("Check Time Step");
+  CriticalStepEstimate crit;
+  if (estimate) {
+    const auto methods = Teuchos::rcp_dynamic_cast<
+        const Teuchos::StringToIntegralParameterEntryValidator<CriticalStepMethod>>(
+        getValidParameters()->getEntry("Critical Step Estimate").validator(), true);
+    crit = estimateCriticalTimeStep(
+        *model_, in, Minv, methods->getIntegralValue(params_.get<std::string>("Critical Step Estimate")));
+    stats_.criticalTimeStep = crit.timeStep;
+    stats_.criticalStepMethod = crit.method;
+  } else {
+    stats_.criticalStepMethod = "not computed (Time Step given, Check Time Step = false)";
+  }
+  double dt = dtUser > 0.0 ? dtUser : params_.get<double>("Critical Step Fraction") * crit.timeStep;
   if (!std::isfinite(dt)) dt = t1 - t0;
   const long long n = stepsToReach(t0, t1, dt, dt);
-  if (dt > stats_.criticalTimeStep && !params_.get<bool>("Allow Unstable Time Step")) {
+  if (estimate && dt > crit.timeStep && !params_.get<bool>("Allow Unstable Time Step")) {
     std::ostringstream os;
-    os << "time step dt = " << dt << " s exceeds the critical step dt_crit = "
-       << stats_.criticalTimeStep << " s of " << stats_.solver
-       << " (ratio " << dt / stats_.criticalTimeStep << "): allowed (0, " << stats_.criticalTimeStep
-       << "]; set \"Allow Unstable Time Step\" to run anyway";
+    os << "time step dt = " << dt << " s exceeds the critical step dt_crit = " << crit.timeStep << " s of "
+       << stats_.solver << " (" << crit.method << "; ratio " << dt / crit.timeStep << "): allowed (0, "
+       << crit.timeStep << "]; ";
+    if (!crit.exact)
+      os << "the bound is a guaranteed lower bound of dt_crit, the exact limit may be larger: set "
+            "\"Critical Step Estimate\" to Eigenvalue to compute it, ";
+    os << "set \"Allow Unstable Time Step\" to run anyway";
     throw InputError(os.str());
   }
   if (n > params_.get<int>("Maximum Steps")) {

@@ -1,5 +1,6 @@
 #include "grainbridge/solvers/CriticalTimeStep.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -94,6 +95,11 @@ class MassInverseTimesStiffness : public Operator {
   RCP<const Thyra::VectorSpaceBase<double>> space_;
 };
 
+/// Anasazi's restarts before it gives up. Each restart is 40 operator applications, so the budget
+/// is 8000 applications: a spectrum whose top is so clustered that this does not suffice (a long
+/// uniform chain) is the case the bound serves, and there it is tight.
+constexpr int kMaximumRestarts = 200;
+
 double krylovLargestEigenvalue(const RCP<const Operator>& A, const RCP<const Operator>& M = Teuchos::null) {
   using MV = MultiVector;
   auto x0 = rcp(new MV(A->getDomainMap(), 1));
@@ -112,7 +118,7 @@ double krylovLargestEigenvalue(const RCP<const Operator>& A, const RCP<const Ope
   pl.set("Which", "LM");
   pl.set("Block Size", 1);
   pl.set("Num Blocks", 40);
-  pl.set("Maximum Restarts", 2000);
+  pl.set("Maximum Restarts", kMaximumRestarts);
   pl.set("Convergence Tolerance", 1.0e-10);
   pl.set("Verbosity", static_cast<int>(Anasazi::Errors));
   Anasazi::BlockKrylovSchurSolMgr<double, MV, Operator> solver(problem, pl);
@@ -121,7 +127,76 @@ double krylovLargestEigenvalue(const RCP<const Operator>& A, const RCP<const Ope
   return problem->getSolution().Evals[0].realpart;
 }
 
+/// max_i s_i sum_j |A_ij| s_j over all rows of \p A (skipping the diagonal when \p offDiagonal),
+/// s given on A's row map (= its domain map: A is square on the free dofs). One import of s to
+/// the column map, one pass over the entries, one reduction.
+double maxScaledRowSum(const CrsMatrix& A, const Vector& s, bool offDiagonal) {
+  Vector sCol(A.getColMap());
+  const auto importer = A.getGraph()->getImporter();
+  if (is_null(importer))
+    sCol.assign(s);  // the column map is the domain map
+  else
+    sCol.doImport(s, *importer, Tpetra::INSERT);
+  const auto& rowMap = *A.getRowMap();
+  const auto& colMap = *A.getColMap();
+  auto sr = s.getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto sc = sCol.getLocalViewHost(Tpetra::Access::ReadOnly);
+  double local = 0.0;
+  for (LO r = 0; r < static_cast<LO>(rowMap.getNodeNumElements()); ++r) {
+    typename CrsMatrix::local_inds_host_view_type cols;
+    typename CrsMatrix::values_host_view_type vals;
+    A.getLocalRowView(r, cols, vals);
+    const GO row = rowMap.getGlobalElement(r);
+    double sum = 0.0;
+    for (size_t k = 0; k < cols.extent(0); ++k)
+      if (!offDiagonal || colMap.getGlobalElement(cols(k)) != row) sum += std::abs(vals(k)) * sc(cols(k), 0);
+    local = std::max(local, sum * sr(r, 0));
+  }
+  double global = 0.0;
+  Teuchos::reduceAll<int, double>(*rowMap.getComm(), Teuchos::REDUCE_MAX, local, Teuchos::outArg(global));
+  return global;
+}
+
+/// s = D^-1/2 for a positive diagonal D; false (on every rank) if some entry is not positive.
+bool inverseSquareRoot(const Vector& d, Vector& s) {
+  int bad = 0, anyBad = 0;
+  {
+    auto dv = d.getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto sv = s.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t i = 0; i < dv.extent(0); ++i) {
+      bad |= !(dv(i, 0) > 0.0);
+      sv(i, 0) = bad ? 0.0 : 1.0 / std::sqrt(dv(i, 0));
+    }
+  }
+  Teuchos::reduceAll<int, int>(*d.getMap()->getComm(), Teuchos::REDUCE_MAX, bad, Teuchos::outArg(anyBad));
+  return anyBad == 0;
+}
+
+bool isDense(const Thyra::ModelEvaluator<double>& model) {
+  return static_cast<Tpetra::global_size_t>(model.get_x_space()->dim()) <= kDenseLimit;
+}
+
 }  // namespace
+
+double maxSquaredFrequencyBound(const Thyra::ModelEvaluator<double>& model,
+                                const Thyra::ModelEvaluatorBase::InArgs<double>& point,
+                                const MassMatrixInverse& Minv) {
+  auto Kop = evaluateW(model, point, 0.0, 1.0, 0.0);  // W = K
+  auto K = Teuchos::rcp_dynamic_cast<const CrsMatrix>(Extract::getConstTpetraOperator(Kop), true);
+  RCP<const CrsMatrix> M;
+  Vector d(K->getRowMap()), s(K->getRowMap());
+  if (Minv.isDiagonal()) {
+    d.assign(*Extract::getConstTpetraVector(Minv.diagonal()));
+  } else {
+    M = Teuchos::rcp_dynamic_cast<const CrsMatrix>(Extract::getConstTpetraOperator(Minv.mass()), true);
+    M->getLocalDiagCopy(d);
+  }
+  if (!inverseSquareRoot(d, s)) return -1.0;  // a mass without a positive diagonal is not SPD
+  // mu = lambda_min(M^)'s Gershgorin lower bound: 1 for a diagonal mass.
+  const double mu = is_null(M) ? 1.0 : 1.0 - maxScaledRowSum(*M, s, true);
+  if (!(mu > 0.0)) return -1.0;
+  return maxScaledRowSum(*K, s, false) / mu;
+}
 
 double maxSquaredFrequency(const Thyra::ModelEvaluator<double>& model,
                            const Thyra::ModelEvaluatorBase::InArgs<double>& point,
@@ -131,17 +206,10 @@ double maxSquaredFrequency(const Thyra::ModelEvaluator<double>& model,
 
   const RCP<const Vector> d = Extract::getConstTpetraVector(Teuchos::rcpFromRef(massDiagonal));
   Vector s(d->getMap());
-  {
-    auto dv = d->getLocalViewHost(Tpetra::Access::ReadOnly);
-    auto sv = s.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (size_t i = 0; i < dv.extent(0); ++i) sv(i, 0) = 1.0 / std::sqrt(dv(i, 0));
-  }
+  if (!inverseSquareRoot(*d, s)) throw RunError("the mass matrix has a zero or negative diagonal entry");
   K->leftScale(s);
   K->rightScale(s);
-  const double lambda = K->getRowMap()->getGlobalNumElements() <= kDenseLimit
-                            ? denseLargestEigenvalue(*K)
-                            : krylovLargestEigenvalue(K);
-  return lambda;
+  return isDense(model) ? denseLargestEigenvalue(*K) : krylovLargestEigenvalue(K);
 }
 
 double maxSquaredFrequency(const Thyra::ModelEvaluator<double>& model,
@@ -150,7 +218,7 @@ double maxSquaredFrequency(const Thyra::ModelEvaluator<double>& model,
   auto Kop = evaluateW(model, point, 0.0, 1.0, 0.0);  // W = K
   auto K = Teuchos::rcp_dynamic_cast<const CrsMatrix>(Extract::getConstTpetraOperator(Kop), true);
   auto M = Teuchos::rcp_dynamic_cast<const CrsMatrix>(Extract::getConstTpetraOperator(Minv.mass()), true);
-  if (K->getRowMap()->getGlobalNumElements() <= kDenseLimit) return denseLargestEigenvalue(*K, M.get());
+  if (isDense(model)) return denseLargestEigenvalue(*K, M.get());
   return krylovLargestEigenvalue(rcp(new MassInverseTimesStiffness(K, Minv, model.get_x_space())), M);
 }
 
@@ -169,6 +237,39 @@ double criticalTimeStep(const Thyra::ModelEvaluator<double>& model,
 double criticalTimeStep(const Thyra::ModelEvaluator<double>& model,
                         const Thyra::ModelEvaluatorBase::InArgs<double>& point, const MassMatrixInverse& Minv) {
   return stepOf(maxSquaredFrequency(model, point, Minv));
+}
+
+CriticalStepEstimate estimateCriticalTimeStep(const Thyra::ModelEvaluator<double>& model,
+                                              const Thyra::ModelEvaluatorBase::InArgs<double>& point,
+                                              const MassMatrixInverse& Minv, CriticalStepMethod method) {
+  const bool dense = isDense(model);
+  if (dense && method != CriticalStepMethod::Bound)
+    return {stepOf(maxSquaredFrequency(model, point, Minv)), true, "LAPACK eigenvalue"};
+  std::string anasaziFailure;
+  if (method == CriticalStepMethod::Eigenvalue) {
+    try {
+      return {stepOf(maxSquaredFrequency(model, point, Minv)), true, "Anasazi eigenvalue"};
+    } catch (const RunError& e) {
+      anasaziFailure = e.what();  // falls back to the bound below
+    }
+  }
+  const double bound = maxSquaredFrequencyBound(model, point, Minv);
+  if (bound >= 0.0)
+    return {stepOf(bound), false,
+            anasaziFailure.empty() ? "Gershgorin bound" : "Gershgorin bound (Anasazi did not converge)"};
+  // The mass is too far from diagonal for the bound: only an eigenvalue can tell.
+  if (anasaziFailure.empty()) {
+    try {
+      return {stepOf(maxSquaredFrequency(model, point, Minv)), true,
+              std::string(dense ? "LAPACK" : "Anasazi") +
+                  " eigenvalue (no Gershgorin bound: the mass is not diagonally dominant)"};
+    } catch (const RunError& e) {
+      anasaziFailure = e.what();
+    }
+  }
+  throw RunError("the critical time step cannot be estimated: the mass matrix is not diagonally dominant "
+                 "enough for the Gershgorin bound and " + anasaziFailure +
+                 "; give \"Time Step\" with \"Check Time Step\" = false to run without it");
 }
 
 }  // namespace grainbridge::solvers

@@ -15,8 +15,9 @@ namespace grainbridge::solvers {
 /// Selected by Solver Type "Central Difference" or "Velocity Verlet" (Piro 13.2's
 /// VelocityVerletSolver cannot run: it casts its InvertMassMatrixDecorator to
 /// DefaultModelEvaluatorWithSolveFactory, which fails, see docs/solvers.md). The critical step
-/// dt_crit = 2/omega_max of the initial state is always computed; the run refuses
-/// dt > dt_crit unless "Allow Unstable Time Step" is set.
+/// dt_crit = 2/omega_max of the initial state is estimated (estimateCriticalTimeStep: exact up to
+/// 400 free dofs, an O(N) lower bound above) unless a Time Step is given with Check Time Step
+/// false; the run refuses dt > dt_crit unless "Allow Unstable Time Step" is set.
 class CentralDifferenceSolver : public PiroStyleSolver {
  public:
   CentralDifferenceSolver(Teuchos::ParameterList& params,

@@ -17,7 +17,8 @@ struct SolverStatistics {
   long long partitionedIterations = 0;    ///< PartitionedSolver: outer iterations, all steps
   long long maxPartitionedIterations = 0; ///< PartitionedSolver: outer iterations of any step
   double timeStep = 0.0;             ///< transient solvers: the step used
-  double criticalTimeStep = 0.0;     ///< explicit solvers: 2 / omega_max of the initial state
+  double criticalTimeStep = 0.0;     ///< explicit solvers: 2 / omega_max of the initial state, or its lower bound
+  std::string criticalStepMethod;    ///< explicit solvers: how criticalTimeStep was obtained (CriticalStepEstimate)
   double finalTime = 0.0;
   /// Residual norm ||f|| before and after every Newton iteration of the last solve
   /// (PartitionedSolver: at the start of the last load step and after each outer iteration).
