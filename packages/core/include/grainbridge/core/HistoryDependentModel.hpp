@@ -1,0 +1,26 @@
+#pragma once
+/// \file HistoryDependentModel.hpp
+/// \brief The trial / commit / restore contract between a model whose cells carry history
+/// variables and the time integrator (the pattern of Albany's and Peridigm's state managers).
+
+namespace grainbridge {
+
+/// \brief A model evaluator whose evaluations may change history variables (a bond that
+/// breaks, a tangential spring that slips).
+///
+/// Every evaluation works on the *trial* state, computed from the *committed* state of the last
+/// accepted step and the current unknowns, so a Newton iteration can evaluate as often as it
+/// likes. The integrator calls commitState() once a step is accepted (the trial state of the
+/// accepted solution becomes the committed one) and restoreState() when a step is rejected or
+/// retried (the trial state is discarded). A model without history does not implement this
+/// interface and pays nothing; the integrator finds it with a dynamic_cast.
+class HistoryDependentModel {
+ public:
+  virtual ~HistoryDependentModel() = default;
+  /// The trial state of the last evaluation becomes the committed state.
+  virtual void commitState() = 0;
+  /// The trial state is reset to the committed state.
+  virtual void restoreState() = 0;
+};
+
+}  // namespace grainbridge
