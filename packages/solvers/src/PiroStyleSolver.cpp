@@ -125,18 +125,6 @@ void PiroStyleSolver::recordNewtonStep(long long step, double t, const NewtonLog
   stats_.lastResidualHistory = log.history();
 }
 
-void addTimeWindowParameters(Teuchos::ParameterList& valid) {
-  valid.set("Initial Time", 0.0, "t_0 in s");
-  valid.set("Final Time", 1.0e-3, "t_end in s (> Initial Time)");
-  valid.set("Maximum Steps", 10000000, "Refuse runs that would need more steps (>= 1)");
-}
-
-void checkTimeWindow(const Teuchos::ParameterList& params) {
-  requireInRange(params, "Final Time", params.get<double>("Final Time"),
-                 params.get<double>("Initial Time"), std::numeric_limits<double>::max());
-  getIntInRange(params, "Maximum Steps", 1, std::numeric_limits<int>::max());
-}
-
 Teuchos::RCP<Thyra::LinearOpBase<double>> evaluateW(
     const Thyra::ModelEvaluator<double>& model, const MEB::InArgs<double>& point, double alpha,
     double beta, double xddCoeff) {
@@ -152,12 +140,5 @@ Teuchos::RCP<Thyra::LinearOpBase<double>> evaluateW(
   return W;
 }
 
-long long stepsToReach(double t0, double t1, double dt, double& fittedDt) {
-  const double span = t1 - t0;
-  long long n = static_cast<long long>(std::ceil(span / dt * (1.0 - 1.0e-12)));
-  if (n < 1) n = 1;
-  fittedDt = span / static_cast<double>(n);
-  return n;
-}
 
 }  // namespace grainbridge::solvers

@@ -1,33 +1,28 @@
 #include "grainbridge/solvers/SolverFactory.hpp"
 
 #include <Piro_SolverFactory.hpp>
-#include <Thyra_SpmdVectorSpaceBase.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
-#include "grainbridge/solvers/CentralDifferenceSolver.hpp"
 #include "grainbridge/solvers/LinearSolverFactory.hpp"
 #include "grainbridge/solvers/LoadSteppingSolver.hpp"
-#include "grainbridge/solvers/NewmarkSolver.hpp"
+#include "grainbridge/solvers/ModelCommunicator.hpp"
 #include "grainbridge/solvers/NewtonConvergenceTest.hpp"
+#include "grainbridge/solvers/StepperRegistry.hpp"
+#include "grainbridge/solvers/TransientSolver.hpp"
 
 namespace grainbridge::solvers {
 
-namespace {
-int numRanksOf(const Thyra::ModelEvaluator<double>& model) {
-  auto spmd = Teuchos::rcp_dynamic_cast<const Thyra::SpmdVectorSpaceBase<double>>(model.get_x_space());
-  return nonnull(spmd) ? spmd->getComm()->getSize() : 1;
-}
-}  // namespace
-
 Teuchos::RCP<const Teuchos::ParameterList> SolverFactory::getValidParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Piro"));
-  Teuchos::setStringToIntegralParameter<int>(
-      "Solver Type", "NOX", "Static (NOX) or transient solver",
-      Teuchos::tuple<std::string>("NOX", "Central Difference", "Velocity Verlet", "Newmark",
-                                  "Trapezoid Rule", "LOCA", "Rythmos"),
-      valid.get());
+  // Static load stepping (NOX), every registered stepper, and what goes to Piro unchanged.
+  Teuchos::Array<std::string> types(1, "NOX");
+  for (const auto& name : stepperRegistry().names()) types.push_back(name);
+  types.push_back("LOCA");
+  types.push_back("Rythmos");
+  Teuchos::setStringToIntegralParameter<int>("Solver Type", "NOX", "Static (NOX) or transient solver", types(),
+                                             valid.get());
   valid->sublist("NOX", false, "NOX parameters (passed to NOX)").disableRecursiveValidation();
   valid->sublist("LOCA", false, "LOCA parameters (passed to Piro)").disableRecursiveValidation();
   valid->sublist("Rythmos", false, "Rythmos parameters (passed to Piro)").disableRecursiveValidation();
@@ -35,16 +30,13 @@ Teuchos::RCP<const Teuchos::ParameterList> SolverFactory::getValidParameters() {
   valid->sublist("Newton", false, "Convergence test of every Newton solve")
       .setParameters(*NewtonConvergenceTest::getValidParameters());
   valid->sublist("Load Stepping").setParameters(*LoadSteppingSolver::getValidParameters());
-  valid->sublist("Central Difference").setParameters(*CentralDifferenceSolver::getValidParameters());
-  valid->sublist("Velocity Verlet").setParameters(*CentralDifferenceSolver::getValidParameters());
-  valid->sublist("Newmark").setParameters(*NewmarkSolver::getValidParameters());
-  valid->sublist("Trapezoid Rule").setParameters(*NewmarkSolver::getValidParameters());
+  for (const auto& name : stepperRegistry().names())
+    valid->sublist(name).setParameters(*stepperRegistry().at(name, "Piro->Solver Type").validParameters());
   return valid;
 }
 
 bool SolverFactory::isOwnSolver(const std::string& type) {
-  return type == "NOX" || type == "Central Difference" || type == "Velocity Verlet" ||
-         type == "Newmark" || type == "Trapezoid Rule";
+  return type == "NOX" || stepperRegistry().contains(type);
 }
 
 Teuchos::RCP<Thyra::ResponseOnlyModelEvaluatorBase<double>> SolverFactory::createSolver(
@@ -66,10 +58,8 @@ Teuchos::RCP<Thyra::ResponseOnlyModelEvaluatorBase<double>> SolverFactory::creat
   auto lows = createLinearSolveFactory(piro->sublist("Stratimikos"),
                                        numRanksOf(*model));
   if (type == "NOX") return Teuchos::rcp(new LoadSteppingSolver(piro, model, lows, observer));
-  if (type == "Central Difference" || type == "Velocity Verlet")
-    return Teuchos::rcp(new CentralDifferenceSolver(piro->sublist(type), model, lows, observer, type));
-  return Teuchos::rcp(new NewmarkSolver(piro->sublist(type), piro->sublist("NOX"), newton, model, lows,
-                                        observer, type));
+  return Teuchos::rcp(new TransientSolver(type, piro->sublist(type), piro->sublist("NOX"), newton, model, lows,
+                                          observer));
 }
 
 }  // namespace grainbridge::solvers

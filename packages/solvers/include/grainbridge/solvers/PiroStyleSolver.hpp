@@ -60,15 +60,6 @@ class PiroStyleSolver : public Thyra::ResponseOnlyModelEvaluatorBase<double> {
   Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override;
 };
 
-/// Number of steps of size <= dt from t0 to t1 (at least 1), and the step that fits exactly.
-long long stepsToReach(double t0, double t1, double dt, double& fittedDt);
-
-/// Adds the time window of a transient solver to its valid parameters: Initial Time, Final Time,
-/// Maximum Steps.
-void addTimeWindowParameters(Teuchos::ParameterList& valid);
-/// Validates the time window (Final Time > Initial Time, Maximum Steps >= 1), InputError otherwise.
-void checkTimeWindow(const Teuchos::ParameterList& params);
-
 /// W = alpha df/dx' + beta df/dx + xddCoeff df/dx'' of \p model at \p point, in a new W_op.
 Teuchos::RCP<Thyra::LinearOpBase<double>> evaluateW(
     const Thyra::ModelEvaluator<double>& model, const Thyra::ModelEvaluatorBase::InArgs<double>& point,

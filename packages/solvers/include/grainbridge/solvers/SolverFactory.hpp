@@ -11,8 +11,8 @@ namespace grainbridge::solvers {
 
 /// \brief Solver Types:
 ///  - "NOX": static load stepping, each step Piro::NOXSolver (LoadSteppingSolver);
-///  - "Central Difference", "Velocity Verlet": explicit (CentralDifferenceSolver);
-///  - "Newmark", "Trapezoid Rule": implicit (NewmarkSolver);
+///  - every name of the StepperRegistry ("Central Difference", "Velocity Verlet", "Newmark",
+///    "Trapezoid Rule", "Generalized Alpha"): TransientSolver, a Stepper run by the Integrator;
 ///  - anything else ("LOCA", "Rythmos"): handed to Piro::SolverFactory unchanged.
 /// The "Piro" list's sublists "Stratimikos" (linear solver) and "Newton" (convergence test)
 /// apply to every solver grainbridge builds.

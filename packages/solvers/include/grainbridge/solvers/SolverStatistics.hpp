@@ -16,6 +16,7 @@ struct SolverStatistics {
   long long maxNewtonIterations = 0; ///< of any single step
   long long partitionedIterations = 0;    ///< PartitionedSolver: outer iterations, all steps
   long long maxPartitionedIterations = 0; ///< PartitionedSolver: outer iterations of any step
+  long long retries = 0;             ///< transient solvers: failed steps retried as two halves
   double timeStep = 0.0;             ///< transient solvers: the step used
   double criticalTimeStep = 0.0;     ///< explicit solvers: 2 / omega_max of the initial state, or its lower bound
   std::string criticalStepMethod;    ///< explicit solvers: how criticalTimeStep was obtained (CriticalStepEstimate)

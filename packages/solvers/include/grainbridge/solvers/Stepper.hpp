@@ -1,0 +1,72 @@
+#pragma once
+/// \file Stepper.hpp
+/// \brief One time step of a second-order system M x'' + f_int(x, x') = f_ext(t), on Tempus'
+/// lines: the stepper knows one step; the Integrator owns the time window, step control,
+/// retries, observers and failure handling.
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Teuchos_ParameterList.hpp>
+#include <Thyra_LinearOpWithSolveFactoryBase.hpp>
+#include <Thyra_ModelEvaluator.hpp>
+
+#include "grainbridge/solvers/SolutionState.hpp"
+#include "grainbridge/solvers/SolverStatistics.hpp"
+
+namespace grainbridge::solvers {
+
+/// \brief What a stepper works with: the second-order model f(x'', x', x, t; p) (free rows of
+/// seed eqs. 2 / 20), its linear solver, the load factor, and the Newton settings of the scene.
+struct StepperContext {
+  Teuchos::RCP<Thyra::ModelEvaluator<double>> model;
+  Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> linearSolver;
+  Teuchos::RCP<const Thyra::VectorBase<double>> loadFactor;  ///< p0 of every evaluation
+  Teuchos::ParameterList nox;     ///< the scene's Piro -> NOX (implicit steppers)
+  Teuchos::ParameterList newton;  ///< the scene's Piro -> Newton (implicit steppers)
+  std::string name;               ///< the Solver Type, for messages
+};
+
+/// \brief The outcome of one step.
+struct StepResult {
+  bool converged = true;              ///< false: the integrator restores the state and retries
+  int newtonIterations = 0;           ///< implicit steppers
+  std::vector<double> residualHistory;  ///< ||f|| before and after each Newton iteration
+};
+
+/// \brief A one-step method for the second-order model of a StepperContext.
+///
+/// A new stepper is one file: a class deriving from Stepper, its valid parameters, and a
+/// register<Name>Stepper(StepperRegistry&) function listed once in StepperRegistry.cpp
+/// (docs/architecture.md, "How to add a stepper").
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+
+  /// Temporal order of accuracy of x (and x') for smooth solutions; the order tests check it.
+  virtual int order() const = 0;
+
+  /// Prepares the stepper (mass factorization, Newton solver) and makes \p state consistent:
+  /// x''_0 from M x''_0 = -f(x''= 0, x'_0, x_0, t_0).
+  virtual void initialize(const StepperContext& context, SolutionState& state) = 0;
+
+  /// The step to use before the time window is fitted, from the scene's "Time Step"
+  /// (\p requested, 0 when the stepper may choose). Default: \p requested.
+  virtual double proposeTimeStep(double requested, SolverStatistics& /*stats*/) { return requested; }
+  /// Refuses (InputError) a fitted step the stepper cannot take (an explicit step above its
+  /// stability limit). Default: every step is admissible.
+  virtual void checkTimeStep(double /*dt*/) const {}
+  /// May "Time Step" be 0, meaning that proposeTimeStep chooses it (explicit steppers)?
+  virtual bool choosesTimeStep() const { return false; }
+  /// Can takeStep fail (return converged = false)? Only then is "Maximum Retries" a parameter.
+  virtual bool canFail() const { return true; }
+
+  /// Advances \p state's x, x', x'' from t_n = state.t to \p tNext = t_n + dt in place (tNext is
+  /// the integrator's grid time, so that a step ends on the grid without round-off drift; the
+  /// integrator advances state.t and the step counter). A step that fails returns
+  /// converged = false; its state is then discarded by the integrator.
+  virtual StepResult takeStep(SolutionState& state, double dt, double tNext) = 0;
+};
+
+}  // namespace grainbridge::solvers

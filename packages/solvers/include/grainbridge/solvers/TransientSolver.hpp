@@ -1,0 +1,38 @@
+#pragma once
+/// \file TransientSolver.hpp
+/// \brief Piro-style transient solver: a registered Stepper run by the Integrator.
+
+#include <memory>
+
+#include <Thyra_LinearOpWithSolveFactoryBase.hpp>
+
+#include "grainbridge/solvers/Integrator.hpp"
+#include "grainbridge/solvers/PiroStyleSolver.hpp"
+
+namespace grainbridge::solvers {
+
+/// \brief Solver Type = any name of the StepperRegistry ("Central Difference", "Velocity Verlet",
+/// "Newmark", "Trapezoid Rule", "Generalized Alpha"); its settings are the scene's
+/// Piro -> <Solver Type> sublist (time window, step, retries and the stepper's own), the
+/// implicit steppers' Newton solve takes Piro -> NOX and Piro -> Newton.
+///
+/// Like Piro's solvers it is a response-only model evaluator: parameter = load factor, response
+/// = final state; evalModel runs the integration and calls the observer at every step.
+class TransientSolver : public PiroStyleSolver {
+ public:
+  /// Validates \p params (InputError naming the parameter) and builds the stepper.
+  TransientSolver(const std::string& solverType, Teuchos::ParameterList& params,
+                  const Teuchos::ParameterList& noxParams, const Teuchos::ParameterList& newtonParams,
+                  const Teuchos::RCP<Thyra::ModelEvaluator<double>>& model,
+                  const Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>>& linearSolver,
+                  const Teuchos::RCP<Piro::ObserverBase<double>>& observer);
+
+ private:
+  void evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<double>& in,
+                     const Thyra::ModelEvaluatorBase::OutArgs<double>& out) const override;
+
+  StepperContext context_;
+  std::unique_ptr<Integrator> integrator_;
+};
+
+}  // namespace grainbridge::solvers

@@ -1,0 +1,159 @@
+/// \file CentralDifferenceStepper.cpp
+/// \brief Explicit central differences in velocity-Verlet form, "Central Difference" and
+/// "Velocity Verlet".
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+#include <Thyra_VectorStdOps.hpp>
+
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/solvers/CriticalTimeStep.hpp"
+#include "grainbridge/solvers/MassMatrixInverse.hpp"
+#include "grainbridge/solvers/StepperRegistry.hpp"
+#include "grainbridge/solvers/TimeStepControl.hpp"
+
+namespace grainbridge::solvers {
+
+namespace {
+
+using StepMethodValidator = Teuchos::StringToIntegralParameterEntryValidator<CriticalStepMethod>;
+
+Teuchos::RCP<const Teuchos::ParameterList> validParameters() {
+  auto valid = Teuchos::rcp(new Teuchos::ParameterList("Central Difference"));
+  TimeStepControl::addValidParameters(*valid, 0.0,
+                                      "dt in s; 0 means Critical Step Fraction * dt_crit. Shrunk to fit t_end exactly",
+                                      false);
+  valid->set("Critical Step Fraction", 0.5, "dt / dt_crit when Time Step is 0 (> 0)");
+  Teuchos::setStringToIntegralParameter<CriticalStepMethod>(
+      "Critical Step Estimate", "Automatic",
+      "How dt_crit is obtained: Automatic (the exact eigenvalue, LAPACK, up to 400 free dofs; above "
+      "that the O(N) Gershgorin lower bound of dt_crit), Eigenvalue (exact at any size: Anasazi above "
+      "400 dofs, the bound if it does not converge) or Gershgorin Bound (the bound at any size)",
+      Teuchos::tuple<std::string>("Automatic", "Eigenvalue", "Gershgorin Bound"),
+      Teuchos::tuple<CriticalStepMethod>(CriticalStepMethod::Automatic, CriticalStepMethod::Eigenvalue,
+                                         CriticalStepMethod::Bound),
+      valid.get());
+  valid->set("Check Time Step", true,
+             "With a given Time Step: estimate dt_crit anyway and refuse dt > dt_crit; false skips the "
+             "estimate (nothing is computed before the first step)");
+  valid->set("Allow Unstable Time Step", false,
+             "Run even if dt > dt_crit (the run then stops at the first non-finite state)");
+  return valid;
+}
+
+/// \brief Explicit, second-order, symplectic central differences:
+///   v_{n+1/2} = v_n + dt/2 a_n,  x_{n+1} = x_n + dt v_{n+1/2},
+///   a_{n+1} = -M^-1 f(x'' = 0, x_{n+1}, t_{n+1}),  v_{n+1} = v_{n+1/2} + dt/2 a_{n+1}
+/// (Hughes 1987, sec. 9.1). A diagonal M is inverted entry by entry; any other (a consistent FE
+/// mass, the coupled B^T M B with ghosts inside elements) is factored once and solved every step.
+/// Stable for dt <= dt_crit = 2 / omega_max (CriticalTimeStep).
+class CentralDifferenceStepper : public Stepper {
+ public:
+  explicit CentralDifferenceStepper(const Teuchos::ParameterList& p)
+      : fraction_(getPositive(p, "Critical Step Fraction")),
+        method_(Teuchos::rcp_dynamic_cast<const StepMethodValidator>(
+                    validParameters()->getEntry("Critical Step Estimate").validator(), true)
+                    ->getIntegralValue(p.get<std::string>("Critical Step Estimate"))),
+        check_(p.get<bool>("Check Time Step")),
+        allowUnstable_(p.get<bool>("Allow Unstable Time Step")) {}
+
+  int order() const override { return 2; }
+  bool choosesTimeStep() const override { return true; }
+  bool canFail() const override { return false; }
+
+  void initialize(const StepperContext& context, SolutionState& state) override {
+    model_ = context.model;
+    name_ = context.name;
+    Thyra::assign(state.a.ptr(), 0.0);
+    in_ = model_->createInArgs();
+    in_.set_p(0, context.loadFactor);
+    in_.set_x(state.x);
+    in_.set_x_dot(state.v);
+    in_.set_x_dot_dot(state.a);  // zero: f then holds f_int - f_ext (+ prescribed inertia)
+    in_.set_t(state.t);
+    r_ = Thyra::createMember(model_->get_f_space());
+    out_ = model_->createOutArgs();
+    out_.set_f(r_);
+    massInverse_ = std::make_unique<MassMatrixInverse>(*model_, in_, context.linearSolver);
+    zero_ = Thyra::createMember(model_->get_x_space());
+    Thyra::assign(zero_.ptr(), 0.0);
+    in_.set_x_dot_dot(zero_);
+    // a_0 = -M^-1 f(x_0)
+    model_->evalModel(in_, out_);
+    accelerationFromResidual(*state.a);
+  }
+
+  double proposeTimeStep(double requested, SolverStatistics& stats) override {
+    // A given step is checked unless the scene says not to; only then is nothing estimated.
+    estimated_ = requested == 0.0 || check_;
+    if (estimated_) {
+      crit_ = estimateCriticalTimeStep(*model_, in_, *massInverse_, method_);
+      stats.criticalTimeStep = crit_.timeStep;
+      stats.criticalStepMethod = crit_.method;
+    } else {
+      stats.criticalStepMethod = "not computed (Time Step given, Check Time Step = false)";
+    }
+    return requested > 0.0 ? requested : fraction_ * crit_.timeStep;
+  }
+
+  void checkTimeStep(double dt) const override {
+    if (!estimated_ || dt <= crit_.timeStep || allowUnstable_) return;
+    std::ostringstream os;
+    os << "time step dt = " << dt << " s exceeds the critical step dt_crit = " << crit_.timeStep << " s of "
+       << name_ << " (" << crit_.method << "; ratio " << dt / crit_.timeStep << "): allowed (0, "
+       << crit_.timeStep << "]; ";
+    if (!crit_.exact)
+      os << "the bound is a guaranteed lower bound of dt_crit, the exact limit may be larger: set "
+            "\"Critical Step Estimate\" to Eigenvalue to compute it, ";
+    os << "set \"Allow Unstable Time Step\" to run anyway";
+    throw InputError(os.str());
+  }
+
+  StepResult takeStep(SolutionState& state, double dt, double tNext) override {
+    Thyra::Vp_StV(state.v.ptr(), 0.5 * dt, *state.a);
+    Thyra::Vp_StV(state.x.ptr(), dt, *state.v);
+    in_.set_x(state.x);
+    in_.set_x_dot(state.v);
+    in_.set_t(tNext);
+    model_->evalModel(in_, out_);
+    accelerationFromResidual(*state.a);
+    Thyra::Vp_StV(state.v.ptr(), 0.5 * dt, *state.a);
+    return {};
+  }
+
+ private:
+  /// a = -M^-1 r
+  void accelerationFromResidual(Thyra::VectorBase<double>& a) const {
+    massInverse_->apply(*r_, a);
+    Thyra::scale(-1.0, Teuchos::ptrFromRef(a));
+  }
+
+  double fraction_;
+  CriticalStepMethod method_;
+  bool check_, allowUnstable_;
+  Teuchos::RCP<Thyra::ModelEvaluator<double>> model_;
+  std::string name_;
+  Thyra::ModelEvaluatorBase::InArgs<double> in_;
+  Thyra::ModelEvaluatorBase::OutArgs<double> out_;
+  Teuchos::RCP<Thyra::VectorBase<double>> r_, zero_;
+  std::unique_ptr<MassMatrixInverse> massInverse_;
+  CriticalStepEstimate crit_;
+  bool estimated_ = false;
+};
+
+}  // namespace
+
+void registerCentralDifferenceStepper(StepperRegistry& registry) {
+  const auto create = [](const Teuchos::ParameterList& p) -> std::unique_ptr<Stepper> {
+    return std::make_unique<CentralDifferenceStepper>(p);
+  };
+  registry.add("Central Difference", "explicit central differences (velocity Verlet form), order 2",
+               validParameters, create);
+  registry.add("Velocity Verlet", "the same scheme as Central Difference", validParameters, create);
+}
+
+}  // namespace grainbridge::solvers

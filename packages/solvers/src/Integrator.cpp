@@ -1,0 +1,71 @@
+#include "grainbridge/solvers/Integrator.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <utility>
+
+#include "grainbridge/core/Errors.hpp"
+
+namespace grainbridge::solvers {
+
+Integrator::Integrator(std::unique_ptr<Stepper> stepper, TimeStepControl control, Observe observe)
+    : stepper_(std::move(stepper)), control_(std::move(control)), observe_(std::move(observe)) {}
+
+void Integrator::integrate(const StepperContext& context, SolutionState& state, SolverStatistics& stats) {
+  history_ = dynamic_cast<HistoryDependentModel*>(context.model.get());
+  name_ = context.name;
+  const double t0 = control_.initialTime();
+  state.t = t0;
+  state.step = 0;
+  stats.steps = 0;
+  stats.newtonIterations = 0;
+  stats.maxNewtonIterations = 0;
+  stepper_->initialize(context, state);
+
+  double dt = 0.0;
+  const long long n = control_.fit(stepper_->proposeTimeStep(control_.requestedStep(), stats), dt, name_);
+  stepper_->checkTimeStep(dt);
+  stats.timeStep = dt;
+  observe_(state);
+
+  for (long long k = 1; k <= n; ++k) {
+    const long long newtonBefore = stats.newtonIterations;
+    advance(state, dt, t0 + static_cast<double>(k) * dt, 0, stats);
+    state.step = k;
+    stats.steps = k;
+    stats.finalTime = state.t;
+    stats.maxNewtonIterations = std::max(stats.maxNewtonIterations, stats.newtonIterations - newtonBefore);
+    observe_(state);
+  }
+}
+
+void Integrator::advance(SolutionState& state, double dt, double tNext, int depth, SolverStatistics& stats) {
+  // Only a stepper that can fail needs the copy to retry from.
+  const bool mayRetry = depth < control_.maximumRetries();
+  SolutionState start;
+  if (mayRetry) start = state.clone();
+  const StepResult result = stepper_->takeStep(state, dt, tNext);
+  stats.newtonIterations += result.newtonIterations;
+  if (!result.residualHistory.empty()) stats.lastResidualHistory = result.residualHistory;
+  if (result.converged) {
+    state.t = tNext;
+    if (history_) history_->commitState();
+    return;
+  }
+  if (history_) history_->restoreState();
+  if (!mayRetry) {
+    std::ostringstream os;
+    os << name_ << ": Newton did not converge in step " << state.step + 1 << " (t = " << tNext << ")";
+    if (depth > 0) os << " after " << depth << " halvings of the step to dt = " << dt << " s";
+    os << "; residual history:";
+    for (double h : result.residualHistory) os << " " << h;
+    throw RunError(os.str());
+  }
+  state.assign(start);
+  ++stats.retries;
+  const double tHalf = state.t + 0.5 * dt;
+  advance(state, 0.5 * dt, tHalf, depth + 1, stats);
+  advance(state, 0.5 * dt, tNext, depth + 1, stats);
+}
+
+}  // namespace grainbridge::solvers

@@ -1,0 +1,45 @@
+#include "grainbridge/solvers/TransientSolver.hpp"
+
+#include <utility>
+
+#include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/solvers/StepperRegistry.hpp"
+
+namespace grainbridge::solvers {
+
+TransientSolver::TransientSolver(const std::string& solverType, Teuchos::ParameterList& params,
+                                 const Teuchos::ParameterList& noxParams, const Teuchos::ParameterList& newtonParams,
+                                 const Teuchos::RCP<Thyra::ModelEvaluator<double>>& model,
+                                 const Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>>& linearSolver,
+                                 const Teuchos::RCP<Piro::ObserverBase<double>>& observer)
+    : PiroStyleSolver(model, observer, solverType) {
+  const auto& entry = stepperRegistry().at(solverType, "Piro->Solver Type");
+  validateAndSetDefaults(params, *entry.validParameters());
+  auto stepper = entry.create(params);
+  TimeStepControl control(params, stepper->choosesTimeStep());
+  // A step the scene fixes is checked against Maximum Steps before anything runs.
+  if (!stepper->choosesTimeStep()) {
+    double dt = 0.0;
+    control.fit(control.requestedStep(), dt, solverType);
+  }
+  context_.model = model;
+  context_.linearSolver = linearSolver;
+  context_.nox = noxParams;
+  context_.newton = newtonParams;
+  context_.name = solverType;
+  integrator_ = std::make_unique<Integrator>(std::move(stepper), std::move(control), [this](const SolutionState& s) {
+    observe(*s.x, *s.v, *s.a, s.t);
+  });
+}
+
+void TransientSolver::evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<double>& inArgs,
+                                    const Thyra::ModelEvaluatorBase::OutArgs<double>& outArgs) const {
+  StepperContext context = context_;
+  context.loadFactor = loadFactor(inArgs);
+  const auto initial = initialState();
+  SolutionState state{initial.x, initial.v, initial.a};
+  integrator_->integrate(context, state, stats_);
+  returnFinalState(outArgs, *state.x);
+}
+
+}  // namespace grainbridge::solvers
