@@ -9,6 +9,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+# BUILD_TESTING (default ON) decides below whether the tests and the benchmarks (drivers/bench)
+# are configured, and with them their dependencies (GoogleTest, Google Benchmark, Boost, VTK):
+# with -DBUILD_TESTING=OFF only the libraries (packages/*) and the grainbridge executable are
+# built, and those are not searched for.
+include(CTest)
+include(GNUInstallDirs)
 include(GrainbridgeDependencies)
 include(GrainbridgeHelpers)
 include(Sanitizers)  # GRAINBRIDGE_SANITIZE=ON: ASan + UBSan on our targets (tools/dev sanitize)
@@ -20,7 +26,10 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 add_subdirectory(packages)
 add_subdirectory(drivers)
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# cmake --install BUILD --prefix DIR: headers, libraries, bin/grainbridge and the CMake package
+# grainbridge (find_package(grainbridge), targets grainbridge::<module>); docs/user-guide.md, section 8.
+include(GrainbridgeInstall)

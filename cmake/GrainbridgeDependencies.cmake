@@ -22,23 +22,32 @@ gb_require(Trilinos_FOUND "Trilinos 13.2 (${GB_TRILINOS_COMPONENTS})"
 find_package(LAPACK QUIET)
 gb_require(LAPACK_FOUND "LAPACK" "liblapack-dev")
 
-find_package(METIS QUIET)
-gb_require(METIS_FOUND "METIS" "libmetis-dev")
+# METIS (cmake/FindMETIS.cmake, libmetis-dev) is found by the graph partitioner that uses it, not before.
 
-find_package(Boost 1.74 QUIET)
-gb_require(Boost_FOUND "Boost" "libboost-all-dev")
+# Tests and benchmarks only (BUILD_TESTING, from include(CTest) before this file): GoogleTest,
+# Google Benchmark and Boost (property_tree, in the VTK read-back of tests/io, which also finds
+# VTK). The libraries and the grainbridge executable use none of them.
+if(BUILD_TESTING)
+  find_package(Boost 1.74 QUIET)
+  gb_require(Boost_FOUND "Boost" "libboost-all-dev")
 
-find_package(GTest QUIET)
-gb_require(GTest_FOUND "GoogleTest" "libgtest-dev")
+  find_package(GTest QUIET)
+  gb_require(GTest_FOUND "GoogleTest" "libgtest-dev")
 
-find_package(benchmark QUIET)
-gb_require(benchmark_FOUND "Google Benchmark" "libbenchmark-dev")
+  find_package(benchmark QUIET)
+  gb_require(benchmark_FOUND "Google Benchmark" "libbenchmark-dev")
+endif()
 
 # One interface target carrying Trilinos: its headers are SYSTEM so that -Wall -Wextra
-# reports only our own code.
+# reports only our own code. It is installed and exported as grainbridge::trilinos
+# (cmake/GrainbridgeInstall.cmake) with these same properties: absolute Debian paths
+# (/usr/include/trilinos, ...) and Trilinos' own imported targets (trilinos_tpetra, ...), which
+# grainbridgeConfig.cmake re-creates by finding Trilinos with the components above.
 add_library(gb_trilinos INTERFACE)
 target_include_directories(gb_trilinos SYSTEM INTERFACE ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS})
 target_link_libraries(gb_trilinos INTERFACE ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} MPI::MPI_CXX)
 add_library(grainbridge::trilinos ALIAS gb_trilinos)
+set_target_properties(gb_trilinos PROPERTIES EXPORT_NAME trilinos)
 
-message(STATUS "grainbridge: Trilinos ${Trilinos_VERSION}, MPI ${MPI_CXX_VERSION}, METIS ${METIS_LIBRARY}")
+message(STATUS "grainbridge: Trilinos ${Trilinos_VERSION}, MPI ${MPI_CXX_VERSION}, tests and benchmarks "
+               "${BUILD_TESTING}")

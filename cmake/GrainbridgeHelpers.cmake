@@ -1,12 +1,19 @@
 # gb_add_package(NAME <name> SOURCES <...> DEPENDS <...>)
 #   One library target per package: packages/<name>/{include,src}. Target grainbridge_<name>,
-#   alias grainbridge::<name>. Our own code is compiled with -Wall -Wextra.
+#   alias grainbridge::<name>, exported under the same name (EXPORT_NAME <name>, namespace
+#   grainbridge::) by cmake/GrainbridgeInstall.cmake, which installs every target listed in the
+#   global property GRAINBRIDGE_PACKAGES and its include/ tree. Our own code is compiled with
+#   -Wall -Wextra; C++17 is part of the usage requirements (the headers need it).
 function(gb_add_package)
   cmake_parse_arguments(GB "" "NAME" "SOURCES;DEPENDS" ${ARGN})
   add_library(grainbridge_${GB_NAME} ${GB_SOURCES})
   add_library(grainbridge::${GB_NAME} ALIAS grainbridge_${GB_NAME})
+  set_target_properties(grainbridge_${GB_NAME} PROPERTIES EXPORT_NAME ${GB_NAME})
+  set_property(GLOBAL APPEND PROPERTY GRAINBRIDGE_PACKAGES ${GB_NAME})
   target_include_directories(grainbridge_${GB_NAME} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(grainbridge_${GB_NAME} PUBLIC cxx_std_17)
   target_link_libraries(grainbridge_${GB_NAME} PUBLIC ${GB_DEPENDS})
   # -Wno-stringop-overflow: GCC 12 false positive inside Piro/Teuchos templates (Piro_RythmosSolver_Def.hpp)
   # instantiated in our translation units; it is not about our code.

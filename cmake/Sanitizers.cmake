@@ -5,7 +5,7 @@
 #   -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 # on compile and link. The options are directory-scoped (add_compile_options/add_link_options in
 # the top directory, included before add_subdirectory), so they reach every target we define and
-# nothing else: the imported Trilinos, Open MPI, METIS, Boost and GoogleTest targets are prebuilt
+# nothing else: the imported Trilinos, Open MPI, LAPACK, Boost and GoogleTest targets are prebuilt
 # Debian libraries and are not recompiled; they run uninstrumented against the ASan runtime.
 # Use it with an optimised build that keeps debug info (tools/dev sanitize: RelWithDebInfo with
 # -O1 -g into build-asan); runtime options and suppressions are in tools/sanitizers/ and

@@ -11,3 +11,16 @@ add_subdirectory(coupling)
 add_subdirectory(solvers)
 add_subdirectory(io)
 add_subdirectory(driver)
+
+# The install tree (tests/install/check_install.sh): a fresh build of this source tree with
+# BUILD_TESTING=OFF, cmake --install into a temporary prefix, the installed grainbridge on a
+# scene and the external project tests/install/consumer built against the installed CMake
+# package. It rebuilds the whole project, so it is opt-in: -DGRAINBRIDGE_TEST_INSTALL=ON, then
+# ctest -L install (docs/user-guide.md, section 8).
+option(GRAINBRIDGE_TEST_INSTALL "Register the slow ctest install_tree_consumer (rebuilds and installs the project)" OFF)
+if(GRAINBRIDGE_TEST_INSTALL)
+  add_test(NAME install_tree_consumer
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_SOURCE_DIR}
+            -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+  set_tests_properties(install_tree_consumer PROPERTIES LABELS "long;install" TIMEOUT 3600 PROCESSORS 2)
+endif()

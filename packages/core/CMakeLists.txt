@@ -9,4 +9,4 @@ gb_add_package(NAME core
     src/StrictXmlSceneReader.cpp
     src/TimeFunction.cpp
     src/UnknownDescription.cpp
-  DEPENDS grainbridge::trilinos METIS::METIS)
+  DEPENDS grainbridge::trilinos)
