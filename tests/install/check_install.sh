@@ -13,6 +13,11 @@
 #   4. configures and builds tests/install/consumer against -DCMAKE_PREFIX_PATH=PREFIX and runs it.
 # Everything happens in one temporary directory, removed at the end unless
 # GB_INSTALL_CHECK_KEEP=1. Build parallelism: GB_INSTALL_CHECK_JOBS (default 2).
+#
+# GB_INSTALL_CHECK_BUILD=DIR (the quick form, ctest install_tree_from_build, in the default
+# suite): step 1 only configures (BUILD_TESTING=OFF, the test packages hidden) and checks that
+# the build system has no test or benchmark target; steps 2-4 install the existing build DIR
+# (its install rules are the same: they never include tests or benchmarks).
 set -euo pipefail
 
 if [ $# -lt 1 ] || [ ! -f "$1/CMakeLists.txt" ]; then
@@ -51,13 +56,22 @@ logged configure cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_
   -DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
   -DCMAKE_DISABLE_FIND_PACKAGE_VTK=ON -DCMAKE_DISABLE_FIND_PACKAGE_Boost=ON \
   -DCMAKE_DISABLE_FIND_PACKAGE_METIS=ON "$@"
-
-step "building (-j $jobs)"
-logged build cmake --build "$build" -j "$jobs"
-for t in bench_dem_explicit_step bench_cost_growth; do
-  [ ! -e "$build/bin/$t" ] || fail "$t was built with BUILD_TESTING=OFF"
-done
 [ ! -d "$build/tests" ] || fail "tests were configured with BUILD_TESTING=OFF"
+targets="$(cmake --build "$build" --target help)"
+for t in bench_dem_explicit_step bench_cost_growth solvers_test grainbridge_test_main; do
+  ! grep -qw "$t" <<<"$targets" || fail "target $t exists with BUILD_TESTING=OFF"
+done
+
+if [ -n "${GB_INSTALL_CHECK_BUILD:-}" ]; then
+  build="$(cd "$GB_INSTALL_CHECK_BUILD" && pwd)"
+  step "installing the existing build $build (GB_INSTALL_CHECK_BUILD)"
+else
+  step "building (-j $jobs)"
+  logged build cmake --build "$build" -j "$jobs"
+  for t in bench_dem_explicit_step bench_cost_growth; do
+    [ ! -e "$build/bin/$t" ] || fail "$t was built with BUILD_TESTING=OFF"
+  done
+fi
 
 step "installing into $prefix"
 logged install cmake --install "$build" --prefix "$prefix"
