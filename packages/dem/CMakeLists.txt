@@ -1,5 +1,6 @@
 gb_add_package(NAME dem
   SOURCES
+    src/BondLawRegistry.cpp
     src/HertzMindlinBond.cpp
     src/LinearBond.cpp
     src/ParticleChain.cpp

@@ -1,6 +1,10 @@
 #include "grainbridge/dem/HertzMindlinBond.hpp"
 
 #include <cmath>
+#include <memory>
+
+#include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/dem/BondLawRegistry.hpp"
 
 namespace grainbridge::dem {
 
@@ -64,6 +68,21 @@ bool HertzMindlinBond::evaluate(double dn, double dt, double dw, Response& r) co
   r.hessian[5] = r.hessian[7] = 0.0;
   r.hessian[8] = kb;
   return true;
+}
+
+void registerHertzMindlinBond(BondLawRegistry& registry) {
+  registry.add(
+      "Hertz-Mindlin", "glued Hertz-Mindlin contact (nonlinear, from E, nu and the radii)",
+      [] { return Teuchos::RCP<const Teuchos::ParameterList>(Teuchos::rcp(new Teuchos::ParameterList("Bond"))); },
+      [](const Teuchos::ParameterList& bond, const BondGeometry& g) -> std::shared_ptr<const BondLaw> {
+        // A Hertz contact without overlap has no stiffness: 0 < delta0 <= min radius / 2.
+        requireInRange(bond, "Initial Overlap", g.initialOverlap, 0.0, 0.5 * g.minimumRadius);
+        const double E = g.youngsModulus, nu = g.poissonsRatio;
+        return std::make_shared<HertzMindlinBond>(HertzMindlinBond::effectiveModulus(E, nu, E, nu),
+                                                  HertzMindlinBond::effectiveShearModulus(E, nu, E, nu),
+                                                  HertzMindlinBond::effectiveRadius(g.radiusA, g.radiusB),
+                                                  g.initialOverlap);
+      });
 }
 
 }  // namespace grainbridge::dem

@@ -10,6 +10,7 @@
 
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/dem/BondLawRegistry.hpp"
 #include "grainbridge/dem/HertzMindlinBond.hpp"
 #include "grainbridge/dem/LinearBond.hpp"
 
@@ -29,14 +30,16 @@ Teuchos::RCP<const Teuchos::ParameterList> ParticleChain::getValidParameters() {
   valid->set("Poisson's Ratio", 0.25, "nu, in (-1, 0.5)");
   valid->set("Origin", 0.0, "x of the centre of particle 0, in m");
   Teuchos::ParameterList& bond = valid->sublist("Bond", false, "The contact law of every bond");
-  Teuchos::setStringToIntegralParameter<int>(
-      "Law", "Hertz-Mindlin", "Hertz-Mindlin (glued, nonlinear) or Linear (constant springs)",
-      Teuchos::tuple<std::string>("Hertz-Mindlin", "Linear"), &bond);
+  // The laws of the registry, each with its own entries.
+  const auto& laws = bondLawRegistry();
+  std::string lawDoc;
+  for (const auto& name : laws.names())
+    lawDoc += (lawDoc.empty() ? "" : "; ") + name + ": " + laws.at(name, "Law").description;
+  Teuchos::setStringToIntegralParameter<int>("Law", laws.names().front(), lawDoc,
+                                             Teuchos::Array<std::string>(laws.names())(), &bond);
   bond.set("Initial Overlap", 1.0e-6,
            "Glued overlap delta0 in m: Hertz-Mindlin needs 0 < delta0 <= min radius / 2; Linear 0 <= delta0 <= min radius / 2");
-  bond.set("Normal Stiffness", 1.0e7, "Linear: k_n in N/m (> 0)");
-  bond.set("Tangential Stiffness", 1.0e7, "Linear: k_t in N/m (> 0)");
-  bond.set("Bending Stiffness", 1.0, "Linear: k_b in N m/rad (> 0)");
+  for (const auto& name : laws.names()) bond.setParameters(*laws.at(name, "Law").validParameters());
   valid->sublist("Boundary Conditions", false,
                  "One sublist per condition: Type, Particles, Components, Function");
   valid->sublist("Boundary Conditions").disableRecursiveValidation();
@@ -66,14 +69,9 @@ ParticleChain::ParticleChain(Teuchos::ParameterList& de) {
                      std::to_string(nu) + " is out of range: allowed (-1, 0.5)");
 
   Teuchos::ParameterList& bl = de.sublist("Bond");
-  const std::string law = bl.get<std::string>("Law");
+  const auto& law = bondLawRegistry().at(bl.get<std::string>("Law"), parameterPath(bl, "Law"));
   const double rmin = *std::min_element(radius_.begin(), radius_.end());
   const double delta0 = getNonNegative(bl, "Initial Overlap");
-  if (law == "Hertz-Mindlin") {
-    requireInRange(bl, "Initial Overlap", delta0, 0.0, 0.5 * rmin);
-  } else {
-    requireInRange(bl, "Initial Overlap", delta0, 0.0, 0.5 * rmin, true);
-  }
 
   mass_.resize(n);
   x0_.resize(n);
@@ -81,26 +79,17 @@ ParticleChain::ParticleChain(Teuchos::ParameterList& de) {
   x0_[0] = de.get<double>("Origin");
   for (int i = 0; i + 1 < n; ++i) x0_[i + 1] = x0_[i] + radius_[i] + radius_[i + 1] - delta0;
 
-  // Bonds with the same law and parameters share one law object (a uniform chain has one), which
-  // keeps memory per particle small and the bond loop in cache.
+  // Consecutive bonds whose laws have the same constants share one law object (a uniform chain
+  // has one), which keeps memory per particle small and the bond loop in cache.
   std::shared_ptr<const BondLaw> shared;
-  double sharedRstar = -1.0;
   for (int i = 0; i + 1 < n; ++i) {
     // Lever arms to the plane of the circle in which the spheres intersect (radical plane).
     const double d = x0_[i + 1] - x0_[i], Ra = radius_[i], Rb = radius_[i + 1];
     leverA_.push_back((d * d + Ra * Ra - Rb * Rb) / (2.0 * d));
     leverB_.push_back(d - leverA_.back());
-    const double Rstar = HertzMindlinBond::effectiveRadius(Ra, Rb);
-    if (!shared || (law != "Linear" && Rstar != sharedRstar)) {
-      if (law == "Linear")
-        shared = std::make_shared<LinearBond>(getPositive(bl, "Normal Stiffness"),
-                                              getPositive(bl, "Tangential Stiffness"),
-                                              getPositive(bl, "Bending Stiffness"));
-      else
-        shared = std::make_shared<HertzMindlinBond>(
-            HertzMindlinBond::effectiveModulus(E, nu, E, nu),
-            HertzMindlinBond::effectiveShearModulus(E, nu, E, nu), Rstar, delta0);
-      sharedRstar = Rstar;
+    if (!shared || Ra != radius_[i - 1] || Rb != radius_[i]) {
+      auto made = law.create(bl, BondGeometry{Ra, Rb, E, nu, delta0, rmin});
+      if (!shared || !made->sameConstants(*shared)) shared = std::move(made);
     }
     bonds_.push_back(shared);
   }

@@ -35,6 +35,10 @@ class HertzMindlinBond final : public BondLaw {
   bool evaluate(double dn, double dt, double dw, Response& r) const override;
   void referenceStiffness(double k[3]) const override;
   std::string name() const override { return "Hertz-Mindlin"; }
+  bool sameConstants(const BondLaw& other) const override {
+    const auto* o = dynamic_cast<const HertzMindlinBond*>(&other);
+    return o && o->Estar_ == Estar_ && o->Gstar_ == Gstar_ && o->Rstar_ == Rstar_ && o->delta0_ == delta0_;
+  }
   double initialOverlap() const { return delta0_; }
   /// F_n(delta) = 4/3 E* sqrt(R*) delta^(3/2)
   double normalForce(double delta) const;

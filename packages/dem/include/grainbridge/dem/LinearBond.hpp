@@ -23,6 +23,10 @@ class LinearBond final : public BondLaw {
     for (int i = 0; i < 3; ++i) k[i] = k_[i];
   }
   std::string name() const override { return "Linear"; }
+  bool sameConstants(const BondLaw& other) const override {
+    const auto* o = dynamic_cast<const LinearBond*>(&other);
+    return o && o->k_[0] == k_[0] && o->k_[1] == k_[1] && o->k_[2] == k_[2];
+  }
 
  private:
   double k_[3];
