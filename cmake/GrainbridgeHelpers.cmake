@@ -1,11 +1,14 @@
-# gb_add_package(NAME <name> SOURCES <...> DEPENDS <...>)
-#   One library target per package: packages/<name>/{include,src}. Target grainbridge_<name>,
+# gb_add_package(NAME <name> DEPENDS <...>)
+#   One library target per package: packages/<name>/{include,src}, built from every src/*.cpp
+#   (so a new bond law, stepper or strategy is one new file plus its registration line, with
+#   no source list to edit; CONFIGURE_DEPENDS re-globs when a file is added). Target grainbridge_<name>,
 #   alias grainbridge::<name>, exported under the same name (EXPORT_NAME <name>, namespace
 #   grainbridge::) by cmake/GrainbridgeInstall.cmake, which installs every target listed in the
 #   global property GRAINBRIDGE_PACKAGES and its include/ tree. Our own code is compiled with
 #   -Wall -Wextra; C++17 is part of the usage requirements (the headers need it).
 function(gb_add_package)
-  cmake_parse_arguments(GB "" "NAME" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(GB "" "NAME" "DEPENDS" ${ARGN})
+  file(GLOB GB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
   add_library(grainbridge_${GB_NAME} ${GB_SOURCES})
   add_library(grainbridge::${GB_NAME} ALIAS grainbridge_${GB_NAME})
   set_target_properties(grainbridge_${GB_NAME} PROPERTIES EXPORT_NAME ${GB_NAME})

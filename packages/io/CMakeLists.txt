@@ -1,21 +1,4 @@
-gb_add_package(NAME io
-  SOURCES
-    src/BlowUpLocation.cpp
-    src/ChainOutputObserver.cpp
-    src/CoupledOutputObserver.cpp
-    src/EnergyBalance.cpp
-    src/ModuleOutput.cpp
-    src/PointSet.cpp
-    src/PointTableWriter.cpp
-    src/ProgressObserver.cpp
-    src/DisplacementPlot.cpp
-    src/EnergyPlot.cpp
-    src/Gnuplot.cpp
-    src/RunSummary.cpp
-    src/SecondOrderObserver.cpp
-    src/VtkCollection.cpp
-    src/VtkPointSetWriter.cpp
-  DEPENDS grainbridge::core grainbridge::dem grainbridge::coupling)
+gb_add_package(NAME io DEPENDS grainbridge::core grainbridge::dem grainbridge::coupling)
 
 # tools/displacement.gp and tools/energy.gp are the one gnuplot scripts of the displacement and
 # energy plots: DisplacementPlot and EnergyPlot embed them (as raw strings in generated headers,

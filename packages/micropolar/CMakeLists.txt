@@ -1,8 +1,1 @@
-gb_add_package(NAME micropolar
-  SOURCES
-    src/BeamCrossSection.cpp
-    src/BeamMesh.cpp
-    src/MicropolarBeamElement.cpp
-    src/MicropolarBeamModel.cpp
-    src/MicropolarMaterial.cpp
-  DEPENDS grainbridge::core)
+gb_add_package(NAME micropolar DEPENDS grainbridge::core)
