@@ -5,8 +5,13 @@
 #include <cmath>
 #include <random>
 
+#include <Tpetra_Core.hpp>
+
+#include "ChainFixtures.hpp"
+#include "grainbridge/core/Errors.hpp"
 #include "grainbridge/dem/HertzMindlinBond.hpp"
 #include "grainbridge/dem/LinearBond.hpp"
+#include "grainbridge/dem/ParticleChainModel.hpp"
 
 using grainbridge::dem::BondLaw;
 using grainbridge::dem::HertzMindlinBond;
@@ -100,4 +105,44 @@ TEST(LinearBond, DerivativesMatchFiniteDifferences) {
   BondLaw::Response r;
   bond.evaluate(d[0], d[1], d[2], r);
   EXPECT_DOUBLE_EQ(r.energy, 0.5 * (1e6 * 1e-14 + 4e5 * 4e-14 + 0.05 * 9e-8));
+}
+
+// Parallel Bond (Potyondy & Cundall 2004, elastic part): k_n = E pi R^2 / L, k_t = k_n / kappa,
+// k_b = E pi R^4 / (4 L), R = lambda min(R_a, R_b), L = R_a + R_b, evaluated here by hand for a
+// chain with two radii (the last bond joins a small and a large particle: min() picks the small,
+// L grows); consecutive bonds with the same constants share one law object, the others do not.
+TEST(ParallelBond, StiffnessesOfACementedCylinder) {
+  Teuchos::ParameterList de = grainbridge::test::chainList(4, "Parallel Bond", 1e-3);
+  de.set("Radii", Teuchos::Array<double>({1e-3, 1e-3, 1e-3, 2e-3}));
+  de.set("Young's Modulus", 1e7);
+  de.sublist("Bond").set("Initial Overlap", 0.0);
+  de.sublist("Bond").set("Bond Radius Multiplier", 0.5);
+  de.sublist("Bond").set("Normal To Shear Stiffness Ratio", 2.0);
+  grainbridge::dem::ParticleChainModel model(de, Tpetra::getDefaultComm());
+  const double pi = 3.14159265358979323846;
+  const double radii[4] = {1e-3, 1e-3, 1e-3, 2e-3};
+  for (int b = 0; b < 3; ++b) {
+    const double R = 0.5 * std::min(radii[b], radii[b + 1]), L = radii[b] + radii[b + 1];
+    const double kn = 1e7 * pi * R * R / L, kb = 1e7 * pi * R * R * R * R / 4 / L;
+    double k[3];
+    model.chain().bond(b).referenceStiffness(k);
+    EXPECT_NEAR(k[0], kn, 1e-14 * kn) << b;
+    EXPECT_NEAR(k[1], kn / 2.0, 1e-14 * kn) << b;
+    EXPECT_NEAR(k[2], kb, 1e-14 * kb) << b;
+  }
+  EXPECT_EQ(&model.chain().bond(0), &model.chain().bond(1));  // same R and L: one object
+  EXPECT_NE(&model.chain().bond(1), &model.chain().bond(2));
+}
+
+TEST(ParallelBond, RefusesARadiusMultiplierOutOfRange) {
+  Teuchos::ParameterList de = grainbridge::test::chainList(3, "Parallel Bond", 1e-3);
+  de.sublist("Bond").set("Initial Overlap", 0.0);
+  de.sublist("Bond").set("Bond Radius Multiplier", 1.5);
+  try {
+    grainbridge::dem::ParticleChainModel model(de, Tpetra::getDefaultComm());
+    FAIL() << "lambda = 1.5 must be refused";
+  } catch (const grainbridge::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("Bond->Bond Radius Multiplier\" = 1.5 is out of range"), std::string::npos)
+        << e.what();
+  }
 }

@@ -6,7 +6,8 @@ namespace grainbridge::dem {
 /// file defines register<Name>(BondLawRegistry&), and one line here names it.
 #define GRAINBRIDGE_BOND_LAWS(X) \
   X(HertzMindlinBond)            \
-  X(LinearBond)
+  X(LinearBond)                  \
+  X(ParallelBond)
 
 #define GRAINBRIDGE_DECLARE_LAW(Name) void register##Name(BondLawRegistry&);
 GRAINBRIDGE_BOND_LAWS(GRAINBRIDGE_DECLARE_LAW)
