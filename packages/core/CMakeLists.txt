@@ -2,6 +2,7 @@ gb_add_package(NAME core
   SOURCES
     src/AllocatorPolicy.cpp
     src/BoundaryConditions.cpp
+    src/CellState.cpp
     src/ChainTopology.cpp
     src/DofSplit.cpp
     src/MechanicsModelEvaluator.cpp

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Thyra_TpetraLinearOp.hpp>
@@ -113,6 +114,20 @@ MechanicsModelEvaluator::MechanicsModelEvaluator(const RCP<const ChainTopology>&
   for (long long p = topo.firstOwnedPoint(); p < topo.firstOwnedPoint() + topo.numOwnedPoints(); ++p)
     kernel_->pointMass(p, &pointMass_[topo.ownedDof(p, 0)]);
 
+  // History: only for a kernel that declares some, for every cell this rank evaluates (owned
+  // cells and the one straddling the boundary with the previous rank, see CellState).
+  const int nHistory = kernel_->historySize();
+  if (nHistory < 0) throw std::logic_error(moduleName_ + ": negative number of history variables");
+  if (nHistory > 0) {
+    std::vector<std::string> names = kernel_->historyNames();
+    if (static_cast<int>(names.size()) != nHistory)
+      throw std::logic_error(moduleName_ + ": the " + kernel_->cellWord() + " law declares " +
+                             std::to_string(nHistory) + " history variables but " +
+                             std::to_string(names.size()) + " names");
+    state_ = std::make_unique<CellState>(topo.firstCell(), topo.numLocalCells(), std::move(names));
+    state_->initialize([this](long long c, double* h) { kernel_->initialHistory(c, h); });
+  }
+
   // Graph of W on the free dofs: every dof couples to the free dofs of its own point and of the
   // points it shares a cell with (at most 3 points of a chain), built row by row without
   // intermediate sets (they would dominate the memory peak of large chains).
@@ -206,6 +221,18 @@ void MechanicsModelEvaluator::assembleAllDofs(const Vector* free, double t, doub
 void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint, double* energy,
                                                CrsMatrix* W, double beta, double massCoeff,
                                                double t) const {
+  // The only history test of an assembly: a stateless kernel runs the loops compiled without any
+  // history code (no pointer arithmetic, no branch per cell) and calls evaluateCell() directly.
+  if (state_)
+    assembleCells<true>(qAll, fint, energy, W, beta, massCoeff, t);
+  else
+    assembleCells<false>(qAll, fint, energy, W, beta, massCoeff, t);
+}
+
+template <bool kHistory>
+void MechanicsModelEvaluator::assembleCells(const Vector& qAll, Vector* fint, double* energy,
+                                            CrsMatrix* W, double beta, double massCoeff,
+                                            double t) const {
   const ChainTopology& topo = *topology_;
   Vector& qOv = *work_.overlap;
   qOv.doImport(qAll, *topo.overlapImporter(), Tpetra::INSERT);
@@ -227,6 +254,11 @@ void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint,
     decltype(W->getLocalMatrixHost()) Wlocal;
     if (W) Wlocal = W->getLocalMatrixHost();
     const long long firstCell = topo.firstCell(), endCell = firstCell + topo.numLocalCells();
+    // History of the cells [firstCell, endCell), cell-major: cell c at (c - firstCell) * nh. Every
+    // evaluation rewrites the trial history of every cell from its committed one.
+    [[maybe_unused]] const std::size_t nh = kHistory ? static_cast<std::size_t>(state_->size()) : 0;
+    [[maybe_unused]] const double* committed = kHistory ? state_->committedData() : nullptr;
+    [[maybe_unused]] double* trial = kHistory ? state_->trialData() : nullptr;
     if (!W && fint && !energy) {
       // Residual only (the explicit-dynamics hot path): the two points of a cell are adjacent in
       // the overlap map, so the cell's state is a contiguous slice; no gather, no Jacobian work.
@@ -236,7 +268,13 @@ void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint,
                       endOwn = firstOwn + topo.numOwnedPoints();
       for (long long c = firstCell; c < endCell; ++c) {
         try {
-          kernel_->evaluateCell(c, qp + (c - firstOv) * kDofsPerPoint, nullptr, grad, nullptr);
+          const double* qcell = qp + (c - firstOv) * kDofsPerPoint;
+          if constexpr (kHistory) {
+            const std::size_t h = static_cast<std::size_t>(c - firstCell) * nh;
+            kernel_->evaluateCellWithHistory(c, qcell, committed + h, trial + h, nullptr, grad, nullptr);
+          } else {
+            kernel_->evaluateCell(c, qcell, nullptr, grad, nullptr);
+          }
         } catch (const RunError& err) {
           failure = err.what();
           break;
@@ -257,8 +295,14 @@ void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint,
         qc[kDofsPerPoint + k] = q(topo.overlapDof(c + 1, k), 0);
       }
       try {
-        kernel_->evaluateCell(c, qc, energy ? &e : nullptr, fint ? grad : nullptr,
-                              W ? hess : nullptr);
+        if constexpr (kHistory) {
+          const std::size_t h = static_cast<std::size_t>(c - firstCell) * nh;
+          kernel_->evaluateCellWithHistory(c, qc, committed + h, trial + h, energy ? &e : nullptr,
+                                           fint ? grad : nullptr, W ? hess : nullptr);
+        } else {
+          kernel_->evaluateCell(c, qc, energy ? &e : nullptr, fint ? grad : nullptr,
+                                W ? hess : nullptr);
+        }
       } catch (const RunError& err) {
         failure = err.what();
         break;
@@ -304,6 +348,14 @@ void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint,
       sumIntoRow(W->getLocalMatrixHost(), *W->getColMap(), split_->splitLid(lid), 1, &g, &v);
     }
   }
+}
+
+void MechanicsModelEvaluator::commitState() {
+  if (state_) state_->commit();
+}
+
+void MechanicsModelEvaluator::restoreState() {
+  if (state_) state_->restore();
 }
 
 void MechanicsModelEvaluator::applyMass(const Vector& aAll, Vector& inertia) const {

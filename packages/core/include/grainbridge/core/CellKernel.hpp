@@ -4,6 +4,7 @@
 /// two-point cell, and the mass of points and cells.
 
 #include <string>
+#include <vector>
 
 #include "grainbridge/core/Types.hpp"
 
@@ -16,6 +17,15 @@ namespace grainbridge {
 /// The kernel returns the cell's stored energy U_c(q), its gradient dU_c/dq (the internal force,
 /// seed eqs. 3-4 and 21-22) and its Hessian (the tangent stiffness). Because forces are derived
 /// from one energy, f_int = dU/dQ holds by construction and the Jacobian is symmetric.
+///
+/// *History (optional).* A cell may carry historySize() doubles of history (a plastic opening,
+/// a slip, a damage variable). The default is none, and a kernel without history implements only
+/// evaluateCell(); the assembler then never calls evaluateCellWithHistory() and stores nothing.
+/// A kernel with history overrides historySize(), historyNames(), initialHistory() and
+/// evaluateCellWithHistory(), which maps the cell's *committed* history and q to its *trial*
+/// history and to the energy, force and (consistent) tangent of the trial state. The assembler
+/// (MechanicsModelEvaluator, which holds the CellState) decides when trial becomes committed:
+/// docs/architecture-state.md.
 class CellKernel {
  public:
   static constexpr int kCellDofs = 2 * kDofsPerPoint;
@@ -32,8 +42,37 @@ class CellKernel {
   /// Energy, gradient (kCellDofs) and row-major Hessian (kCellDofs^2) of cell \p cell at
   /// local state \p q; any output may be null. Throws RunError for an inadmissible state
   /// (a separated Hertz bond), naming the cell.
+  /// A kernel with history implements it as the response of the cell from its initial history
+  /// (initialHistory()), the trial history discarded; the assembler does not call it then.
   virtual void evaluateCell(long long cell, const double* q, double* energy, double* gradient,
                             double* hessian) const = 0;
+
+  /// \name History variables (default: none)
+  //@{
+  /// Number of history doubles per cell; 0 (the default) means a stateless law.
+  virtual int historySize() const { return 0; }
+  /// Names of the historySize() variables, for messages and output (e.g. "plastic opening").
+  virtual std::vector<std::string> historyNames() const { return {}; }
+  /// The history of cell \p cell before any step (historySize() values). Default: zeros.
+  virtual void initialHistory(long long /*cell*/, double* h) const {
+    for (int i = 0; i < historySize(); ++i) h[i] = 0.0;
+  }
+  /// Like evaluateCell(), in the trial state reached from the \p committed history of cell
+  /// \p cell (historySize() values, read-only) at local state \p q. Writes all historySize()
+  /// values of \p trial. The trial history must be a function of (cell, q, committed) only: not
+  /// of which outputs are requested (energy, gradient and hessian may each be null) nor of what
+  /// \p trial held before. That makes evaluations repeatable (a Newton iteration may evaluate
+  /// as often as it likes) and lets two ranks that both evaluate a cell straddling their boundary
+  /// compute the same trial history without communication. \p gradient is the derivative of the
+  /// incremental potential of the step (for a rate-independent law it is the force of the trial
+  /// state) and \p hessian its consistent tangent; \p energy is the stored energy of the trial
+  /// state. The default (stateless kernels, trial of size 0) calls evaluateCell().
+  virtual void evaluateCellWithHistory(long long cell, const double* q, const double* /*committed*/,
+                                       double* /*trial*/, double* energy, double* gradient,
+                                       double* hessian) const {
+    evaluateCell(cell, q, energy, gradient, hessian);
+  }
+  //@}
 
   /// Lumped (diagonal) mass of point \p point: kDofsPerPoint values. Default: none.
   virtual void pointMass(long long /*point*/, double* m) const {

@@ -12,8 +12,10 @@ namespace grainbridge {
 /// accepted step and the current unknowns, so a Newton iteration can evaluate as often as it
 /// likes. The integrator calls commitState() once a step is accepted (the trial state of the
 /// accepted solution becomes the committed one) and restoreState() when a step is rejected or
-/// retried (the trial state is discarded). A model without history does not implement this
-/// interface and pays nothing; the integrator finds it with a dynamic_cast.
+/// retried (the trial state is discarded). A model without history pays nothing: either it does
+/// not implement this interface (the integrator finds it with a dynamic_cast) or, like a
+/// MechanicsModelEvaluator whose kernel declares no history variables, both operations are
+/// empty. docs/architecture-state.md.
 class HistoryDependentModel {
  public:
   virtual ~HistoryDependentModel() = default;

@@ -12,8 +12,10 @@
 
 #include "grainbridge/core/BoundaryConditions.hpp"
 #include "grainbridge/core/CellKernel.hpp"
+#include "grainbridge/core/CellState.hpp"
 #include "grainbridge/core/ChainTopology.hpp"
 #include "grainbridge/core/DofSplit.hpp"
+#include "grainbridge/core/HistoryDependentModel.hpp"
 #include "grainbridge/core/UnknownDescription.hpp"
 
 namespace grainbridge {
@@ -46,7 +48,17 @@ struct ChainFields {
 /// Responses: g0 = [kinetic, potential] energy (kinetic needs x_dot), g1 = resultant reaction
 /// [R_x, R_y, R_rotation] summed over the prescribed dofs.
 /// Vectors and maps are Tpetra, distributed as the ChainTopology says.
-class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>, public UnknownDescription {
+///
+/// *History.* If the kernel declares history variables (CellKernel::historySize() > 0), the model
+/// holds a CellState for the cells this rank evaluates (owned cells and the cell straddling the
+/// boundary with the previous rank). Every evaluation (evalModel with any outputs, and
+/// evaluateFields) computes the trial history from the committed one and overwrites it;
+/// commitState() and restoreState() (HistoryDependentModel) copy trial -> committed and
+/// committed -> trial. Without history there is no CellState, the assembly loop is the stateless
+/// one and commitState() / restoreState() do nothing. docs/architecture-state.md.
+class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
+                                public UnknownDescription,
+                                public HistoryDependentModel {
  public:
   MechanicsModelEvaluator(const RCP<const ChainTopology>& topology,
                           std::shared_ptr<const CellKernel> kernel,
@@ -91,6 +103,20 @@ class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double
   /// The same words for the owned all-dof \p allDofGid.
   std::string describeDof(GO allDofGid) const;
 
+  /// \name History variables (HistoryDependentModel)
+  //@{
+  /// The trial history of the last evaluation becomes the committed one (no-op without history).
+  void commitState() override;
+  /// The trial history is reset to the committed one (no-op without history).
+  void restoreState() override;
+  /// Does the kernel carry history variables?
+  bool hasHistory() const { return state_ != nullptr; }
+  /// The history of the cells this rank evaluates; null for a stateless kernel.
+  const CellState* cellState() const { return state_.get(); }
+  /// Bytes of history stored on this rank (0 for a stateless kernel).
+  std::size_t historyBytes() const { return state_ ? state_->bytes() : 0; }
+  //@}
+
  private:
   Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override;
   void evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<double>& inArgs,
@@ -103,6 +129,11 @@ class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double
   /// into the free-dof matrix W.
   void assembleInternal(const Vector& qAll, Vector* fint, double* energy, CrsMatrix* W,
                         double beta, double massCoeff, double t) const;
+  /// assembleInternal with (kHistory) or without the cell history: the test of whether the kernel
+  /// has history is made once per assembly, not once per cell.
+  template <bool kHistory>
+  void assembleCells(const Vector& qAll, Vector* fint, double* energy, CrsMatrix* W, double beta,
+                     double massCoeff, double t) const;
   /// inertia = M a on owned dofs.
   void applyMass(const Vector& aAll, Vector& inertia) const;
   void assembleExternal(double t, double lambda, Vector& fext) const;
@@ -137,6 +168,10 @@ class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double
   };
   Work work_;
   std::vector<std::string> g0Names_, g1Names_;
+  /// History of the locally evaluated cells, null if the kernel has none. Evaluations are const
+  /// (Thyra's evalModel) but write the trial state, the result of the last evaluation like the
+  /// work vectors above; the committed state changes only in commitState().
+  std::unique_ptr<CellState> state_;
 };
 
 }  // namespace grainbridge
