@@ -5,6 +5,7 @@ target_link_libraries(grainbridge_test_main PUBLIC GTest::gtest grainbridge::tri
 target_include_directories(grainbridge_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 add_subdirectory(core)
+add_subdirectory(state)
 add_subdirectory(dem)
 add_subdirectory(micropolar)
 add_subdirectory(coupling)
