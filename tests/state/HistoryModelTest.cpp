@@ -248,11 +248,15 @@ TEST(HistoryModel, SameResidualTangentAndHistoryOnOneAndTwoRanks) {
     EXPECT_EQ(gatherHistory(*model, true), gatherHistory(*serial, true)) << what << ", step " << step;
     EXPECT_EQ(gatherHistory(*model, false), gatherHistory(*serial, false)) << what << ", step " << step;
   };
+  double worstResidual = 0.0, worstW = 0.0;
   auto evaluate = [&](const State& s, int step) {
     const auto f = test::residual(*model, s), fs = test::residual(*serial, s);
     double fmax = 0.0;
     for (double v : fs) fmax = std::max(fmax, std::abs(v));
-    for (size_t i = 0; i < f.size(); ++i) EXPECT_NEAR(f[i], fs[i], 1e-14 * fmax) << "step " << step << ", dof " << i;
+    for (size_t i = 0; i < f.size(); ++i) {
+      EXPECT_NEAR(f[i], fs[i], 1e-14 * fmax) << "step " << step << ", dof " << i;
+      worstResidual = std::max(worstResidual, std::abs(f[i] - fs[i]) / fmax);
+    }
     compare("after the residual", step);
   };
   std::vector<double> everYielded(nPoints - 1, 0.0);
@@ -268,7 +272,8 @@ TEST(HistoryModel, SameResidualTangentAndHistoryOnOneAndTwoRanks) {
     evaluate(s, step);
     if (step == 5) {
       const auto W = test::denseW(*model, s, 1.0, 0.0), Ws = test::denseW(*serial, s, 1.0, 0.0);
-      EXPECT_LT(test::maxRelativeDifference(W, Ws), 1e-15);
+      worstW = test::maxRelativeDifference(W, Ws);
+      EXPECT_LT(worstW, 1e-15);
       compare("after W", step);
     }
     model->commitState();
@@ -277,5 +282,8 @@ TEST(HistoryModel, SameResidualTangentAndHistoryOnOneAndTwoRanks) {
     const auto p = gatherHistory(*model, false);
     for (size_t c = 0; c < p.size(); ++c) everYielded[c] = std::max(everYielded[c], std::abs(p[c]));
   }
+  if (comm->getRank() == 0)
+    std::cout << "[verification] plastic chain on " << comm->getSize() << " rank(s) vs 1: residual "
+              << worstResidual << " of max |f|, W " << worstW << "; histories compared bit for bit\n";
   for (size_t c = 0; c < everYielded.size(); ++c) EXPECT_GT(everYielded[c], 0.0) << "cell " << c << " never yielded";
 }
