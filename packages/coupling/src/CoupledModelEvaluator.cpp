@@ -575,4 +575,14 @@ void CoupledModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
   }
 }
 
+void CoupledModelEvaluator::commitState() {
+  de_.model->commitState();
+  fe_.model->commitState();
+}
+
+void CoupledModelEvaluator::restoreState() {
+  de_.model->restoreState();
+  fe_.model->restoreState();
+}
+
 }  // namespace grainbridge::coupling

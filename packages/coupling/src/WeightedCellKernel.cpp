@@ -18,8 +18,19 @@ WeightedCellKernel::WeightedCellKernel(std::shared_ptr<const CellKernel> kernel,
 
 void WeightedCellKernel::evaluateCell(long long cell, const double* q, double* energy,
                                       double* gradient, double* hessian) const {
-  const double w = cellWeight(cell);
   kernel_->evaluateCell(cell, q, energy, gradient, hessian);
+  weigh(cell, energy, gradient, hessian);
+}
+
+void WeightedCellKernel::evaluateCellWithHistory(long long cell, const double* q, const double* committed,
+                                                 double* trial, double* energy, double* gradient,
+                                                 double* hessian) const {
+  kernel_->evaluateCellWithHistory(cell, q, committed, trial, energy, gradient, hessian);
+  weigh(cell, energy, gradient, hessian);
+}
+
+void WeightedCellKernel::weigh(long long cell, double* energy, double* gradient, double* hessian) const {
+  const double w = cellWeight(cell);
   if (energy) *energy *= w;
   if (gradient)
     for (int i = 0; i < kCellDofs; ++i) gradient[i] *= w;

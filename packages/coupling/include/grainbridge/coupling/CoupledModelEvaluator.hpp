@@ -11,6 +11,7 @@
 #include <Teuchos_ParameterList.hpp>
 #include <Thyra_StateFuncModelEvaluatorBase.hpp>
 
+#include "grainbridge/core/HistoryDependentModel.hpp"
 #include "grainbridge/core/MechanicsModelEvaluator.hpp"
 #include "grainbridge/coupling/CouplingStrategy.hpp"
 
@@ -36,7 +37,9 @@ namespace grainbridge::coupling {
 ///
 /// exact and symmetric (docs/theory/coupling.md). The modules are the ordinary
 /// MechanicsModelEvaluators of packages/core with every dof free and the strategy's weights.
-class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>, public UnknownDescription {
+class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
+                              public UnknownDescription,
+                              public HistoryDependentModel {
  public:
   /// \param deList, feList the scene's module lists (validated here by the modules);
   /// \param coupling the scene's Coupling list (validated here).
@@ -94,6 +97,10 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
   const CouplingLayout& layout() const { return layout_; }
   /// The module dof (or the multiplier) that the owned unknown \p xGid is.
   std::string describeOwnedUnknown(GO xGid) const override;
+
+  /// Commits / restores the history of both modules (HistoryDependentModel).
+  void commitState() override;
+  void restoreState() override;
 
  private:
   Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override;

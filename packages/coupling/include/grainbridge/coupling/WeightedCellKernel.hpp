@@ -29,6 +29,13 @@ class WeightedCellKernel final : public CellKernel {
   double pointPosition(long long point) const override { return kernel_->pointPosition(point); }
   void evaluateCell(long long cell, const double* q, double* energy, double* gradient,
                     double* hessian) const override;
+  /// History passes through unweighted (a cell's history does not depend on its share of the
+  /// energy); energy, force and stiffness are weighted as above.
+  int historySize() const override { return kernel_->historySize(); }
+  std::vector<std::string> historyNames() const override { return kernel_->historyNames(); }
+  void initialHistory(long long cell, double* h) const override { kernel_->initialHistory(cell, h); }
+  void evaluateCellWithHistory(long long cell, const double* q, const double* committed, double* trial,
+                               double* energy, double* gradient, double* hessian) const override;
   void pointMass(long long point, double* m) const override;
   bool hasCellMass() const override { return kernel_->hasCellMass(); }
   void cellMass(long long cell, double* M) const override;
@@ -38,6 +45,9 @@ class WeightedCellKernel final : public CellKernel {
   const CellKernel& unweighted() const { return *kernel_; }
 
  private:
+  /// Multiplies the outputs that were asked for by w_c.
+  void weigh(long long cell, double* energy, double* gradient, double* hessian) const;
+
   std::shared_ptr<const CellKernel> kernel_;
   std::vector<double> cellWeights_, pointWeights_;
 };
