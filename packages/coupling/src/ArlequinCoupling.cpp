@@ -1,6 +1,7 @@
 #include "grainbridge/coupling/ArlequinCoupling.hpp"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
@@ -9,6 +10,8 @@
 
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/coupling/CouplingStrategyRegistry.hpp"
+#include "grainbridge/coupling/EnergyPartition.hpp"
 #include "grainbridge/coupling/GhostParticleInterpolation.hpp"
 #include "grainbridge/coupling/PartitionWeights.hpp"
 #include "grainbridge/coupling/SparseOperators.hpp"
@@ -100,6 +103,22 @@ CouplingLayout ArlequinCoupling::layout(const CoupledGeometry& g) const {
 
   layout.weights = PartitionWeights::compute(partition_, g.particleX, g.nodeX);
   return layout;
+}
+
+void registerArlequinCoupling(CouplingStrategyRegistry& registry) {
+  registry.add(
+      "Arlequin", "both models on the overlap, glued by Lagrange multipliers or a penalty",
+      [] {
+        auto valid = Teuchos::rcp(new Teuchos::ParameterList("Coupling"));
+        valid->sublist("Energy Partition", false, "Bridging Scale, Arlequin: w_DE across the overlap")
+            .setParameters(*EnergyPartition::getValidParameters());
+        valid->sublist("Arlequin", false, "Arlequin: the overlap and the constraint")
+            .setParameters(*ArlequinCoupling::getValidParameters());
+        return Teuchos::RCP<const Teuchos::ParameterList>(valid);
+      },
+      [](Teuchos::ParameterList& coupling) -> std::unique_ptr<CouplingStrategy> {
+        return std::make_unique<ArlequinCoupling>(coupling);
+      });
 }
 
 }  // namespace grainbridge::coupling

@@ -1,8 +1,10 @@
 #include "grainbridge/coupling/BridgingScaleCoupling.hpp"
 
 #include <algorithm>
+#include <memory>
 
 #include "grainbridge/coupling/BridgingScaleProjection.hpp"
+#include "grainbridge/coupling/CouplingStrategyRegistry.hpp"
 #include "grainbridge/coupling/GhostParticleInterpolation.hpp"
 #include "grainbridge/coupling/PartitionWeights.hpp"
 
@@ -49,6 +51,22 @@ CouplingLayout BridgingScaleCoupling::layout(const CoupledGeometry& g) const {
   // The partition lives on [b', c]: B-hat^h (x <= b) is counted by the particles alone, its
   // nodes following them.
   return layout;
+}
+
+void registerBridgingScaleCoupling(CouplingStrategyRegistry& registry) {
+  registry.add(
+      "Bridging Scale", "ghost particles driven by the continuum, the bridging-scale projection and the energy partition (seed eqs. 23-29)",
+      [] {
+        auto valid = Teuchos::rcp(new Teuchos::ParameterList("Coupling"));
+        valid->sublist("Regions", false, "Bridging Scale: the regions of Fig. 4")
+            .setParameters(*OverlapRegions::getValidParameters());
+        valid->sublist("Energy Partition", false, "Bridging Scale, Arlequin: w_DE across the overlap")
+            .setParameters(*EnergyPartition::getValidParameters());
+        return Teuchos::RCP<const Teuchos::ParameterList>(valid);
+      },
+      [](Teuchos::ParameterList& coupling) -> std::unique_ptr<CouplingStrategy> {
+        return std::make_unique<BridgingScaleCoupling>(coupling);
+      });
 }
 
 }  // namespace grainbridge::coupling

@@ -18,7 +18,7 @@
 #include "grainbridge/core/ModelArguments.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/coupling/ContinuumCalibration.hpp"
-#include "grainbridge/coupling/CouplingStrategyFactory.hpp"
+#include "grainbridge/coupling/CouplingStrategyRegistry.hpp"
 #include "grainbridge/coupling/EnergyPartition.hpp"
 #include "grainbridge/coupling/OverlapRegions.hpp"
 #include "grainbridge/coupling/ArlequinCoupling.hpp"
@@ -68,20 +68,16 @@ void sumRowsInto(const CrsMatrix& A, double s, CrsMatrix& target) {
 
 Teuchos::RCP<const Teuchos::ParameterList> CoupledModelEvaluator::getValidParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Coupling"));
-  const auto names = CouplingStrategyFactory::names();
+  const auto& strategies = couplingStrategyRegistry();
   Teuchos::setStringToIntegralParameter<int>(
-      "Strategy", "Bridging Scale", "How the particles and the continuum are coupled",
-      Teuchos::Array<std::string>(names.begin(), names.end()), valid.get());
+      "Strategy", strategies.names().front(), "How the particles and the continuum are coupled",
+      Teuchos::Array<std::string>(strategies.names())(), valid.get());
   ContinuumCalibration::addValidParameter(*valid);
   Teuchos::setStringToIntegralParameter<int>(
       "Solution", "Monolithic", "Solve both blocks together (NOX) or by block iterations",
       Teuchos::tuple<std::string>("Monolithic", "Partitioned"), valid.get());
-  valid->sublist("Regions", false, "Bridging Scale: the regions of Fig. 4")
-      .setParameters(*OverlapRegions::getValidParameters());
-  valid->sublist("Energy Partition", false, "Bridging Scale, Arlequin: w_DE across the overlap")
-      .setParameters(*EnergyPartition::getValidParameters());
-  valid->sublist("Arlequin", false, "Arlequin: the overlap and the constraint")
-      .setParameters(*ArlequinCoupling::getValidParameters());
+  for (const auto& name : strategies.names())
+    valid->setParametersNotAlreadySet(*strategies.at(name, "Strategy").validParameters());
   valid->sublist("Partitioned", false, "Solution = Partitioned: the block iteration (PartitionedSolver)")
       .disableRecursiveValidation();
   return valid;
@@ -111,7 +107,8 @@ CoupledModelEvaluator::CoupledModelEvaluator(Teuchos::ParameterList& deList,
   g.nodeDofMap = fe0.topology().ownedDofMap();
   g.comm = comm;
 
-  const auto strategy = CouplingStrategyFactory::create(coupling);
+  const auto strategy = couplingStrategyRegistry().create(coupling.get<std::string>("Strategy"),
+                                                          parameterPath(coupling, "Strategy"), coupling);
   strategyName_ = strategy->name();
   layout_ = strategy->layout(g);
 

@@ -1,12 +1,14 @@
 #include "grainbridge/coupling/InterfaceCoupling.hpp"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Map.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/coupling/CouplingStrategyRegistry.hpp"
 #include "grainbridge/coupling/PartitionWeights.hpp"
 #include "grainbridge/coupling/SparseOperators.hpp"
 
@@ -43,6 +45,13 @@ CouplingLayout InterfaceCoupling::layout(const CoupledGeometry& g) const {
   layout.nodeOperator = tie;
   layout.weights = PartitionWeights::unweighted(g.particleX.size(), g.nodeX.size());
   return layout;
+}
+
+void registerInterfaceCoupling(CouplingStrategyRegistry& registry) {
+  registry.add(
+      "Interface", "the last particle is the first node: no overlap",
+      [] { return Teuchos::RCP<const Teuchos::ParameterList>(Teuchos::rcp(new Teuchos::ParameterList("Coupling"))); },
+      [](Teuchos::ParameterList&) -> std::unique_ptr<CouplingStrategy> { return std::make_unique<InterfaceCoupling>(); });
 }
 
 }  // namespace grainbridge::coupling

@@ -47,7 +47,7 @@ struct CouplingLayout {
 };
 
 /// \brief A way of coupling the DE chain to the micropolar continuum (scene:
-/// Coupling -> Strategy). Each strategy is one class; CouplingStrategyFactory knows them by name.
+/// Coupling -> Strategy). Each strategy is one class; CouplingStrategyRegistry knows them by name.
 class CouplingStrategy {
  public:
   virtual ~CouplingStrategy() = default;
