@@ -176,16 +176,25 @@ TEST(LoadSteppingSolver, NewtonConvergesQuadraticallyOnHertzMindlinBonds) {
   EXPECT_LE(st.newtonIterations, 8);
 }
 
+constexpr double kAxialStiffness = 1e6;
+
+/// N glued particles (R = 0.5 mm, quartz), particle 0 clamped, Linear bonds with k_n = 1e6 N/m
+/// and negligible k_t, k_b: the free dofs behave as N - 1 masses on axial springs.
+Teuchos::RCP<dem::ParticleChainModel> axialSpringChain(int N) {
+  auto de = test::chainList(N, "Linear", 5e-4);
+  de.sublist("Bond").set("Normal Stiffness", kAxialStiffness);
+  de.sublist("Bond").set("Tangential Stiffness", 1e-8 * kAxialStiffness);
+  de.sublist("Bond").set("Bending Stiffness", 1e-16);
+  test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+  return makeModel(de);
+}
+
 TEST(CriticalTimeStep, MatchesTheSpectrumOfAFixedFreeSpringChain) {
   // Axial springs dominate (k_t, k_b negligible): the free dofs behave as n masses m on springs
   // k, fixed at one end, with omega_j^2 = 4 k/m sin^2((2j - 1) pi / (2 (2n + 1))), j = 1..n.
   for (int N : {11, 201}) {  // 30 free dofs (dense LAPACK) and 600 (Anasazi Krylov-Schur)
-    const double R = 5e-4, kn = 1e6;
-    auto de = test::chainList(N, "Linear", R);
-    de.sublist("Bond").set("Tangential Stiffness", 1e-8 * kn);
-    de.sublist("Bond").set("Bending Stiffness", 1e-16);
-    test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
-    auto model = makeModel(de);
+    const double kn = kAxialStiffness;
+    auto model = axialSpringChain(N);
     const double m = model->chain().mass(0), n = N - 1;
     const double s = std::sin((2 * n - 1) * kPi / (2 * (2 * n + 1)));
     const double omega2 = 4 * kn / m * s * s;
@@ -206,12 +215,8 @@ TEST(CriticalTimeStep, MatchesTheSpectrumOfAFixedFreeSpringChain) {
 // eigenvalue) and at 600 and 30000 (where Automatic takes the bound and Eigenvalue runs Anasazi).
 TEST(CriticalTimeStep, GershgorinBoundOfASpringChainIsFourKOverM) {
   for (int N : {11, 201, 10001}) {
-    const double R = 5e-4, kn = 1e6;
-    auto de = test::chainList(N, "Linear", R);
-    de.sublist("Bond").set("Tangential Stiffness", 1e-8 * kn);
-    de.sublist("Bond").set("Bending Stiffness", 1e-16);
-    test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
-    auto model = makeModel(de);
+    const double kn = kAxialStiffness;
+    auto model = axialSpringChain(N);
     const double m = model->chain().mass(0), n = N - 1;
     const double s = std::sin((2 * n - 1) * kPi / (2 * (2 * n + 1)));
     const double exact = 4 * kn / m * s * s;

@@ -9,19 +9,7 @@ namespace grainbridge::coupling {
   X(ArlequinCoupling)                      \
   X(InterfaceCoupling)
 
-#define GRAINBRIDGE_DECLARE_STRATEGY(Name) void register##Name(CouplingStrategyRegistry&);
-GRAINBRIDGE_COUPLING_STRATEGIES(GRAINBRIDGE_DECLARE_STRATEGY)
-#undef GRAINBRIDGE_DECLARE_STRATEGY
-
-const CouplingStrategyRegistry& couplingStrategyRegistry() {
-  static const CouplingStrategyRegistry registry = [] {
-    CouplingStrategyRegistry r("coupling strategy");
-#define GRAINBRIDGE_REGISTER_STRATEGY(Name) register##Name(r);
-    GRAINBRIDGE_COUPLING_STRATEGIES(GRAINBRIDGE_REGISTER_STRATEGY)
-#undef GRAINBRIDGE_REGISTER_STRATEGY
-    return r;
-  }();
-  return registry;
-}
+GRAINBRIDGE_DEFINE_REGISTRY(CouplingStrategyRegistry, couplingStrategyRegistry, "coupling strategy",
+                            GRAINBRIDGE_COUPLING_STRATEGIES)
 
 }  // namespace grainbridge::coupling

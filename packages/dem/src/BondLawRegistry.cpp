@@ -9,19 +9,6 @@ namespace grainbridge::dem {
   X(LinearBond)                  \
   X(ParallelBond)
 
-#define GRAINBRIDGE_DECLARE_LAW(Name) void register##Name(BondLawRegistry&);
-GRAINBRIDGE_BOND_LAWS(GRAINBRIDGE_DECLARE_LAW)
-#undef GRAINBRIDGE_DECLARE_LAW
-
-const BondLawRegistry& bondLawRegistry() {
-  static const BondLawRegistry registry = [] {
-    BondLawRegistry r("bond law");
-#define GRAINBRIDGE_REGISTER_LAW(Name) register##Name(r);
-    GRAINBRIDGE_BOND_LAWS(GRAINBRIDGE_REGISTER_LAW)
-#undef GRAINBRIDGE_REGISTER_LAW
-    return r;
-  }();
-  return registry;
-}
+GRAINBRIDGE_DEFINE_REGISTRY(BondLawRegistry, bondLawRegistry, "bond law", GRAINBRIDGE_BOND_LAWS)
 
 }  // namespace grainbridge::dem

@@ -76,3 +76,20 @@ class Registry {
 };
 
 }  // namespace grainbridge
+
+/// \brief Defines `const RegistryType& accessor()`, the registry filled once, on first use, by
+/// `register<Name>(registry)` for every `X(Name)` of the X-macro \p LIST. Each package's registry
+/// file (e.g. StepperRegistry.cpp) is then just its list: a new object is one line there.
+#define GRAINBRIDGE_DECLARE_REGISTRAR_(Name) void register##Name(GrainbridgeRegistryType_&);
+#define GRAINBRIDGE_CALL_REGISTRAR_(Name) register##Name(r);
+#define GRAINBRIDGE_DEFINE_REGISTRY(RegistryType, accessor, kind, LIST) \
+  using GrainbridgeRegistryType_ = RegistryType;                        \
+  LIST(GRAINBRIDGE_DECLARE_REGISTRAR_)                                   \
+  const RegistryType& accessor() {                                       \
+    static const RegistryType registry = [] {                            \
+      RegistryType r(kind);                                              \
+      LIST(GRAINBRIDGE_CALL_REGISTRAR_)                                  \
+      return r;                                                          \
+    }();                                                                 \
+    return registry;                                                     \
+  }
