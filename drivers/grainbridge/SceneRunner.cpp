@@ -212,6 +212,16 @@ void applyOverride(Teuchos::ParameterList& scene, const std::string& assignment)
   }
 }
 
+/// The end time of the run as the solver of \p type has validated it in \p piro ("Load Stepping"
+/// for NOX, the solver's own sublist otherwise; Piro's solvers put their defaults there too);
+/// 1 if the list has none. Reads only: no default is written into the scene here.
+double validatedFinalTime(const Teuchos::ParameterList& piro, const std::string& type) {
+  const std::string name = type == "NOX" ? "Load Stepping" : type;
+  if (!piro.isSublist(name)) return 1.0;
+  const Teuchos::ParameterList& list = piro.sublist(name);
+  return list.isType<double>("Final Time") ? list.get<double>("Final Time") : 1.0;
+}
+
 Arguments parse(int argc, char** argv) {
   Arguments a;
   for (int i = 1; i < argc; ++i) {
@@ -305,14 +315,11 @@ int SceneRunner::main(int argc, char** argv) {
     // mpirun stdout is a forwarded pseudo-terminal even when the output is piped: plain lines.
     const bool interactive = isatty(STDOUT_FILENO) && !std::getenv("OMPI_COMM_WORLD_SIZE") &&
                              !std::getenv("PMI_SIZE");
+    // Its end time is the solver's, read once the solver has validated its parameters (and filled
+    // in their defaults): nothing but a validator writes a default into the scene.
     auto withProgress = [&](const Teuchos::RCP<Piro::ObserverBase<double>>& inner) -> Teuchos::RCP<Piro::ObserverBase<double>> {
       if (args.quiet) return inner;
-      double finalTime = 1.0;
-      if (type == "NOX" && piro->isSublist("Load Stepping"))
-        finalTime = piro->sublist("Load Stepping").get<double>("Final Time", 1.0);
-      else if (piro->isSublist(type))
-        finalTime = piro->sublist(type).get<double>("Final Time", 1.0);
-      progress = Teuchos::rcp(new io::ProgressObserver(inner, finalTime, root ? std::cout : nullStream,
+      progress = Teuchos::rcp(new io::ProgressObserver(inner, 1.0, root ? std::cout : nullStream,
                                                        root && interactive));
       return progress;
     };
@@ -348,6 +355,7 @@ int SceneRunner::main(int argc, char** argv) {
       observer = Teuchos::rcp(new io::ChainOutputObserver(model, outDir, layout, interval, vtk));
       solver = solvers::SolverFactory().createSolver(piro, model, withProgress(observer));
     }
+    if (nonnull(progress)) progress->setFinalTime(validatedFinalTime(*piro, type));
     if (root && !fs::exists(outDir)) {
       fs::create_directories(outDir);
       createdOutDir = true;

@@ -47,6 +47,14 @@ gb_scene_family(bad_scenes bad_scene --bad)            # exit 2, expected messag
 gb_scene_family(stopping_scenes stopping_scene --stops)  # exit 3, last good state, summary says why
 gb_scene_family(extreme_scenes extreme_scene "")         # issue 6 extremes: the closed-form answer
 
+# Nothing outside a validator writes a default into a scene: a transient scene without "Final Time"
+# runs the solver's default (1e-3 s, docs/input-reference.md) with and without --quiet.
+add_test(NAME driver_quiet_keeps_solver_defaults
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_defaults_untouched.py $<TARGET_FILE:grainbridge>
+          ${CMAKE_CURRENT_SOURCE_DIR}/default_scenes/newmark_without_final_time.xml ${GB_OUT}/quiet_defaults
+          Newmark 1e-3)
+set_tests_properties(driver_quiet_keeps_solver_defaults PROPERTIES TIMEOUT 300 LABELS "regression")
+
 add_test(NAME driver_help COMMAND grainbridge --help)
 set_tests_properties(driver_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: grainbridge SCENE.xml")
 add_test(NAME driver_without_scene COMMAND grainbridge)

@@ -38,8 +38,11 @@ BoundaryConditionSet BoundaryConditionSet::create(Teuchos::ParameterList& list,
       throw InputError("\"" + parameterPath(list, name) +
                        "\" must be a sublist describing one boundary condition");
     Teuchos::ParameterList& c = list.sublist(name);
-    // The function sublist is validated by TimeFunction; validate the rest at this level.
-    if (!c.isSublist("Function") && c.get<std::string>("Type", "Displacement") == "Force")
+    // The function sublist is validated by TimeFunction; validate the rest at this level. (Read
+    // without a default: Type's default is the validator's to fill in.)
+    const Teuchos::ParameterList& given = c;
+    if (!given.isSublist("Function") && given.isType<std::string>("Type") &&
+        given.get<std::string>("Type") == "Force")
       throw InputError("boundary condition \"" + c.name() + "\" of Type Force needs a \"Function\" sublist");
     try {
       c.validateParametersAndSetDefaults(*valid, 0);

@@ -20,6 +20,9 @@ class ProgressObserver : public SecondOrderObserver {
   ProgressObserver(Teuchos::RCP<Piro::ObserverBase<double>> inner, double finalTime, std::ostream& os,
                    bool terminal);
 
+  /// The end time the progress is measured against (e.g. once the solver has validated its
+  /// parameters and so knows it).
+  void setFinalTime(double finalTime) { finalTime_ = finalTime; }
   /// Ends the terminal line (call once the run is over).
   void finish();
 
