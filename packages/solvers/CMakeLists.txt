@@ -5,6 +5,7 @@ gb_add_package(NAME solvers
     src/LinearSolverFactory.cpp
     src/LoadSteppingSolver.cpp
     src/MassMatrixInverse.cpp
+    src/ModelCommunicator.cpp
     src/NewmarkSolver.cpp
     src/NewtonConvergenceTest.cpp
     src/NewtonLog.cpp

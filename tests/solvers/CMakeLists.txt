@@ -4,3 +4,8 @@ gb_add_unit_test(NAME solvers_partitioned_test SOURCES PartitionedSolverTest.cpp
   DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2)
 gb_add_unit_test(NAME solvers_linear_solver_factory_test SOURCES LinearSolverFactoryTest.cpp
   DEPENDS grainbridge::solvers)
+# Newton -> Print Iterations prints on rank 0 of the model's communicator (each rank its own
+# one-rank model on 2 ranks); a hang would be a failure too.
+gb_add_unit_test(NAME solvers_newton_print_ranks_test SOURCES NewtonPrintRanksTest.cpp
+  DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2)
+set_tests_properties(solvers_newton_print_ranks_test solvers_newton_print_ranks_test_np2 PROPERTIES TIMEOUT 120)

@@ -4,7 +4,6 @@
 #include <sstream>
 
 #include <NOX_Solver_Generic.H>
-#include <Teuchos_DefaultComm.hpp>
 #include <Piro_NOXSolver.hpp>
 #include <Piro_SolverFactory.hpp>
 #include <Thyra_DefaultModelEvaluatorWithSolveFactory.hpp>
@@ -13,6 +12,7 @@
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/solvers/FixedTimeModel.hpp"
+#include "grainbridge/solvers/ModelCommunicator.hpp"
 #include "grainbridge/solvers/NoxConfiguration.hpp"
 
 namespace grainbridge::solvers {
@@ -55,8 +55,8 @@ void LoadSteppingSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
   piro->set("Solver Type", "NOX");
   piro->sublist("NOX").setParameters(piroParams_->sublist("NOX"));
   auto test = Teuchos::rcp(new NewtonConvergenceTest(piroParams_->sublist("Newton")));
-  const bool print = piroParams_->sublist("Newton").get<bool>("Print Iterations") &&
-                     Teuchos::DefaultComm<int>::getComm()->getRank() == 0;
+  // Rank 0 of the model's ranks prints (not of MPI_COMM_WORLD: the model may live on a part).
+  const bool print = piroParams_->sublist("Newton").get<bool>("Print Iterations") && isModelRankZero(*model_);
   auto log = Teuchos::rcp(new NewtonLog(print ? &std::cout : nullptr));
   configureNox(piro->sublist("NOX"), test, log);
   Piro::SolverFactory factory;

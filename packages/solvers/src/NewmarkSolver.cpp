@@ -4,7 +4,6 @@
 #include <sstream>
 
 #include <NOX_Solver_Generic.H>
-#include <Teuchos_DefaultComm.hpp>
 #include <Thyra_DefaultModelEvaluatorWithSolveFactory.hpp>
 #include <Thyra_NonlinearSolver_NOX.hpp>
 #include <Thyra_VectorStdOps.hpp>
@@ -12,6 +11,7 @@
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/solvers/MassMatrixInverse.hpp"
+#include "grainbridge/solvers/ModelCommunicator.hpp"
 #include "grainbridge/solvers/NewmarkStepModel.hpp"
 #include "grainbridge/solvers/NoxConfiguration.hpp"
 
@@ -95,8 +95,8 @@ void NewmarkSolver::evalModelImpl(const MEB::InArgs<double>& inArgs,
   auto step = Teuchos::rcp(new NewmarkStepModel(model_, beta, gamma));
   auto withSolver = Teuchos::rcp(new Thyra::DefaultModelEvaluatorWithSolveFactory<double>(step, lows_));
   auto test = Teuchos::rcp(new NewtonConvergenceTest(newton_));
-  const bool print = newton_.get<bool>("Print Iterations") &&
-                     Teuchos::DefaultComm<int>::getComm()->getRank() == 0;
+  // Rank 0 of the model's ranks prints (not of MPI_COMM_WORLD: the model may live on a part).
+  const bool print = newton_.get<bool>("Print Iterations") && isModelRankZero(*model_);
   auto log = Teuchos::rcp(new NewtonLog(print ? &std::cout : nullptr));
   auto nox = Teuchos::rcp(new Teuchos::ParameterList(nox_));
   configureNox(*nox, test, log);

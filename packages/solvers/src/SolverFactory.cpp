@@ -1,7 +1,6 @@
 #include "grainbridge/solvers/SolverFactory.hpp"
 
 #include <Piro_SolverFactory.hpp>
-#include <Thyra_SpmdVectorSpaceBase.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
 #include "grainbridge/core/Errors.hpp"
@@ -9,17 +8,11 @@
 #include "grainbridge/solvers/CentralDifferenceSolver.hpp"
 #include "grainbridge/solvers/LinearSolverFactory.hpp"
 #include "grainbridge/solvers/LoadSteppingSolver.hpp"
+#include "grainbridge/solvers/ModelCommunicator.hpp"
 #include "grainbridge/solvers/NewmarkSolver.hpp"
 #include "grainbridge/solvers/NewtonConvergenceTest.hpp"
 
 namespace grainbridge::solvers {
-
-namespace {
-int numRanksOf(const Thyra::ModelEvaluator<double>& model) {
-  auto spmd = Teuchos::rcp_dynamic_cast<const Thyra::SpmdVectorSpaceBase<double>>(model.get_x_space());
-  return nonnull(spmd) ? spmd->getComm()->getSize() : 1;
-}
-}  // namespace
 
 Teuchos::RCP<const Teuchos::ParameterList> SolverFactory::getValidParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Piro"));
