@@ -19,6 +19,7 @@
 #include "grainbridge/core/BoundaryConditions.hpp"
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/core/RankZero.hpp"
 #include "grainbridge/core/StrictXmlSceneReader.hpp"
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
 #include "grainbridge/dem/ParticleChainModel.hpp"
@@ -222,6 +223,31 @@ double validatedFinalTime(const Teuchos::ParameterList& piro, const std::string&
   return list.isType<double>("Final Time") ? list.get<double>("Final Time") : 1.0;
 }
 
+/// Makes \p dir the output directory (on one rank): creates it if it does not exist and says
+/// whether it did. Bad input (InputError naming \p dir) if it, or a path above it, is not a
+/// directory, or it cannot be created or written into.
+bool prepareOutputDirectory(const std::string& dir) {
+  const fs::path path(dir);
+  std::error_code error;
+  if (fs::exists(path, error)) {
+    if (!fs::is_directory(path, error)) throw InputError("output directory " + dir + " is not a directory");
+    if (::access(dir.c_str(), W_OK | X_OK) != 0) throw InputError("output directory " + dir + " is not writable");
+    return false;
+  }
+  for (fs::path above = path.parent_path(); !above.empty(); above = above.parent_path()) {
+    if (fs::exists(above, error)) {
+      if (!fs::is_directory(above, error))
+        throw InputError("output directory " + dir + " cannot be created: " + above.string() +
+                         " is not a directory");
+      break;
+    }
+    if (above == above.parent_path()) break;
+  }
+  fs::create_directories(path, error);
+  if (error) throw InputError("output directory " + dir + " cannot be created: " + error.message());
+  return true;
+}
+
 Arguments parse(int argc, char** argv) {
   Arguments a;
   for (int i = 1; i < argc; ++i) {
@@ -356,11 +382,8 @@ int SceneRunner::main(int argc, char** argv) {
       solver = solvers::SolverFactory().createSolver(piro, model, withProgress(observer));
     }
     if (nonnull(progress)) progress->setFinalTime(validatedFinalTime(*piro, type));
-    if (root && !fs::exists(outDir)) {
-      fs::create_directories(outDir);
-      createdOutDir = true;
-    }
-    comm->barrier();
+    // Rank 0 makes the directory; every rank learns whether it could (a refusal is every rank's).
+    onRankZero(*comm, [&] { createdOutDir = prepareOutputDirectory(outDir); });
   } catch (const std::exception& e) {
     if (root) std::cerr << "grainbridge: input error: " << e.what() << "\n";
     return kExitInputError;
@@ -429,7 +452,8 @@ int SceneRunner::main(int argc, char** argv) {
     // Refused before the first step (e.g. an unstable time step): leave nothing behind.
     if (root) {
       std::cerr << "grainbridge: input error: " << (message.empty() ? "(see other ranks)" : message) << "\n";
-      if (createdOutDir && fs::is_empty(outDir)) fs::remove(outDir);
+      std::error_code error;
+      if (createdOutDir && fs::is_empty(outDir, error)) fs::remove(outDir, error);
     }
     return code;
   }
@@ -438,14 +462,26 @@ int SceneRunner::main(int argc, char** argv) {
   // A stopped run's series say so (the .pvd files; the tables are the same either way).
   const std::string stopMessage =
       code == kExitSuccess ? std::string() : (message.empty() ? std::string("(see other ranks)") : message);
+  // A file that cannot be written at the end stops the run too (on every rank: finish() is
+  // collective).
+  const auto stopWith = [&](const std::exception& e) {
+    message = code == kExitSuccess ? std::string(e.what()) : message + "; then: " + e.what();
+    code = kExitRunError;
+  };
+  try {
+    if (coupled)
+      coupledObserver->finish(stopMessage);
+    else
+      observer->finish(stopMessage);
+  } catch (const std::exception& e) {
+    stopWith(e);
+  }
   if (coupled) {
-    coupledObserver->finish(stopMessage);
     T = coupledObserver->kineticEnergy();
     U = coupledObserver->potentialEnergy();
     W = coupledObserver->externalWork();
     energyError = coupledObserver->maxRelativeEnergyError();
   } else {
-    observer->finish(stopMessage);
     T = observer->lastEnergies().kinetic;
     U = observer->lastEnergies().potential;
     W = observer->externalWork();
@@ -508,7 +544,11 @@ int SceneRunner::main(int argc, char** argv) {
   }
   summary.set("status", code == kExitSuccess ? "completed" : "stopped");
   if (code != kExitSuccess) summary.set("message", message);
-  if (root) summary.write(outDir + "/summary.json");
+  try {
+    onRankZero(*comm, [&] { summary.write(outDir + "/summary.json"); });
+  } catch (const std::exception& e) {
+    stopWith(e);
+  }
   if (root && !(args.quiet && code == kExitSuccess)) {
     std::ostream& os = code == kExitSuccess ? std::cout : std::cerr;
     os << "grainbridge: " << scene->get<std::string>("Title") << "\n"

@@ -6,6 +6,7 @@ gb_add_package(NAME core
     src/DofSplit.cpp
     src/MechanicsModelEvaluator.cpp
     src/ParameterChecks.cpp
+    src/RankZero.cpp
     src/StrictXmlSceneReader.cpp
     src/TimeFunction.cpp
     src/UnknownDescription.cpp

@@ -55,6 +55,25 @@ add_test(NAME driver_quiet_keeps_solver_defaults
           Newmark 1e-3)
 set_tests_properties(driver_quiet_keeps_solver_defaults PROPERTIES TIMEOUT 300 LABELS "regression")
 
+# Output failures are collective: a bad output directory (below a regular file, or a regular
+# file) is bad input, exit 2 naming it, nothing written; a file that cannot be written during
+# the run (energy.csv, summary.json, vtk/) stops it, exit 3 naming the file; on 1 and 2 ranks,
+# where rank 0's failure once left the other rank waiting forever (TIMEOUT: a hang fails).
+foreach(case below_file is_file energy_csv summary_json vtk_dir)
+  foreach(np 1 2)
+    set(launch)
+    if(np GREATER 1)
+      set(launch ${MPIEXEC_EXECUTABLE})
+    endif()
+    add_test(NAME driver_output_failure_${case}_np${np}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_output_failures.py $<TARGET_FILE:grainbridge>
+              ${PROJECT_SOURCE_DIR}/input/dem_axial_compression.xml ${GB_OUT}/output_failure_${case}_np${np}
+              ${case} ${np} ${launch})
+    set_tests_properties(driver_output_failure_${case}_np${np} PROPERTIES TIMEOUT 60 PROCESSORS ${np}
+      LABELS "regression" ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
+endforeach()
+
 add_test(NAME driver_help COMMAND grainbridge --help)
 set_tests_properties(driver_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: grainbridge SCENE.xml")
 add_test(NAME driver_without_scene COMMAND grainbridge)

@@ -8,6 +8,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/RankZero.hpp"
 #include "grainbridge/io/BlowUpLocation.hpp"
 
 namespace grainbridge::io {
@@ -70,21 +71,28 @@ void ChainOutputObserver::observeState(const Thyra::VectorBase<double>& x,
 void ChainOutputObserver::write(const ChainFields& f, double t) {
   lastWritten_ = step_;
   points_.write(step_, t, *f.q, *f.internal);
-  if (model_->topology().comm()->getRank() != 0) return;
-  if (!energy_.is_open()) {
-    energy_.open(directory_ + "/energy.csv");
-    if (!energy_) throw RunError("cannot write into output directory " + directory_);
-    energy_ << "step,time,kinetic,potential,external_work,total\n" << std::setprecision(17);
-  }
-  const double T = f.energies.kinetic, U = f.energies.potential;
-  energy_ << step_ << ',' << t << ',' << T << ',' << U << ',' << balance_.externalWork() << ','
-          << T + U - balance_.externalWork() << '\n';
+  onRankZero(*model_->topology().comm(), [&] {
+    const std::string path = directory_ + "/energy.csv";
+    if (!energy_.is_open()) {
+      energy_.open(path);
+      if (!energy_) throw RunError("cannot write " + path);
+      energy_ << "step,time,kinetic,potential,external_work,total\n" << std::setprecision(17);
+    }
+    const double T = f.energies.kinetic, U = f.energies.potential;
+    energy_ << step_ << ',' << t << ',' << T << ',' << U << ',' << balance_.externalWork() << ','
+            << T + U - balance_.externalWork() << '\n';
+    if (!energy_) throw RunError("cannot write " + path);
+  });
 }
 
 void ChainOutputObserver::finish(const std::string& stopMessage) {
   if (step_ >= 0 && lastWritten_ != step_) write(last_, lastTime());
   points_.finish(stopMessage);
-  if (energy_.is_open()) energy_.flush();
+  onRankZero(*model_->topology().comm(), [&] {
+    if (!energy_.is_open()) return;
+    energy_.flush();
+    if (!energy_) throw RunError("cannot write " + directory_ + "/energy.csv");
+  });
 }
 
 }  // namespace grainbridge::io

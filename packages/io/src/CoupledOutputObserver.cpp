@@ -7,6 +7,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/RankZero.hpp"
 #include "grainbridge/coupling/WeightedCellKernel.hpp"
 #include "grainbridge/io/BlowUpLocation.hpp"
 
@@ -93,27 +94,34 @@ void CoupledOutputObserver::write(const Step& s, double t) {
   // Only written steps need the overlap parts (a gather each; collective, so before the rank test).
   const double overlapDE = overlapEnergy(model_->particleModule(), *s.particles.q);
   const double overlapFE = overlapEnergy(model_->continuumModule(), *s.nodes.q);
-  if (model_->particleModule().topology().comm()->getRank() != 0) return;
-  if (!energy_.is_open()) {
-    energy_.open(directory_ + "/energy.csv");
-    if (!energy_) throw RunError("cannot write into output directory " + directory_);
-    energy_ << "step,time,kinetic,potential,external_work,total,kinetic_de,potential_de,"
-               "kinetic_fe,potential_fe,overlap_de,overlap_fe,constraint\n"
-            << std::setprecision(17);
-  }
-  const double W = balance_.externalWork();
-  energy_ << step_ << ',' << t << ',' << s.kinetic << ',' << s.potential << ',' << W << ','
-          << s.kinetic + s.potential - W << ',' << s.particles.energies.kinetic << ','
-          << s.particles.energies.potential << ',' << s.nodes.energies.kinetic << ','
-          << s.nodes.energies.potential << ',' << overlapDE << ',' << overlapFE << ','
-          << s.constraint << '\n';
+  onRankZero(*model_->particleModule().topology().comm(), [&] {
+    const std::string path = directory_ + "/energy.csv";
+    if (!energy_.is_open()) {
+      energy_.open(path);
+      if (!energy_) throw RunError("cannot write " + path);
+      energy_ << "step,time,kinetic,potential,external_work,total,kinetic_de,potential_de,"
+                 "kinetic_fe,potential_fe,overlap_de,overlap_fe,constraint\n"
+              << std::setprecision(17);
+    }
+    const double W = balance_.externalWork();
+    energy_ << step_ << ',' << t << ',' << s.kinetic << ',' << s.potential << ',' << W << ','
+            << s.kinetic + s.potential - W << ',' << s.particles.energies.kinetic << ','
+            << s.particles.energies.potential << ',' << s.nodes.energies.kinetic << ','
+            << s.nodes.energies.potential << ',' << overlapDE << ',' << overlapFE << ','
+            << s.constraint << '\n';
+    if (!energy_) throw RunError("cannot write " + path);
+  });
 }
 
 void CoupledOutputObserver::finish(const std::string& stopMessage) {
   if (step_ >= 0 && lastWritten_ != step_) write(last_, lastTime());
   particles_.finish(stopMessage);
   nodes_.finish(stopMessage);
-  if (energy_.is_open()) energy_.flush();
+  onRankZero(*model_->particleModule().topology().comm(), [&] {
+    if (!energy_.is_open()) return;
+    energy_.flush();
+    if (!energy_) throw RunError("cannot write " + directory_ + "/energy.csv");
+  });
 }
 
 }  // namespace grainbridge::io

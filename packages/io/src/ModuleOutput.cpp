@@ -3,6 +3,7 @@
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include "grainbridge/core/RankZero.hpp"
 #include "grainbridge/io/VtkPointSetWriter.hpp"
 
 namespace grainbridge::io {
@@ -42,13 +43,15 @@ ModuleOutput::ModuleOutput(const MechanicsModelEvaluator& module, const std::str
 void ModuleOutput::write(long long step, double t, const Vector& displacement, const Vector& force) {
   const auto q = rootValues(topology_, displacement);
   const auto f = rootValues(topology_, force);
-  if (topology_.comm()->getRank() != 0) return;
-  for (const auto& w : writers_) w->write(step, t, q, f);
+  onRankZero(*topology_.comm(), [&] {
+    for (const auto& w : writers_) w->write(step, t, q, f);
+  });
 }
 
 void ModuleOutput::finish(const std::string& stopMessage) {
-  if (topology_.comm()->getRank() != 0) return;
-  for (const auto& w : writers_) w->finish(stopMessage);
+  onRankZero(*topology_.comm(), [&] {
+    for (const auto& w : writers_) w->finish(stopMessage);
+  });
 }
 
 }  // namespace grainbridge::io

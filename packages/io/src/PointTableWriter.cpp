@@ -12,9 +12,10 @@ PointTableWriter::PointTableWriter(std::string directory, PointTableLayout layou
 
 void PointTableWriter::write(long long step, double t, const std::vector<double>& q,
                              const std::vector<double>& f) {
+  const std::string path = directory_ + "/" + layout_.fileName;
   if (!file_.is_open()) {
-    file_.open(directory_ + "/" + layout_.fileName);
-    if (!file_) throw RunError("cannot write into output directory " + directory_);
+    file_.open(path);
+    if (!file_) throw RunError("cannot write " + path);
     file_ << "step,time,id,x0";
     for (const auto& c : layout_.displacementColumns) file_ << "," << c;
     for (const auto& c : layout_.forceColumns) file_ << "," << c;
@@ -27,10 +28,13 @@ void PointTableWriter::write(long long step, double t, const std::vector<double>
     for (int k = 0; k < kDofsPerPoint; ++k) file_ << ',' << f[i * kDofsPerPoint + k];
     file_ << ',' << points_.roles[i] << '\n';
   }
+  if (!file_) throw RunError("cannot write " + path);
 }
 
 void PointTableWriter::finish(const std::string& /*stopMessage*/) {
-  if (file_.is_open()) file_.flush();
+  if (!file_.is_open()) return;
+  file_.flush();
+  if (!file_) throw RunError("cannot write " + directory_ + "/" + layout_.fileName);
 }
 
 }  // namespace grainbridge::io

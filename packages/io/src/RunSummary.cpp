@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "grainbridge/core/Errors.hpp"
+
 namespace grainbridge::io {
 
 namespace {
@@ -56,11 +58,14 @@ void RunSummary::set(const std::string& key, const std::vector<double>& values) 
 
 void RunSummary::write(const std::string& path) const {
   std::ofstream os(path);
+  if (!os) throw RunError("cannot write " + path);
   os << "{\n";
   for (size_t i = 0; i < entries_.size(); ++i)
     os << "  " << quote(entries_[i].first) << ": " << entries_[i].second
        << (i + 1 < entries_.size() ? ",\n" : "\n");
   os << "}\n";
+  os.close();
+  if (!os) throw RunError("cannot write " + path);
 }
 
 }  // namespace grainbridge::io

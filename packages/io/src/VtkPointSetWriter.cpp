@@ -55,7 +55,7 @@ void VtkPointSetWriter::prepareDirectory() const {
   const fs::path vtk = fs::path(directory_) / "vtk";
   std::error_code error;
   fs::create_directories(vtk, error);
-  if (error) throw RunError("cannot write into output directory " + directory_ + ": " + error.message());
+  if (error) throw RunError("cannot create directory " + vtk.string() + ": " + error.message());
   fs::remove(series_.path(), error);
   const std::string prefix = points_.name + "_";
   for (const auto& entry : fs::directory_iterator(vtk)) {
@@ -75,7 +75,7 @@ void VtkPointSetWriter::write(long long step, double time, const std::vector<dou
   const long long cells = lines ? std::max(0LL, n - 1) : n;
   const std::string file = stepFile(points_.name, step);
   std::ofstream os(directory_ + "/" + file);
-  if (!os) throw RunError("cannot write into output directory " + directory_);
+  if (!os) throw RunError("cannot write " + directory_ + "/" + file);
   os << std::setprecision(17);
   os << "<?xml version=\"1.0\"?>\n"
         "<!-- grainbridge " << points_.name << ", step " << step

@@ -26,12 +26,14 @@ namespace grainbridge::io {
 ///    constant for a conservative integrator);
 ///  - with \p vtk, the same steps as VTK files (VtkPointSetWriter): `<table name>.pvd` and
 ///    `vtk/<table name>_NNNNNN.vtu`.
+/// A file that rank 0 cannot write throws RunError naming it on every rank (onRankZero()), so
+/// the run stops on all ranks together.
 class ChainOutputObserver : public SecondOrderObserver {
  public:
   ChainOutputObserver(Teuchos::RCP<const MechanicsModelEvaluator> model, const std::string& directory,
                       PointTableLayout layout, int interval, bool vtk = false);
 
-  /// Writes the last observed step if the interval skipped it, and flushes the files; \p
+  /// Collective: writes the last observed step if the interval skipped it, and flushes the files; \p
   /// stopMessage is empty for a completed run, else why it stopped (see PointSetWriter::finish()).
   void finish(const std::string& stopMessage = {});
 

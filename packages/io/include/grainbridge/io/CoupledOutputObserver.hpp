@@ -26,13 +26,14 @@ namespace grainbridge::io {
 ///  - with \p vtk, the same steps as VTK files (VtkPointSetWriter): particles.pvd, nodes.pvd and
 ///    vtk/particles_NNNNNN.vtu, vtk/nodes_NNNNNN.vtu.
 /// The external work counts the loads and the reactions of the dofs held by Displacement
-/// conditions; the forces between the models are internal.
+/// conditions; the forces between the models are internal. A file that rank 0 cannot write throws
+/// RunError naming it on every rank (onRankZero()), so the run stops on all ranks together.
 class CoupledOutputObserver : public SecondOrderObserver {
  public:
   CoupledOutputObserver(Teuchos::RCP<const coupling::CoupledModelEvaluator> model,
                         const std::string& directory, int interval, bool vtk = false);
 
-  /// Writes the last observed step if the interval skipped it, and flushes the files; \p
+  /// Collective: writes the last observed step if the interval skipped it, and flushes the files; \p
   /// stopMessage is empty for a completed run, else why it stopped (see PointSetWriter::finish()).
   void finish(const std::string& stopMessage = {});
 

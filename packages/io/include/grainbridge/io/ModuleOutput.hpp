@@ -16,7 +16,7 @@
 namespace grainbridge::io {
 
 /// \brief Gathers a written step's displacement and force onto rank 0 once and passes them to
-/// each writer of the module (which run on rank 0 only).
+/// each writer of the module (which run on rank 0 only; their outcome is every rank's).
 ///
 /// The run's formats: always the point table (PointTableWriter, \p table), and with \p vtk the
 /// VTK XML files (VtkPointSetWriter, `<name>.pvd` and `vtk/<name>_NNNNNN.vtu`, the name being
@@ -27,9 +27,11 @@ class ModuleOutput {
   ModuleOutput(const MechanicsModelEvaluator& module, const std::string& directory,
                std::vector<std::string> roles, const PointTableLayout& table, bool vtk);
 
-  /// Collective: \p displacement and \p force are on the module's owned all-dof map.
+  /// Collective: \p displacement and \p force are on the module's owned all-dof map. A writer
+  /// that fails on rank 0 throws RunError on every rank (onRankZero()), naming the file.
   void write(long long step, double t, const Vector& displacement, const Vector& force);
-  /// Rank 0 finishes every writer (see PointSetWriter::finish()).
+  /// Collective: rank 0 finishes every writer (see PointSetWriter::finish()); a failure there
+  /// throws on every rank.
   void finish(const std::string& stopMessage);
 
  private:

@@ -16,7 +16,7 @@ class RunSummary {
   void set(const std::string& key, long long value);
   void set(const std::string& key, bool value);
   void set(const std::string& key, const std::vector<double>& values);
-  /// Writes the object to \p path (replaces the file).
+  /// Writes the object to \p path (replaces the file); RunError naming \p path if it cannot.
   void write(const std::string& path) const;
   /// JSON string literal of \p s, escaped.
   static std::string quote(const std::string& s);
