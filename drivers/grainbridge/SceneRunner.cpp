@@ -305,7 +305,7 @@ int SceneRunner::main(int argc, char** argv) {
   Teuchos::RCP<io::ProgressObserver> progress;
   std::ostringstream nullStream;  // the progress of ranks > 0 goes nowhere
   Teuchos::RCP<Thyra::ResponseOnlyModelEvaluatorBase<double>> solver;
-  std::string outDir, solution = "Monolithic";
+  std::string outDir, solution = "Monolithic", solverType;
   bool createdOutDir = false, plot = true, energyPlot = false, vtk = false;
   try {
     if (!fs::exists(args.scene)) throw InputError("scene file " + args.scene + " does not exist");
@@ -334,7 +334,9 @@ int SceneRunner::main(int argc, char** argv) {
     outDir = !args.output.empty() ? args.output : scene->sublist("Output").get<std::string>("Directory");
     if (outDir.empty()) outDir = "out/" + fs::path(args.scene).stem().string();
     auto piro = Teuchos::sublist(scene, "Piro");
-    const std::string type = piro->isParameter("Solver Type") ? piro->get<std::string>("Solver Type") : "NOX";
+    // As the solvers read it (the partitioned solver does not fill in the default).
+    solverType = piro->isParameter("Solver Type") ? piro->get<std::string>("Solver Type") : "NOX";
+    const std::string& type = solverType;
     const bool explicitSolver = type == "Central Difference" || type == "Velocity Verlet";
     if (args.verbose && !explicitSolver) piro->sublist("Newton").set("Print Iterations", true);
     // The run's observer, wrapped in a progress line (rank 0 prints) unless --quiet. Under
@@ -391,7 +393,6 @@ int SceneRunner::main(int argc, char** argv) {
 
   // ---- Run.
   const auto* own = dynamic_cast<const solvers::PiroStyleSolver*>(solver.get());
-  const std::string solverType = scene->sublist("Piro").get<std::string>("Solver Type");
   io::RunSummary summary;
   summary.set("scene", args.scene);
   summary.set("title", scene->get<std::string>("Title"));

@@ -55,6 +55,13 @@ add_test(NAME driver_quiet_keeps_solver_defaults
           Newmark 1e-3)
 set_tests_properties(driver_quiet_keeps_solver_defaults PROPERTIES TIMEOUT 300 LABELS "regression")
 
+# A partitioned coupled scene without "Piro -> Solver Type" runs with the default (NOX).
+add_test(NAME driver_partitioned_without_solver_type
+  COMMAND ${Python3_EXECUTABLE} ${GB_RUN_SCENE} $<TARGET_FILE:grainbridge>
+          ${CMAKE_CURRENT_SOURCE_DIR}/default_scenes/partitioned_without_solver_type.xml
+          ${GB_OUT}/partitioned_without_solver_type)
+set_tests_properties(driver_partitioned_without_solver_type PROPERTIES TIMEOUT 300 LABELS "regression")
+
 # Output failures are collective: a bad output directory (below a regular file, or a regular
 # file) is bad input, exit 2 naming it, nothing written; a file that cannot be written during
 # the run (energy.csv, summary.json, vtk/) stops it, exit 3 naming the file; on 1 and 2 ranks,
