@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include <Teuchos_Array.hpp>
@@ -277,6 +278,420 @@ Arguments parse(int argc, char** argv) {
   return a;
 }
 
+
+// ---- Build: the scene read and validated, then the model(s), observers and solver it asks for.
+
+/// A scene read from its file with the --set overrides, validated at the top level: which modules
+/// it has, which solver, where and how often the outputs go. The modules and solvers validate
+/// their own sublists when they are built.
+struct Scene {
+  std::string file;                           ///< as given on the command line
+  Teuchos::RCP<Teuchos::ParameterList> list;  ///< the scene, sublists named by their path
+  bool de = false, fe = false, couple = false;
+  std::string solverType;  ///< "Piro -> Solver Type" as the solvers read it: given, else NOX
+  std::string outDir;
+  int interval = 1;
+  bool plot = true, energyPlot = false, vtk = false;
+
+  Teuchos::ParameterList& sublist(const std::string& name) const { return list->sublist(name); }
+  std::string title() const { return list->get<std::string>("Title"); }
+};
+
+/// Which modules \p s has, refusing a scene with none, or two without a coupling, or a coupling
+/// with one.
+void findModules(Scene& s) {
+  auto present = [&](const char* name) { return s.list->isSublist(name) && s.sublist(name).numParams() > 0; };
+  s.de = present("Discrete Elements");
+  s.fe = present("Micropolar Continuum");
+  s.couple = present("Coupling");
+  if (!s.de && !s.fe)
+    throw InputError("the scene has no module: add a \"Discrete Elements\" or a "
+                     "\"Micropolar Continuum\" sublist");
+  if (s.de && s.fe && !s.couple)
+    throw InputError("the scene has both \"Discrete Elements\" and \"Micropolar Continuum\" but no "
+                     "\"Coupling\" sublist saying how to couple them (see docs/scenes.md)");
+  if (s.couple && !(s.de && s.fe))
+    throw InputError("the scene has a \"Coupling\" sublist but only one module: coupling needs both "
+                     "\"Discrete Elements\" and \"Micropolar Continuum\"");
+}
+
+/// Reads the scene of \p args, applies the --set overrides and --verbose, validates the top
+/// level (InputError otherwise). Nothing is written.
+Scene readScene(const Arguments& args) {
+  if (!fs::exists(args.scene)) throw InputError("scene file " + args.scene + " does not exist");
+  Scene s;
+  s.file = args.scene;
+  s.list = StrictXmlSceneReader().readFile(args.scene);  // whole values, no name twice
+  for (const auto& o : args.overrides) applyOverride(*s.list, o);
+  nameByPath(*s.list, "grainbridge");
+  validateAndSetDefaults(*s.list, *SceneRunner::getValidParameters());
+  Teuchos::ParameterList& output = s.sublist("Output");
+  s.interval = getIntInRange(output, "Interval", 1, 1 << 30);
+  s.plot = output.get<bool>("Plot");
+  s.energyPlot = output.get<bool>("Energy Plot");
+  s.vtk = output.get<bool>("VTK");
+  findModules(s);
+  s.outDir = !args.output.empty() ? args.output : output.get<std::string>("Directory");
+  if (s.outDir.empty()) s.outDir = "out/" + fs::path(args.scene).stem().string();
+  auto piro = Teuchos::sublist(s.list, "Piro");
+  // As the solvers read it (the partitioned solver does not fill in the default).
+  s.solverType = piro->isParameter("Solver Type") ? piro->get<std::string>("Solver Type") : "NOX";
+  const bool explicitSolver = s.solverType == "Central Difference" || s.solverType == "Velocity Verlet";
+  if (args.verbose && !explicitSolver) piro->sublist("Newton").set("Print Iterations", true);
+  return s;
+}
+
+/// What a run is made of: one module or both coupled, the observer that writes their outputs, the
+/// progress line around it (none with --quiet) and the solver.
+struct Run {
+  Teuchos::RCP<MechanicsModelEvaluator> model;                    ///< one module ...
+  Teuchos::RCP<coupling::CoupledModelEvaluator> coupled;          ///< ... or both, coupled
+  Teuchos::RCP<io::ChainOutputObserver> observer;                 ///< the outputs of model
+  Teuchos::RCP<io::CoupledOutputObserver> coupledObserver;        ///< the outputs of coupled
+  Teuchos::RCP<io::ProgressObserver> progress;
+  Teuchos::RCP<Thyra::ResponseOnlyModelEvaluatorBase<double>> solver;
+  std::string pointsKey = "particles";  ///< the single module's points: particles or nodes
+  std::string tables;                   ///< the point outputs, as the console lists them
+  std::string solution = "Monolithic";  ///< coupled: Monolithic or Partitioned
+  bool createdOutDir = false;           ///< this run created its output directory
+
+  /// The solver if it is one of grainbridge's (with statistics), else null (Piro's).
+  const solvers::PiroStyleSolver* own() const {
+    return dynamic_cast<const solvers::PiroStyleSolver*>(solver.get());
+  }
+};
+
+/// Where the progress of ranks > 0 goes: nowhere.
+std::ostream& nullStream() {
+  static std::ostream discard(nullptr);
+  return discard;
+}
+
+/// The run's observer \p inner, wrapped in a progress line (rank 0 prints) unless --quiet. Under
+/// mpirun stdout is a forwarded pseudo-terminal even when the output is piped: plain lines. Its
+/// end time is the solver's, set by buildRun() once the solver has validated its parameters.
+Teuchos::RCP<Piro::ObserverBase<double>> withProgress(Run& run, const Arguments& args, bool root,
+                                                      const Teuchos::RCP<Piro::ObserverBase<double>>& inner) {
+  if (args.quiet) return inner;
+  const bool interactive = isatty(STDOUT_FILENO) && !std::getenv("OMPI_COMM_WORLD_SIZE") &&
+                           !std::getenv("PMI_SIZE");
+  run.progress = Teuchos::rcp(new io::ProgressObserver(inner, 1.0, root ? std::cout : nullStream(),
+                                                       root && interactive));
+  return run.progress;
+}
+
+/// Both modules, coupled, and their solver: monolithic (SolverFactory) or partitioned.
+void buildCoupled(const Scene& scene, const Arguments& args, const Teuchos::RCP<const Comm>& comm, Run& run) {
+  run.coupled = Teuchos::rcp(new coupling::CoupledModelEvaluator(
+      scene.sublist("Discrete Elements"), scene.sublist("Micropolar Continuum"), scene.sublist("Coupling"), comm));
+  run.coupledObserver =
+      Teuchos::rcp(new io::CoupledOutputObserver(run.coupled, scene.outDir, scene.interval, scene.vtk));
+  run.solution = scene.sublist("Coupling").get<std::string>("Solution");
+  const auto piro = Teuchos::sublist(scene.list, "Piro");
+  if (run.solution == "Partitioned") {
+    if (scene.solverType != "NOX")
+      throw InputError("grainbridge->Coupling->Solution = Partitioned solves static problems: it "
+                       "needs grainbridge->Piro->Solver Type = NOX, not \"" + scene.solverType + "\"");
+    run.solver = Teuchos::rcp(new solvers::PartitionedSolver(
+        piro, Teuchos::sublist(Teuchos::sublist(scene.list, "Coupling"), "Partitioned"), run.coupled,
+        run.coupled->blocks(), withProgress(run, args, comm->getRank() == 0, run.coupledObserver)));
+  } else {
+    run.solver = solvers::SolverFactory().createSolver(
+        piro, run.coupled, withProgress(run, args, comm->getRank() == 0, run.coupledObserver));
+  }
+  run.tables = scene.vtk ? "particles.csv, nodes.csv, particles.pvd, nodes.pvd, vtk/" : "particles.csv, nodes.csv";
+}
+
+/// The scene's one module (DE chain or micropolar FE) and its solver (SolverFactory).
+void buildSingle(const Scene& scene, const Arguments& args, const Teuchos::RCP<const Comm>& comm, Run& run) {
+  io::PointTableLayout layout;
+  if (scene.de) {
+    run.model = Teuchos::rcp(new dem::ParticleChainModel(scene.sublist("Discrete Elements"), comm));
+    layout = {"particles.csv", {"qx", "qy", "omega"}, {"fx", "fy", "moment"}};
+  } else {
+    run.model = Teuchos::rcp(new micropolar::MicropolarBeamModel(scene.sublist("Micropolar Continuum"), comm));
+    layout = {"nodes.csv", {"u", "v", "theta"}, {"fu", "fv", "ftheta"}};
+    run.pointsKey = "nodes";
+  }
+  run.tables = layout.fileName;
+  if (scene.vtk) run.tables += ", " + run.pointsKey + ".pvd, vtk/";
+  run.observer = Teuchos::rcp(new io::ChainOutputObserver(run.model, scene.outDir, layout, scene.interval, scene.vtk));
+  run.solver = solvers::SolverFactory().createSolver(Teuchos::sublist(scene.list, "Piro"), run.model,
+                                                     withProgress(run, args, comm->getRank() == 0, run.observer));
+}
+
+/// Builds everything \p scene asks for, then prepares the output directory: every input error
+/// (InputError, or a library's exception) comes before anything is written.
+Run buildRun(const Scene& scene, const Arguments& args, const Teuchos::RCP<const Comm>& comm) {
+  Run run;
+  if (scene.couple)
+    buildCoupled(scene, args, comm, run);
+  else
+    buildSingle(scene, args, comm, run);
+  if (nonnull(run.progress)) run.progress->setFinalTime(validatedFinalTime(scene.sublist("Piro"), scene.solverType));
+  // Rank 0 makes the directory; every rank learns whether it could (a refusal is every rank's).
+  onRankZero(*comm, [&] { run.createdOutDir = prepareOutputDirectory(scene.outDir); });
+  return run;
+}
+
+// ---- Execute: the solve, its failures turned into an exit code and a message.
+
+/// How a run ended: the exit code (the same on every rank) and, unless it completed, why.
+struct Outcome {
+  int code = kExitSuccess;
+  std::string message;
+
+  /// A failure after the solve (an output that cannot be written) stops the run too; its message
+  /// follows that of an earlier stop.
+  void stop(const std::exception& e) {
+    message = code == kExitSuccess ? std::string(e.what()) : message + "; then: " + e.what();
+    code = kExitRunError;
+  }
+};
+
+/// Runs the solver; an InputError (a refusal before the first step) is exit code 2, any other
+/// failure 3 with the step that failed. The worst code of any rank is every rank's.
+Outcome execute(const Run& run, const Comm& comm) {
+  Outcome outcome;
+  const auto* own = run.own();
+  try {
+    auto in = run.solver->createInArgs();
+    auto out = run.solver->createOutArgs();
+    run.solver->evalModel(in, out);
+  } catch (const InputError& e) {
+    outcome.code = kExitInputError;
+    outcome.message = e.what();
+  } catch (const std::exception& e) {
+    outcome.code = kExitRunError;
+    // Name the step that failed: the solver's statistics count the completed ones.
+    outcome.message = own ? "in step " + std::to_string(own->statistics().steps + 1) + ": " + e.what()
+                          : std::string(e.what());
+  }
+  int worst = 0;
+  Teuchos::reduceAll<int, int>(comm, Teuchos::REDUCE_MAX, outcome.code, Teuchos::outArg(worst));
+  outcome.code = worst;
+  return outcome;
+}
+
+/// A run refused before its first step (e.g. an unstable time step): says so and leaves nothing
+/// behind.
+int refuse(const Outcome& outcome, const Scene& scene, const Run& run, bool root) {
+  if (root) {
+    std::cerr << "grainbridge: input error: " << (outcome.message.empty() ? "(see other ranks)" : outcome.message)
+              << "\n";
+    std::error_code error;
+    if (run.createdOutDir && fs::is_empty(scene.outDir, error)) fs::remove(scene.outDir, error);
+  }
+  return outcome.code;
+}
+
+// ---- Report: summary.json and the console lines.
+
+/// The summary's entries that say what was built for the coupled modules, and the console line.
+void describeCoupled(const Scene& scene, const Run& run, const Comm& comm, io::RunSummary& summary,
+                     std::ostream& modules) {
+  const auto& c = *run.coupled;
+  const auto& P = c.particleModule();
+  const auto& N = c.continuumModule();
+  summary.set("module", std::string("Coupled"));
+  summary.set("modules", std::string(P.moduleName() + " + " + N.moduleName()));
+  summary.set("strategy", c.strategyName());
+  summary.set("continuum_calibration", scene.sublist("Coupling").get<std::string>("Continuum Calibration"));
+  summary.set("solution", run.solution);
+  summary.set("particles", P.topology().numPoints());
+  summary.set("nodes", N.topology().numPoints());
+  summary.set("dofs", static_cast<long long>((P.topology().numPoints() + N.topology().numPoints()) * kDofsPerPoint));
+  summary.set("free_particle_dofs", c.numFreeParticleDofs());
+  summary.set("free_node_dofs", c.numFreeNodeDofs());
+  summary.set("multipliers", c.numMultipliers());
+  summary.set("free_dofs", c.numFreeParticleDofs() + c.numFreeNodeDofs() + c.numMultipliers());
+  modules << "  coupled " << c.strategyName() << ": " << P.topology().numPoints() << " particles ("
+          << c.numFreeParticleDofs() << " free dofs), " << N.topology().numPoints() << " nodes ("
+          << c.numFreeNodeDofs() << " free dofs)";
+  if (c.numMultipliers()) modules << ", " << c.numMultipliers() << " multipliers";
+  modules << ", " << comm.getSize() << " rank(s)\n";
+}
+
+/// The same for a single module.
+void describeSingle(const Run& run, const Comm& comm, io::RunSummary& summary, std::ostream& modules) {
+  const auto& m = *run.model;
+  summary.set("module", m.moduleName());
+  summary.set(run.pointsKey, m.topology().numPoints());
+  summary.set("dofs", static_cast<long long>(m.topology().numPoints() * kDofsPerPoint));
+  summary.set("free_dofs", static_cast<long long>(m.dofSplit().numGlobalFree()));
+  summary.set("prescribed_dofs", static_cast<long long>(m.dofSplit().numGlobalPrescribed()));
+  modules << "  module  " << m.moduleName() << ": " << m.topology().numPoints() << " " << run.pointsKey
+          << ", " << m.dofSplit().numGlobalFree() << " free and " << m.dofSplit().numGlobalPrescribed()
+          << " prescribed dofs, " << comm.getSize() << " rank(s)\n";
+}
+
+/// The summary's first entries (what is run), before the run; \p modules gets the console
+/// line(s) saying what was built.
+io::RunSummary describeRun(const Scene& scene, const Run& run, const Comm& comm, std::ostream& modules) {
+  io::RunSummary summary;
+  summary.set("scene", scene.file);
+  summary.set("title", scene.title());
+  summary.set("solver", scene.solverType);
+  summary.set("solver_origin", run.own() ? run.own()->statistics().origin : std::string("Piro"));
+  summary.set("ranks", static_cast<long long>(comm.getSize()));
+  if (run.coupled)
+    describeCoupled(scene, run, comm, summary, modules);
+  else
+    describeSingle(run, comm, summary, modules);
+  return summary;
+}
+
+/// Ends the progress line and lets the observer write its last step and close its files (for a
+/// stopped run the VTK series say why); a file that cannot be written stops the run.
+void finishOutputs(const Run& run, Outcome& outcome) {
+  if (nonnull(run.progress)) run.progress->finish();
+  // A stopped run's series say so (the .pvd files; the tables are the same either way).
+  const std::string stopMessage =
+      outcome.code == kExitSuccess ? std::string()
+                                   : (outcome.message.empty() ? std::string("(see other ranks)") : outcome.message);
+  try {  // collective: a failure on rank 0 is every rank's
+    if (run.coupled)
+      run.coupledObserver->finish(stopMessage);
+    else
+      run.observer->finish(stopMessage);
+  } catch (const std::exception& e) {
+    outcome.stop(e);
+  }
+}
+
+/// The solver's statistics and the final energies into the summary; returns the energy error.
+double addResults(const Run& run, io::RunSummary& summary) {
+  if (const auto* own = run.own()) {
+    const auto& st = own->statistics();
+    summary.set("steps", st.steps);
+    summary.set("newton_iterations", st.newtonIterations);
+    summary.set("max_newton_iterations_per_step", st.maxNewtonIterations);
+    if (st.partitionedIterations) {
+      summary.set("partitioned_iterations", st.partitionedIterations);
+      summary.set("max_partitioned_iterations_per_step", st.maxPartitionedIterations);
+    }
+    if (st.timeStep > 0) summary.set("time_step", st.timeStep);
+    if (st.criticalTimeStep > 0) summary.set("critical_time_step", st.criticalTimeStep);
+    if (!st.criticalStepMethod.empty()) summary.set("critical_step_method", st.criticalStepMethod);
+    summary.set("final_time", st.finalTime);
+    if (!st.lastResidualHistory.empty()) summary.set("last_residual_history", st.lastResidualHistory);
+  }
+  const auto& c = run.coupledObserver;
+  const auto& o = run.observer;
+  summary.set("kinetic_energy", run.coupled ? c->kineticEnergy() : o->lastEnergies().kinetic);
+  summary.set("potential_energy", run.coupled ? c->potentialEnergy() : o->lastEnergies().potential);
+  summary.set("external_work", run.coupled ? c->externalWork() : o->externalWork());
+  const double energyError = run.coupled ? c->maxRelativeEnergyError() : o->maxRelativeEnergyError();
+  summary.set("max_relative_energy_error", energyError);
+  return energyError;
+}
+
+/// What became of the plots: the image, or why there is none.
+struct PlotNotes {
+  std::string plot, energyPlot;
+};
+
+/// Draws one plot from the tables just written (rank 0; a missing gnuplot or a failed drawing is
+/// a note, not a failure) and records the note in the summary under \p key.
+template <class Draw>
+std::string drawPlot(bool wanted, bool root, const char* key, const char* image, const Draw& draw,
+                     io::RunSummary& summary) {
+  std::string note;
+  if (!root || !wanted) return note;
+  if (!io::Gnuplot::available()) {
+    note = "skipped: gnuplot not found (./tools/dev install installs it)";
+  } else {
+    try {
+      draw();
+      note = image;
+    } catch (const std::exception& e) {
+      note = std::string("failed: ") + e.what();
+    }
+  }
+  summary.set(key, note);
+  return note;
+}
+
+PlotNotes drawPlots(const Scene& scene, bool root, io::RunSummary& summary) {
+  const std::string title = scene.title();
+  PlotNotes notes;
+  notes.plot = drawPlot(scene.plot, root, "plot", io::DisplacementPlot::kImageFile,
+                        [&] { io::DisplacementPlot(scene.outDir, title).write(); }, summary);
+  notes.energyPlot = drawPlot(scene.energyPlot, root, "energy_plot", io::EnergyPlot::kImageFile,
+                              [&] { io::EnergyPlot(scene.outDir, title).write(); }, summary);
+  return notes;
+}
+
+/// What the run cost: the wall time since \p start and the peak resident memory (getrusage: KiB
+/// on Linux) of the largest rank and of all ranks. Collective.
+void addCost(std::chrono::steady_clock::time_point start, const Comm& comm, io::RunSummary& summary) {
+  summary.set("wall_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  struct rusage usage {};
+  ::getrusage(RUSAGE_SELF, &usage);
+  const double mib = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  double maxMib = 0.0, sumMib = 0.0;
+  Teuchos::reduceAll<int, double>(comm, Teuchos::REDUCE_MAX, mib, Teuchos::outArg(maxMib));
+  Teuchos::reduceAll<int, double>(comm, Teuchos::REDUCE_SUM, mib, Teuchos::outArg(sumMib));
+  summary.set("peak_memory_mib", maxMib);
+  summary.set("peak_memory_mib_all_ranks", sumMib);
+}
+
+/// How it ended into the summary, then summary.json written by rank 0 (a failure stops the run,
+/// on every rank).
+void writeSummary(io::RunSummary& summary, const Scene& scene, const Comm& comm, Outcome& outcome) {
+  summary.set("status", outcome.code == kExitSuccess ? "completed" : "stopped");
+  if (outcome.code != kExitSuccess) summary.set("message", outcome.message);
+  try {
+    onRankZero(comm, [&] { summary.write(scene.outDir + "/summary.json"); });
+  } catch (const std::exception& e) {
+    outcome.stop(e);
+  }
+}
+
+/// Everything the report needs besides the scene, the run and how it ended.
+struct ReportLines {
+  std::string modules;  ///< what was built (describeRun())
+  double energyError = 0.0;
+  PlotNotes plots;
+};
+
+/// The console lines of a run (rank 0): on stdout if it completed, else on stderr with the reason.
+void printReport(const Scene& scene, const Run& run, const Outcome& outcome, const ReportLines& lines) {
+  std::ostream& os = outcome.code == kExitSuccess ? std::cout : std::cerr;
+  const auto* own = run.own();
+  os << "grainbridge: " << scene.title() << "\n"
+     << lines.modules << "  solver  " << scene.solverType << " (" << (own ? own->statistics().origin : "Piro") << ")";
+  if (run.coupled) os << ", " << run.solution;
+  if (own) {
+    const auto& st = own->statistics();
+    os << ", " << st.steps << " steps";
+    if (st.newtonIterations) os << ", " << st.newtonIterations << " Newton iterations";
+    if (st.partitionedIterations) os << ", " << st.partitionedIterations << " block iterations";
+    if (st.criticalTimeStep > 0)
+      os << "\n  critical time step " << std::setprecision(6) << st.criticalTimeStep << " s ("
+         << st.criticalStepMethod << "), time step " << st.timeStep << " s";
+  }
+  os << "\n  energy  |T + U - W_ext - E_0| / max(T + U) = " << std::setprecision(3) << lines.energyError << "\n"
+     << "  outputs " << scene.outDir << "/{" << run.tables << ", energy.csv, summary.json}\n";
+  if (scene.plot) os << "  plot    " << lines.plots.plot << "\n";
+  if (scene.energyPlot) os << "  energy plot " << lines.plots.energyPlot << "\n";
+  if (outcome.code != kExitSuccess) os << "grainbridge: run stopped: " << outcome.message << "\n";
+}
+
+/// After the solve: the last outputs, the plots, summary.json and the console lines; returns the
+/// exit code (a failure to write the outputs turns 0 into 3).
+int report(const Scene& scene, const Arguments& args, const Run& run, Outcome outcome, io::RunSummary summary,
+           ReportLines lines, std::chrono::steady_clock::time_point start, const Comm& comm) {
+  const bool root = comm.getRank() == 0;
+  finishOutputs(run, outcome);
+  lines.energyError = addResults(run, summary);
+  lines.plots = drawPlots(scene, root, summary);
+  addCost(start, comm, summary);
+  writeSummary(summary, scene, comm, outcome);
+  if (root && !(args.quiet && outcome.code == kExitSuccess)) printReport(scene, run, outcome, lines);
+  return outcome.code;
+}
+
 }  // namespace
 
 int SceneRunner::main(int argc, char** argv) {
@@ -294,284 +709,22 @@ int SceneRunner::main(int argc, char** argv) {
     if (root) std::cout << usage();
     return kExitSuccess;
   }
-
-  // ---- Input: everything is validated before anything is written.
-  Teuchos::RCP<Teuchos::ParameterList> scene;
-  Teuchos::RCP<MechanicsModelEvaluator> model;                 // one module
-  Teuchos::RCP<coupling::CoupledModelEvaluator> coupled;       // both, coupled
-  std::string pointsKey = "particles", tables;
-  Teuchos::RCP<io::ChainOutputObserver> observer;
-  Teuchos::RCP<io::CoupledOutputObserver> coupledObserver;
-  Teuchos::RCP<io::ProgressObserver> progress;
-  std::ostringstream nullStream;  // the progress of ranks > 0 goes nowhere
-  Teuchos::RCP<Thyra::ResponseOnlyModelEvaluatorBase<double>> solver;
-  std::string outDir, solution = "Monolithic", solverType;
-  bool createdOutDir = false, plot = true, energyPlot = false, vtk = false;
+  // Build: everything is validated before anything is written.
+  Scene scene;
+  Run run;
   try {
-    if (!fs::exists(args.scene)) throw InputError("scene file " + args.scene + " does not exist");
-    scene = StrictXmlSceneReader().readFile(args.scene);  // whole values, no name twice
-    for (const auto& o : args.overrides) applyOverride(*scene, o);
-    nameByPath(*scene, "grainbridge");
-    validateAndSetDefaults(*scene, *getValidParameters());
-    const int interval = getIntInRange(scene->sublist("Output"), "Interval", 1, 1 << 30);
-    plot = scene->sublist("Output").get<bool>("Plot");
-    energyPlot = scene->sublist("Output").get<bool>("Energy Plot");
-    vtk = scene->sublist("Output").get<bool>("VTK");
-    auto present = [&](const char* name) {
-      return scene->isSublist(name) && scene->sublist(name).numParams() > 0;
-    };
-    const bool de = present("Discrete Elements"), fe = present("Micropolar Continuum"),
-               couple = present("Coupling");
-    if (!de && !fe)
-      throw InputError("the scene has no module: add a \"Discrete Elements\" or a "
-                       "\"Micropolar Continuum\" sublist");
-    if (de && fe && !couple)
-      throw InputError("the scene has both \"Discrete Elements\" and \"Micropolar Continuum\" but no "
-                       "\"Coupling\" sublist saying how to couple them (see docs/scenes.md)");
-    if (couple && !(de && fe))
-      throw InputError("the scene has a \"Coupling\" sublist but only one module: coupling needs both "
-                       "\"Discrete Elements\" and \"Micropolar Continuum\"");
-    outDir = !args.output.empty() ? args.output : scene->sublist("Output").get<std::string>("Directory");
-    if (outDir.empty()) outDir = "out/" + fs::path(args.scene).stem().string();
-    auto piro = Teuchos::sublist(scene, "Piro");
-    // As the solvers read it (the partitioned solver does not fill in the default).
-    solverType = piro->isParameter("Solver Type") ? piro->get<std::string>("Solver Type") : "NOX";
-    const std::string& type = solverType;
-    const bool explicitSolver = type == "Central Difference" || type == "Velocity Verlet";
-    if (args.verbose && !explicitSolver) piro->sublist("Newton").set("Print Iterations", true);
-    // The run's observer, wrapped in a progress line (rank 0 prints) unless --quiet. Under
-    // mpirun stdout is a forwarded pseudo-terminal even when the output is piped: plain lines.
-    const bool interactive = isatty(STDOUT_FILENO) && !std::getenv("OMPI_COMM_WORLD_SIZE") &&
-                             !std::getenv("PMI_SIZE");
-    // Its end time is the solver's, read once the solver has validated its parameters (and filled
-    // in their defaults): nothing but a validator writes a default into the scene.
-    auto withProgress = [&](const Teuchos::RCP<Piro::ObserverBase<double>>& inner) -> Teuchos::RCP<Piro::ObserverBase<double>> {
-      if (args.quiet) return inner;
-      progress = Teuchos::rcp(new io::ProgressObserver(inner, 1.0, root ? std::cout : nullStream,
-                                                       root && interactive));
-      return progress;
-    };
-    if (couple) {
-      coupled = Teuchos::rcp(new coupling::CoupledModelEvaluator(
-          scene->sublist("Discrete Elements"), scene->sublist("Micropolar Continuum"),
-          scene->sublist("Coupling"), comm));
-      coupledObserver = Teuchos::rcp(new io::CoupledOutputObserver(coupled, outDir, interval, vtk));
-      solution = scene->sublist("Coupling").get<std::string>("Solution");
-      if (solution == "Partitioned") {
-          if (type != "NOX")
-          throw InputError("grainbridge->Coupling->Solution = Partitioned solves static problems: it "
-                           "needs grainbridge->Piro->Solver Type = NOX, not \"" + type + "\"");
-        solver = Teuchos::rcp(new solvers::PartitionedSolver(
-            piro, Teuchos::sublist(Teuchos::sublist(scene, "Coupling"), "Partitioned"), coupled,
-            coupled->blocks(), withProgress(coupledObserver)));
-      } else {
-        solver = solvers::SolverFactory().createSolver(piro, coupled, withProgress(coupledObserver));
-      }
-      tables = vtk ? "particles.csv, nodes.csv, particles.pvd, nodes.pvd, vtk/" : "particles.csv, nodes.csv";
-    } else {
-      io::PointTableLayout layout;
-      if (de) {
-        model = Teuchos::rcp(new dem::ParticleChainModel(scene->sublist("Discrete Elements"), comm));
-        layout = {"particles.csv", {"qx", "qy", "omega"}, {"fx", "fy", "moment"}};
-      } else {
-        model = Teuchos::rcp(new micropolar::MicropolarBeamModel(scene->sublist("Micropolar Continuum"), comm));
-        layout = {"nodes.csv", {"u", "v", "theta"}, {"fu", "fv", "ftheta"}};
-        pointsKey = "nodes";
-      }
-      tables = layout.fileName;
-      if (vtk) tables += ", " + pointsKey + ".pvd, vtk/";
-      observer = Teuchos::rcp(new io::ChainOutputObserver(model, outDir, layout, interval, vtk));
-      solver = solvers::SolverFactory().createSolver(piro, model, withProgress(observer));
-    }
-    if (nonnull(progress)) progress->setFinalTime(validatedFinalTime(*piro, type));
-    // Rank 0 makes the directory; every rank learns whether it could (a refusal is every rank's).
-    onRankZero(*comm, [&] { createdOutDir = prepareOutputDirectory(outDir); });
+    scene = readScene(args);
+    run = buildRun(scene, args, comm);
   } catch (const std::exception& e) {
     if (root) std::cerr << "grainbridge: input error: " << e.what() << "\n";
     return kExitInputError;
   }
-
-  // ---- Run.
-  const auto* own = dynamic_cast<const solvers::PiroStyleSolver*>(solver.get());
-  io::RunSummary summary;
-  summary.set("scene", args.scene);
-  summary.set("title", scene->get<std::string>("Title"));
-  summary.set("solver", solverType);
-  summary.set("solver_origin", own ? own->statistics().origin : std::string("Piro"));
-  summary.set("ranks", static_cast<long long>(comm->getSize()));
-  std::ostringstream modules;  // the console line(s) saying what was built
-  if (coupled) {
-    const auto& P = coupled->particleModule();
-    const auto& N = coupled->continuumModule();
-    summary.set("module", std::string("Coupled"));
-    summary.set("modules", std::string(P.moduleName() + " + " + N.moduleName()));
-    summary.set("strategy", coupled->strategyName());
-    summary.set("continuum_calibration", scene->sublist("Coupling").get<std::string>("Continuum Calibration"));
-    summary.set("solution", solution);
-    summary.set("particles", P.topology().numPoints());
-    summary.set("nodes", N.topology().numPoints());
-    summary.set("dofs", static_cast<long long>((P.topology().numPoints() + N.topology().numPoints()) * kDofsPerPoint));
-    summary.set("free_particle_dofs", coupled->numFreeParticleDofs());
-    summary.set("free_node_dofs", coupled->numFreeNodeDofs());
-    summary.set("multipliers", coupled->numMultipliers());
-    summary.set("free_dofs", coupled->numFreeParticleDofs() + coupled->numFreeNodeDofs() + coupled->numMultipliers());
-    modules << "  coupled " << coupled->strategyName() << ": " << P.topology().numPoints() << " particles ("
-            << coupled->numFreeParticleDofs() << " free dofs), " << N.topology().numPoints() << " nodes ("
-            << coupled->numFreeNodeDofs() << " free dofs)";
-    if (coupled->numMultipliers()) modules << ", " << coupled->numMultipliers() << " multipliers";
-    modules << ", " << comm->getSize() << " rank(s)\n";
-  } else {
-    summary.set("module", model->moduleName());
-    summary.set(pointsKey, model->topology().numPoints());
-    summary.set("dofs", static_cast<long long>(model->topology().numPoints() * kDofsPerPoint));
-    summary.set("free_dofs", static_cast<long long>(model->dofSplit().numGlobalFree()));
-    summary.set("prescribed_dofs", static_cast<long long>(model->dofSplit().numGlobalPrescribed()));
-    modules << "  module  " << model->moduleName() << ": " << model->topology().numPoints() << " "
-            << pointsKey << ", " << model->dofSplit().numGlobalFree() << " free and "
-            << model->dofSplit().numGlobalPrescribed() << " prescribed dofs, " << comm->getSize()
-            << " rank(s)\n";
-  }
-  int code = kExitSuccess;
-  std::string message;
-  try {
-    auto in = solver->createInArgs();
-    auto out = solver->createOutArgs();
-    solver->evalModel(in, out);
-  } catch (const InputError& e) {
-    code = kExitInputError;
-    message = e.what();
-  } catch (const std::exception& e) {
-    code = kExitRunError;
-    // Name the step that failed: the solver's statistics count the completed ones.
-    message = own ? "in step " + std::to_string(own->statistics().steps + 1) + ": " + e.what()
-                  : std::string(e.what());
-  }
-  int worst = 0;
-  Teuchos::reduceAll<int, int>(*comm, Teuchos::REDUCE_MAX, code, Teuchos::outArg(worst));
-  code = worst;
-  if (code == kExitInputError) {
-    // Refused before the first step (e.g. an unstable time step): leave nothing behind.
-    if (root) {
-      std::cerr << "grainbridge: input error: " << (message.empty() ? "(see other ranks)" : message) << "\n";
-      std::error_code error;
-      if (createdOutDir && fs::is_empty(outDir, error)) fs::remove(outDir, error);
-    }
-    return code;
-  }
-  if (nonnull(progress)) progress->finish();
-  double T = 0, U = 0, W = 0, energyError = 0;
-  // A stopped run's series say so (the .pvd files; the tables are the same either way).
-  const std::string stopMessage =
-      code == kExitSuccess ? std::string() : (message.empty() ? std::string("(see other ranks)") : message);
-  // A file that cannot be written at the end stops the run too (on every rank: finish() is
-  // collective).
-  const auto stopWith = [&](const std::exception& e) {
-    message = code == kExitSuccess ? std::string(e.what()) : message + "; then: " + e.what();
-    code = kExitRunError;
-  };
-  try {
-    if (coupled)
-      coupledObserver->finish(stopMessage);
-    else
-      observer->finish(stopMessage);
-  } catch (const std::exception& e) {
-    stopWith(e);
-  }
-  if (coupled) {
-    T = coupledObserver->kineticEnergy();
-    U = coupledObserver->potentialEnergy();
-    W = coupledObserver->externalWork();
-    energyError = coupledObserver->maxRelativeEnergyError();
-  } else {
-    T = observer->lastEnergies().kinetic;
-    U = observer->lastEnergies().potential;
-    W = observer->externalWork();
-    energyError = observer->maxRelativeEnergyError();
-  }
-  if (own) {
-    const auto& st = own->statistics();
-    summary.set("steps", st.steps);
-    summary.set("newton_iterations", st.newtonIterations);
-    summary.set("max_newton_iterations_per_step", st.maxNewtonIterations);
-    if (st.partitionedIterations) {
-      summary.set("partitioned_iterations", st.partitionedIterations);
-      summary.set("max_partitioned_iterations_per_step", st.maxPartitionedIterations);
-    }
-    if (st.timeStep > 0) summary.set("time_step", st.timeStep);
-    if (st.criticalTimeStep > 0) summary.set("critical_time_step", st.criticalTimeStep);
-    if (!st.criticalStepMethod.empty()) summary.set("critical_step_method", st.criticalStepMethod);
-    summary.set("final_time", st.finalTime);
-    if (!st.lastResidualHistory.empty()) summary.set("last_residual_history", st.lastResidualHistory);
-  }
-  summary.set("kinetic_energy", T);
-  summary.set("potential_energy", U);
-  summary.set("external_work", W);
-  summary.set("max_relative_energy_error", energyError);
-  // The plots, from the tables just written (rank 0; a missing gnuplot is a note, not a failure).
-  const auto drawPlot = [&](bool wanted, const char* key, const char* image, const auto& draw) {
-    std::string note;
-    if (!root || !wanted) return note;
-    if (!io::Gnuplot::available()) {
-      note = "skipped: gnuplot not found (./tools/dev install installs it)";
-    } else {
-      try {
-        draw();
-        note = image;
-      } catch (const std::exception& e) {
-        note = std::string("failed: ") + e.what();
-      }
-    }
-    summary.set(key, note);
-    return note;
-  };
-  const std::string title = scene->get<std::string>("Title");
-  const std::string plotNote = drawPlot(plot, "plot", io::DisplacementPlot::kImageFile,
-                                        [&] { io::DisplacementPlot(outDir, title).write(); });
-  const std::string energyPlotNote = drawPlot(energyPlot, "energy_plot", io::EnergyPlot::kImageFile,
-                                              [&] { io::EnergyPlot(outDir, title).write(); });
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  summary.set("wall_time_s", wall);
-  {
-    // Peak resident memory of the run (getrusage: KiB on Linux), the largest rank and all ranks.
-    struct rusage usage {};
-    ::getrusage(RUSAGE_SELF, &usage);
-    const double mib = static_cast<double>(usage.ru_maxrss) / 1024.0;
-    double maxMib = 0.0, sumMib = 0.0;
-    Teuchos::reduceAll<int, double>(*comm, Teuchos::REDUCE_MAX, mib, Teuchos::outArg(maxMib));
-    Teuchos::reduceAll<int, double>(*comm, Teuchos::REDUCE_SUM, mib, Teuchos::outArg(sumMib));
-    summary.set("peak_memory_mib", maxMib);
-    summary.set("peak_memory_mib_all_ranks", sumMib);
-  }
-  summary.set("status", code == kExitSuccess ? "completed" : "stopped");
-  if (code != kExitSuccess) summary.set("message", message);
-  try {
-    onRankZero(*comm, [&] { summary.write(outDir + "/summary.json"); });
-  } catch (const std::exception& e) {
-    stopWith(e);
-  }
-  if (root && !(args.quiet && code == kExitSuccess)) {
-    std::ostream& os = code == kExitSuccess ? std::cout : std::cerr;
-    os << "grainbridge: " << scene->get<std::string>("Title") << "\n"
-       << modules.str()
-       << "  solver  " << solverType << " (" << (own ? own->statistics().origin : "Piro") << ")";
-    if (coupled) os << ", " << solution;
-    if (own) {
-      const auto& st = own->statistics();
-      os << ", " << st.steps << " steps";
-      if (st.newtonIterations) os << ", " << st.newtonIterations << " Newton iterations";
-      if (st.partitionedIterations) os << ", " << st.partitionedIterations << " block iterations";
-      if (st.criticalTimeStep > 0)
-        os << "\n  critical time step " << std::setprecision(6) << st.criticalTimeStep << " s ("
-           << st.criticalStepMethod << "), time step " << st.timeStep << " s";
-    }
-    os << "\n  energy  |T + U - W_ext - E_0| / max(T + U) = " << std::setprecision(3) << energyError << "\n"
-       << "  outputs " << outDir << "/{" << tables << ", energy.csv, summary.json}\n";
-    if (plot) os << "  plot    " << plotNote << "\n";
-    if (energyPlot) os << "  energy plot " << energyPlotNote << "\n";
-    if (code != kExitSuccess) os << "grainbridge: run stopped: " << message << "\n";
-  }
-  return code;
+  // Run, then report.
+  std::ostringstream modules;
+  io::RunSummary summary = describeRun(scene, run, *comm, modules);
+  const Outcome outcome = execute(run, *comm);
+  if (outcome.code == kExitInputError) return refuse(outcome, scene, run, root);
+  return report(scene, args, run, outcome, std::move(summary), {modules.str(), 0.0, {}}, start, *comm);
 }
 
 }  // namespace grainbridge::app

@@ -81,6 +81,11 @@ foreach(case below_file is_file energy_csv summary_json vtk_dir)
   endforeach()
 endforeach()
 
+# SceneRunner stays in build / run / report pieces a reader can follow: no function over 60 lines.
+add_test(NAME driver_scene_runner_function_length
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_function_length.py
+          ${PROJECT_SOURCE_DIR}/drivers/grainbridge/SceneRunner.cpp 60)
+
 add_test(NAME driver_help COMMAND grainbridge --help)
 set_tests_properties(driver_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: grainbridge SCENE.xml")
 add_test(NAME driver_without_scene COMMAND grainbridge)
