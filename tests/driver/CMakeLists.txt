@@ -47,6 +47,45 @@ gb_scene_family(bad_scenes bad_scene --bad)            # exit 2, expected messag
 gb_scene_family(stopping_scenes stopping_scene --stops)  # exit 3, last good state, summary says why
 gb_scene_family(extreme_scenes extreme_scene "")         # issue 6 extremes: the closed-form answer
 
+# Nothing outside a validator writes a default into a scene: a transient scene without "Final Time"
+# runs the solver's default (1e-3 s, docs/input-reference.md) with and without --quiet.
+add_test(NAME driver_quiet_keeps_solver_defaults
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_defaults_untouched.py $<TARGET_FILE:grainbridge>
+          ${CMAKE_CURRENT_SOURCE_DIR}/default_scenes/newmark_without_final_time.xml ${GB_OUT}/quiet_defaults
+          Newmark 1e-3)
+set_tests_properties(driver_quiet_keeps_solver_defaults PROPERTIES TIMEOUT 300 LABELS "regression")
+
+# A partitioned coupled scene without "Piro -> Solver Type" runs with the default (NOX).
+add_test(NAME driver_partitioned_without_solver_type
+  COMMAND ${Python3_EXECUTABLE} ${GB_RUN_SCENE} $<TARGET_FILE:grainbridge>
+          ${CMAKE_CURRENT_SOURCE_DIR}/default_scenes/partitioned_without_solver_type.xml
+          ${GB_OUT}/partitioned_without_solver_type)
+set_tests_properties(driver_partitioned_without_solver_type PROPERTIES TIMEOUT 300 LABELS "regression")
+
+# Output failures are collective: a bad output directory (below a regular file, or a regular
+# file) is bad input, exit 2 naming it, nothing written; a file that cannot be written during
+# the run (energy.csv, summary.json, vtk/) stops it, exit 3 naming the file; on 1 and 2 ranks,
+# where rank 0's failure once left the other rank waiting forever (TIMEOUT: a hang fails).
+foreach(case below_file is_file energy_csv summary_json vtk_dir)
+  foreach(np 1 2)
+    set(launch)
+    if(np GREATER 1)
+      set(launch ${MPIEXEC_EXECUTABLE})
+    endif()
+    add_test(NAME driver_output_failure_${case}_np${np}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_output_failures.py $<TARGET_FILE:grainbridge>
+              ${PROJECT_SOURCE_DIR}/input/dem_axial_compression.xml ${GB_OUT}/output_failure_${case}_np${np}
+              ${case} ${np} ${launch})
+    set_tests_properties(driver_output_failure_${case}_np${np} PROPERTIES TIMEOUT 60 PROCESSORS ${np}
+      LABELS "regression" ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
+endforeach()
+
+# SceneRunner stays in build / run / report pieces a reader can follow: no function over 60 lines.
+add_test(NAME driver_scene_runner_function_length
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_function_length.py
+          ${PROJECT_SOURCE_DIR}/drivers/grainbridge/SceneRunner.cpp 60)
+
 add_test(NAME driver_help COMMAND grainbridge --help)
 set_tests_properties(driver_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: grainbridge SCENE.xml")
 add_test(NAME driver_without_scene COMMAND grainbridge)

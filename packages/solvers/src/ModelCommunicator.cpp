@@ -11,8 +11,10 @@ Teuchos::RCP<const Teuchos::Comm<Thyra::Ordinal>> communicatorOf(const Thyra::Mo
   return Teuchos::rcp(new Teuchos::SerialComm<Thyra::Ordinal>());
 }
 
-int rankOf(const Thyra::ModelEvaluator<double>& model) { return communicatorOf(model)->getRank(); }
-
 int numRanksOf(const Thyra::ModelEvaluator<double>& model) { return communicatorOf(model)->getSize(); }
+
+bool isModelRankZero(const Thyra::ModelEvaluator<double>& model) {
+  return communicatorOf(model)->getRank() == 0;
+}
 
 }  // namespace grainbridge::solvers

@@ -40,7 +40,7 @@ void NewmarkFamilyStepper::initialize(const StepperContext& context, SolutionSta
   step_ = Teuchos::rcp(new NewmarkFamilyStepModel(model, c_));
   auto withSolver = Teuchos::rcp(new Thyra::DefaultModelEvaluatorWithSolveFactory<double>(step_, context.linearSolver));
   auto test = Teuchos::rcp(new NewtonConvergenceTest(context.newton));
-  const bool print = context.newton.get<bool>("Print Iterations") && rankOf(*model) == 0;
+  const bool print = context.newton.get<bool>("Print Iterations") && isModelRankZero(*model);
   log_ = Teuchos::rcp(new NewtonLog(print ? &std::cout : nullptr));
   auto nox = Teuchos::rcp(new Teuchos::ParameterList(context.nox));
   configureNox(*nox, test, log_);
