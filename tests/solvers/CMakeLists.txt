@@ -6,3 +6,9 @@ gb_add_unit_test(NAME solvers_linear_solver_factory_test SOURCES LinearSolverFac
   DEPENDS grainbridge::solvers)
 gb_add_unit_test(NAME solvers_stepper_order_test SOURCES StepperOrderTest.cpp
   DEPENDS grainbridge::solvers MPI_RANKS 1 2)
+# Points that change role during a run (issue 12, item 3): withConditions, StateTransfer and the
+# Integrator's layout hook, against runs that started with the final layout.
+gb_add_unit_test(NAME solvers_layout_change_test SOURCES LayoutChangeTest.cpp
+  DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2)
+target_include_directories(solvers_layout_change_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dem
+  ${PROJECT_SOURCE_DIR}/tests/state)

@@ -201,6 +201,39 @@ void MechanicsModelEvaluator::setNominalState(const RCP<const Thyra::VectorBase<
   if (nonnull(xDot)) nominal_.set_x_dot(xDot->clone_v());
 }
 
+RCP<MechanicsModelEvaluator> MechanicsModelEvaluator::withConditions(
+    const BoundaryConditionSet& newConditions) const {
+  auto model = rcp(new MechanicsModelEvaluator(topology_, kernel_, newConditions, moduleName_));
+  if (state_) {
+    // Same topology, so the same cells on this rank: the history is copied entry by entry.
+    CellState& to = *model->state_;
+    const CellState& from = *state_;
+    const long long n = from.numCells() * from.size();
+    const double* committed = from.committedData();
+    const double* trial = from.trial(from.firstCell());
+    // initialize() sets both arrays of a cell from one function: commit the committed values
+    // first, then overwrite the trial ones.
+    to.initialize([&](long long c, double* h) {
+      const double* src = committed + (c - from.firstCell()) * from.size();
+      for (int i = 0; i < from.size(); ++i) h[i] = src[i];
+    });
+    if (n > 0)
+      for (long long c = from.firstCell(); c < from.firstCell() + from.numCells(); ++c)
+        for (int i = 0; i < from.size(); ++i) to.trial(c)[i] = trial[(c - from.firstCell()) * from.size() + i];
+  }
+  return model;
+}
+
+void MechanicsModelEvaluator::allDofValues(const Thyra::VectorBase<double>* free, double t,
+                                           double lambda, int derivative, Vector& all) const {
+  if (free) {
+    const RCP<const Vector> f = tpetraOf(*free);
+    assembleAllDofs(f.get(), t, lambda, derivative, all);
+  } else {
+    assembleAllDofs(nullptr, t, lambda, derivative, all);
+  }
+}
+
 void MechanicsModelEvaluator::assembleAllDofs(const Vector* free, double t, double lambda,
                                               int derivative, Vector& all) const {
   auto a = all.getLocalViewHost(Tpetra::Access::OverwriteAll);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "grainbridge/core/Errors.hpp"
@@ -12,6 +13,8 @@ Integrator::Integrator(std::unique_ptr<Stepper> stepper, TimeStepControl control
     : stepper_(std::move(stepper)), control_(std::move(control)), observe_(std::move(observe)) {}
 
 void Integrator::integrate(const StepperContext& context, SolutionState& state, SolverStatistics& stats) {
+  StepperContext current = context;  // its model changes with the layout
+  layoutChanges_ = 0;
   history_ = dynamic_cast<HistoryDependentModel*>(context.model.get());
   name_ = context.name;
   const double t0 = control_.initialTime();
@@ -36,7 +39,28 @@ void Integrator::integrate(const StepperContext& context, SolutionState& state, 
     stats.finalTime = state.t;
     stats.maxNewtonIterations = std::max(stats.maxNewtonIterations, stats.newtonIterations - newtonBefore);
     observe_(state);
+    if (changeLayout_ && k < n) changeTo(changeLayout_(state), current, state, dt);
   }
+}
+
+void Integrator::changeTo(std::optional<LayoutChange> change, StepperContext& current, SolutionState& state,
+                          double dt) {
+  if (!change) return;
+  if (change->model.is_null()) throw std::invalid_argument(name_ + ": a layout change without a model");
+  current.model = change->model;
+  history_ = dynamic_cast<HistoryDependentModel*>(current.model.get());
+  const double t = state.t;
+  const long long step = state.step;
+  state = change->state;
+  state.t = t;
+  state.step = step;
+  stepper_->initialize(current, state);
+  // The step stays; the new layout may have another stability limit (releasing a dof can
+  // lower dt_crit), so the stepper checks it again.
+  SolverStatistics scratch;
+  stepper_->proposeTimeStep(control_.requestedStep(), scratch);
+  stepper_->checkTimeStep(dt);
+  ++layoutChanges_;
 }
 
 void Integrator::advance(SolutionState& state, double dt, double tNext, int depth, SolverStatistics& stats) {

@@ -83,6 +83,20 @@ class MechanicsModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double
   void setNominalState(const RCP<const Thyra::VectorBase<double>>& x,
                        const RCP<const Thyra::VectorBase<double>>& xDot);
 
+  /// \brief The model of the same chain (topology, kernel, module name) with other boundary
+  /// conditions: a new free / prescribed split, so new maps, W graph, vectors and mass rows
+  /// (a role change of points during a run, docs/architecture-state.md "Changing the layout
+  /// during a run"). The cells do not change, so the history (committed and trial) is copied
+  /// as it is. The nominal state is the rest state; StateTransfer maps a state onto the new
+  /// free dofs.
+  RCP<MechanicsModelEvaluator> withConditions(const BoundaryConditionSet& newConditions) const;
+
+  /// all = [free; lambda g^(derivative)(t)] on the owned all-dof map: the free dofs from
+  /// \p free (zero if null), the prescribed ones from their Displacement conditions
+  /// (derivative 0, 1, 2: value, rate, acceleration). Local, no communication.
+  void allDofValues(const Thyra::VectorBase<double>* free, double t, double lambda, int derivative,
+                    Vector& all) const;
+
   /// Fields and energies of the state (x, x', x'') at time t, for observers. Null x' or x''
   /// count as zero for the free dofs.
   ChainFields evaluateFields(const Thyra::VectorBase<double>& x,

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "grainbridge/core/HistoryDependentModel.hpp"
 #include "grainbridge/solvers/SolutionState.hpp"
@@ -13,6 +14,14 @@
 #include "grainbridge/solvers/TimeStepControl.hpp"
 
 namespace grainbridge::solvers {
+
+/// \brief A new layout of the run (points that changed role, free <-> prescribed): the model
+/// with the new free / prescribed split and the state on its free dofs (StateTransfer; t and
+/// step as they were). docs/architecture-state.md, "Changing the layout during a run".
+struct LayoutChange {
+  Teuchos::RCP<Thyra::ModelEvaluator<double>> model;
+  SolutionState state;
+};
 
 /// \brief Runs a Stepper over a TimeStepControl's window.
 ///
@@ -26,6 +35,9 @@ namespace grainbridge::solvers {
 class Integrator {
  public:
   using Observe = std::function<void(const SolutionState&)>;
+  /// Called after every accepted (and observed) step; returns a LayoutChange to continue on
+  /// another model, nothing to go on as before.
+  using ChangeLayout = std::function<std::optional<LayoutChange>(const SolutionState&)>;
 
   Integrator(std::unique_ptr<Stepper> stepper, TimeStepControl control, Observe observe);
 
@@ -35,14 +47,26 @@ class Integrator {
 
   const Stepper& stepper() const { return *stepper_; }
 
+  /// Installs (or, with an empty function, removes) the layout hook. After a change the stepper
+  /// is initialized again on the new model (its x'' recomputed from the equations, the mass
+  /// inverse and any factorization rebuilt), the step size is kept and checked against the new
+  /// model's limit (checkTimeStep), and the run continues on the same time grid.
+  void setLayoutChange(ChangeLayout change) { changeLayout_ = std::move(change); }
+  /// Layout changes made by the last integrate().
+  int layoutChanges() const { return layoutChanges_; }
+
  private:
   /// One step of size dt from \p state to \p tNext, retried as halves on failure (\p depth
   /// halvings so far).
   void advance(SolutionState& state, double dt, double tNext, int depth, SolverStatistics& stats);
+  /// Continues on \p change's model and state, if there is a change.
+  void changeTo(std::optional<LayoutChange> change, StepperContext& current, SolutionState& state, double dt);
 
   std::unique_ptr<Stepper> stepper_;
   TimeStepControl control_;
   Observe observe_;
+  ChangeLayout changeLayout_;
+  int layoutChanges_ = 0;
   HistoryDependentModel* history_ = nullptr;  ///< the model's, if it has history
   std::string name_;                           ///< the Solver Type, for messages
 };

@@ -1,0 +1,337 @@
+// Topology that changes during a run (issue 12, item 3): points change role (free <->
+// prescribed) between two steps through MechanicsModelEvaluator::withConditions, StateTransfer
+// and Integrator::setLayoutChange, and the continued run equals a run that started with the
+// final layout. Exact by construction: explicit central differences with a diagonal mass move
+// information by at most one cell per step, so a point far from the load is exactly at rest
+// (x = x' = x'' = 0, bit for bit) until the wave reaches it; clamping it there, or releasing it,
+// changes nothing of the state, and from then on both runs do the same floating-point
+// operations on the same numbers. Runs on 1 and 2 ranks (solvers_layout_change_test_np2).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Thyra_VectorStdOps.hpp>
+#include <Tpetra_Core.hpp>
+
+#include "ChainFixtures.hpp"
+#include "ModelTesting.hpp"
+#include "PlasticSpringKernel.hpp"
+#include "grainbridge/core/BoundaryConditions.hpp"
+#include "grainbridge/core/ChainTopology.hpp"
+#include "grainbridge/core/MechanicsModelEvaluator.hpp"
+#include "grainbridge/core/StateTransfer.hpp"
+#include "grainbridge/dem/ParticleChainModel.hpp"
+#include "grainbridge/solvers/CriticalTimeStep.hpp"
+#include "grainbridge/solvers/Integrator.hpp"
+#include "grainbridge/solvers/MassMatrixInverse.hpp"
+#include "grainbridge/solvers/StepperRegistry.hpp"
+
+using namespace grainbridge;
+
+namespace {
+
+constexpr int kParticles = 41;
+
+/// x, x', x'' of a final state, gathered on every rank.
+struct Final {
+  std::vector<double> x, v, a;
+  int changes = 0;
+  std::vector<double> q;  ///< displacement of every dof (free and prescribed), any layout
+};
+
+/// A Linear-bond chain of 41 particles, particle 0 clamped, a half-sine force pulse (x and y) on
+/// particle 40, and particle \p p clamped too if \p clampP.
+Teuchos::ParameterList chainScene(bool clampP, int p) {
+  auto de = test::chainList(kParticles, "Linear");
+  test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+  if (clampP) test::prescribe(de, "clamp p", {p}, {"x", "y", "rotation"});
+  for (const char* c : {"x", "y"}) {
+    Teuchos::ParameterList& l = de.sublist("Boundary Conditions").sublist(std::string("pulse ") + c);
+    l.set("Type", "Force");
+    l.set("Particles", Teuchos::Array<int>(1, kParticles - 1));
+    l.set("Components", Teuchos::Array<std::string>(1, c));
+    l.sublist("Function").set("Type", "Half Sine Pulse");
+    l.sublist("Function").set("Value", std::string(c) == "x" ? 1.0e-2 : 3.0e-3);
+    l.sublist("Function").set("Duration", 5.0e-6);
+  }
+  return de;
+}
+
+RCP<MechanicsModelEvaluator> chainModel(bool clampP, int p) {
+  auto de = chainScene(clampP, p);
+  return rcp(new dem::ParticleChainModel(de, Tpetra::getDefaultComm()));
+}
+
+double criticalStep(const MechanicsModelEvaluator& model) {
+  auto in = model.getNominalValues();
+  solvers::MassMatrixInverse Minv(model, in, Teuchos::null);
+  return solvers::criticalTimeStep(model, in, *Minv.diagonal());
+}
+
+/// One central-difference run of \p steps steps of \p dt on \p model; at the end of step
+/// \p changeAt (if > 0) the layout changes to \p newConditions.
+Final run(const RCP<MechanicsModelEvaluator>& model, int steps, double dt, int changeAt = 0,
+          const BoundaryConditionSet* newConditions = nullptr, double* jump = nullptr) {
+  const auto& entry = solvers::stepperRegistry().at("Central Difference", "Solver Type");
+  Teuchos::ParameterList p;
+  p.set("Time Step", dt);
+  p.set("Final Time", steps * dt);
+  p.validateParametersAndSetDefaults(*entry.validParameters());
+  solvers::Integrator integrator(entry.create(p), solvers::TimeStepControl(p, true),
+                                 [](const solvers::SolutionState&) {});
+  RCP<MechanicsModelEvaluator> current = model;
+  if (changeAt > 0) {
+    integrator.setLayoutChange([&](const solvers::SolutionState& s) -> std::optional<solvers::LayoutChange> {
+      if (s.step != changeAt) return std::nullopt;
+      RCP<MechanicsModelEvaluator> next = current->withConditions(*newConditions);
+      StateTransfer transfer(*current, *next);
+      double j[3] = {0, 0, 0};
+      solvers::SolutionState moved{transfer.transfer(*s.x, s.t, 1.0, 0, &j[0]),
+                                   transfer.transfer(*s.v, s.t, 1.0, 1, &j[1]),
+                                   transfer.transfer(*s.a, s.t, 1.0, 2, &j[2]), s.t, s.step};
+      if (jump) *jump = std::max({j[0], j[1], j[2]});
+      current = next;
+      return solvers::LayoutChange{next, moved};
+    });
+  }
+  solvers::StepperContext context;
+  context.model = model;
+  context.name = "layout change test";
+  solvers::SolutionState state{model->getNominalValues().get_x()->clone_v(),
+                               model->getNominalValues().get_x_dot()->clone_v(),
+                               Thyra::createMember(model->get_x_space())};
+  solvers::SolverStatistics stats;
+  integrator.integrate(context, state, stats);
+  EXPECT_EQ(stats.steps, steps);
+  EXPECT_TRUE(state.x->space()->isCompatible(*current->get_x_space()));
+  Vector q(current->dofSplit().allMap());
+  current->allDofValues(state.x.get(), state.t, 1.0, 0, q);
+  return {test::gatherAll(*state.x), test::gatherAll(*state.v), test::gatherAll(*state.a),
+          integrator.layoutChanges(), test::gatherAll(q)};
+}
+
+/// max |a - b| / max |b| over x, x', x'' (each scaled by its own max |b|).
+double relativeDifference(const Final& a, const Final& b) {
+  double worst = 0.0;
+  const auto diff = [&](const std::vector<double>& u, const std::vector<double>& w) {
+    EXPECT_EQ(u.size(), w.size());
+    double scale = 0.0, d = 0.0;
+    for (size_t i = 0; i < std::min(u.size(), w.size()); ++i) {
+      scale = std::max(scale, std::abs(w[i]));
+      d = std::max(d, std::abs(u[i] - w[i]));
+    }
+    worst = std::max(worst, scale > 0.0 ? d / scale : d);
+  };
+  diff(a.x, b.x);
+  diff(a.v, b.v);
+  diff(a.a, b.a);
+  return worst;
+}
+
+/// max |u - w| / max |w|.
+double relativeDifference(const std::vector<double>& u, const std::vector<double>& w) {
+  double scale = 0.0, d = 0.0;
+  for (size_t i = 0; i < std::min(u.size(), w.size()); ++i) {
+    scale = std::max(scale, std::abs(w[i]));
+    d = std::max(d, std::abs(u[i] - w[i]));
+  }
+  return d / scale;
+}
+
+/// The step: 0.7 of the smaller critical step of the two layouts (both runs use the same dt).
+double stepOf(const MechanicsModelEvaluator& l1, const MechanicsModelEvaluator& l2) {
+  return 0.7 * std::min(criticalStep(l1), criticalStep(l2));
+}
+
+constexpr int kChangeAt = 10, kSteps = 60;
+
+}  // namespace
+
+// Clamp particle p (x, y, rotation = 0) at the end of step 10, while it is exactly at rest (the
+// pulse has moved 9 bonds from particle 40), then 50 more steps: the wave reaches p and meets a
+// clamp in both runs. Run A (L1, then L1 + clamp p) equals run B (L1 + clamp p from the start);
+// and differs from a run that never clamps p (the clamp took effect).
+TEST(LayoutChange, ClampingAParticleAtRestEqualsARunStartedClamped) {
+  for (int p : {5, 25}) {
+    auto l1 = chainModel(false, p), l2 = chainModel(true, p);
+    const double dt = stepOf(*l1, *l2);
+    double jump = -1.0;
+    const Final a = run(l1, kSteps, dt, kChangeAt, &l2->conditions(), &jump);
+    const Final b = run(l2, kSteps, dt);
+    const Final never = run(chainModel(false, p), kSteps, dt);
+    EXPECT_EQ(a.changes, 1);
+    EXPECT_EQ(jump, 0.0) << "p = " << p << " was not at rest at the change";
+    const double d = relativeDifference(a, b);
+    const double effect = relativeDifference(never.q, b.q);
+    std::cout << "[verification] clamp particle " << p << " at step " << kChangeAt << " of " << kSteps
+              << ": max relative difference to the run started clamped " << d
+              << " (the clamp changes q by " << effect << " relative; ranks "
+              << Tpetra::getDefaultComm()->getSize() << ")\n";
+    EXPECT_LE(d, 1e-14) << "p = " << p;
+    EXPECT_GT(effect, 1e-8) << "the wave did not reach the clamp at p = " << p;
+  }
+}
+
+// The reverse: particle p starts clamped and is released at the end of step 10 (at rest, it
+// takes its prescribed x = x' = x'' = 0 as its initial free state); equals a run that had it free
+// from the start.
+TEST(LayoutChange, ReleasingAClampedParticleAtRestEqualsARunStartedFree) {
+  for (int p : {5, 25}) {
+    auto l1 = chainModel(false, p), l2 = chainModel(true, p);
+    const double dt = stepOf(*l1, *l2);
+    double jump = -1.0;
+    const Final a = run(l2, kSteps, dt, kChangeAt, &l1->conditions(), &jump);
+    const Final b = run(l1, kSteps, dt);
+    const Final never = run(chainModel(true, p), kSteps, dt);
+    EXPECT_EQ(a.changes, 1);
+    EXPECT_EQ(jump, 0.0);  // nothing became prescribed
+    const double d = relativeDifference(a, b);
+    const double effect = relativeDifference(never.q, b.q);
+    std::cout << "[verification] release particle " << p << " at step " << kChangeAt << " of " << kSteps
+              << ": max relative difference to the run started free " << d
+              << " (keeping the clamp would change q by " << effect << " relative; ranks "
+              << Tpetra::getDefaultComm()->getSize() << ")\n";
+    EXPECT_LE(d, 1e-14) << "p = " << p;
+    EXPECT_GT(effect, 1e-8) << "the wave did not reach p = " << p;
+  }
+}
+
+// A clamp on a moving point is a jump of its state, and StateTransfer reports it: particle 39,
+// next to the loaded one, is moving at step 10 (it is not an exact change, only reported).
+TEST(LayoutChange, StateTransferReportsTheJumpOfAClampOnAMovingPoint) {
+  auto l1 = chainModel(false, 39), l2 = chainModel(true, 39);
+  const double dt = stepOf(*l1, *l2);
+  double jump = -1.0;
+  run(l1, 12, dt, kChangeAt, &l2->conditions(), &jump);
+  EXPECT_GT(jump, 0.0);
+}
+
+namespace {
+
+/// Plastic test chain (PlasticSpringKernel: k = 100, f_y = 1, mass 2): 21 nodes, node 0
+/// clamped, a force on node 20 ramped to 10 in 0.1 s (the last springs yield at once), and
+/// node p clamped too if \p clampP.
+BoundaryConditionSet plasticConditions(bool clampP, int p) {
+  Teuchos::ParameterList list("Boundary Conditions");
+  const auto clamp = [&](const std::string& name, int node) {
+    Teuchos::ParameterList& c = list.sublist(name);
+    c.set("Type", "Displacement");
+    c.set("Nodes", Teuchos::Array<int>(1, node));
+    c.set("Components", Teuchos::Array<std::string>(std::vector<std::string>{"x", "y", "rotation"}));
+  };
+  clamp("clamp", 0);
+  if (clampP) clamp("clamp p", p);
+  Teuchos::ParameterList& f = list.sublist("pull");
+  f.set("Type", "Force");
+  f.set("Nodes", Teuchos::Array<int>(1, 20));
+  f.set("Components", Teuchos::Array<std::string>(1, "x"));
+  f.sublist("Function").set("Type", "Ramp");
+  f.sublist("Function").set("Value", 10.0);
+  f.sublist("Function").set("Ramp Time", 0.1);
+  return BoundaryConditionSet::create(list, 21, "Nodes");
+}
+
+RCP<MechanicsModelEvaluator> plasticModel(bool clampP, int p) {
+  return rcp(new MechanicsModelEvaluator(rcp(new ChainTopology(21, Tpetra::getDefaultComm())),
+                                         std::make_shared<test::PlasticSpringKernel>(),
+                                         plasticConditions(clampP, p), "plastic chain"));
+}
+
+/// Committed (or trial) history of every cell, from its owner, on every rank.
+std::vector<double> history(const MechanicsModelEvaluator& model, bool trial) {
+  const CellState& s = *model.cellState();
+  const ChainTopology& topo = model.topology();
+  std::vector<double> local(static_cast<size_t>(topo.numCells() * s.size()), 0.0), all(local.size());
+  for (long long c = s.firstCell(); c < s.firstCell() + s.numCells(); ++c) {
+    if (!topo.ownsCell(c)) continue;
+    for (int i = 0; i < s.size(); ++i)
+      local[static_cast<size_t>(c * s.size() + i)] = (trial ? s.trial(c) : s.committed(c))[i];
+  }
+  Teuchos::reduceAll<int, double>(*topo.comm(), Teuchos::REDUCE_SUM, static_cast<int>(local.size()),
+                                  local.data(), all.data());
+  return all;
+}
+
+}  // namespace
+
+// History variables survive a role change: the plastic openings of the springs that yielded
+// before the change are the committed (and trial) history of the new model, bit for bit, on
+// every rank (the straddling cell included); and the continued run, which depends on them,
+// equals the run that started with node 5 clamped (history included).
+TEST(LayoutChange, HistoryVariablesSurviveTheChange) {
+  const int p = 5, changeAt = 12, steps = 40;
+  auto l1 = plasticModel(false, p), l2 = plasticModel(true, p);
+  const double dt = 0.05;  // dt_crit = 2 / sqrt(4 k / m) = 0.14
+  std::vector<double> committedBefore, committedAfter, trialBefore, trialAfter, localBefore, localAfter;
+  RCP<MechanicsModelEvaluator> current = l1, last;
+  const auto& entry = solvers::stepperRegistry().at("Central Difference", "Solver Type");
+  const auto runOn = [&](const RCP<MechanicsModelEvaluator>& model, bool change) {
+    Teuchos::ParameterList pl;
+    pl.set("Time Step", dt);
+    pl.set("Final Time", steps * dt);
+    pl.validateParametersAndSetDefaults(*entry.validParameters());
+    solvers::Integrator integrator(entry.create(pl), solvers::TimeStepControl(pl, true),
+                                   [](const solvers::SolutionState&) {});
+    current = model;
+    if (change)
+      integrator.setLayoutChange([&](const solvers::SolutionState& s) -> std::optional<solvers::LayoutChange> {
+        if (s.step != changeAt) return std::nullopt;
+        RCP<MechanicsModelEvaluator> next = current->withConditions(l2->conditions());
+        committedBefore = history(*current, false);
+        trialBefore = history(*current, true);
+        committedAfter = history(*next, false);
+        trialAfter = history(*next, true);
+        const CellState &from = *current->cellState(), &to = *next->cellState();
+        for (long long c = from.firstCell(); c < from.firstCell() + from.numCells(); ++c) {
+          localBefore.push_back(from.committed(c)[0]);
+          localAfter.push_back(to.committed(c)[0]);
+        }
+        StateTransfer transfer(*current, *next);
+        solvers::SolutionState moved{transfer.transfer(*s.x, s.t, 1.0, 0), transfer.transfer(*s.v, s.t, 1.0, 1),
+                                     transfer.transfer(*s.a, s.t, 1.0, 2), s.t, s.step};
+        current = next;
+        return solvers::LayoutChange{next, moved};
+      });
+    solvers::StepperContext context;
+    context.model = model;
+    context.name = "plastic layout change";
+    solvers::SolutionState state{model->getNominalValues().get_x()->clone_v(),
+                                 model->getNominalValues().get_x_dot()->clone_v(),
+                                 Thyra::createMember(model->get_x_space())};
+    solvers::SolverStatistics stats;
+    integrator.integrate(context, state, stats);
+    return Final{test::gatherAll(*state.x), test::gatherAll(*state.v), test::gatherAll(*state.a),
+                 integrator.layoutChanges()};
+  };
+  const Final a = runOn(l1, true);
+  const auto historyA = history(*current, false);
+  const Final b = runOn(l2, false);
+  const auto historyB = history(*current, false);
+
+  ASSERT_FALSE(committedBefore.empty());
+  EXPECT_EQ(committedAfter, committedBefore);
+  EXPECT_EQ(trialAfter, trialBefore);
+  EXPECT_EQ(localAfter, localBefore);  // the straddling cell of rank 1 too
+  const double yielded = *std::max_element(committedBefore.begin(), committedBefore.end());
+  EXPECT_GT(yielded, 0.0) << "no spring yielded before the change";
+  EXPECT_EQ(a.changes, 1);
+  const double d = relativeDifference(a, b);
+  double dh = 0.0, hScale = 0.0;
+  for (size_t i = 0; i < historyA.size(); ++i) {
+    dh = std::max(dh, std::abs(historyA[i] - historyB[i]));
+    hScale = std::max(hScale, std::abs(historyB[i]));
+  }
+  std::cout << "[verification] plastic chain, clamp node " << p << " at step " << changeAt << " of " << steps
+            << ": largest plastic opening at the change " << yielded << "; state difference to the run started "
+            << "clamped " << d << ", history difference " << dh / hScale << " (ranks "
+            << Tpetra::getDefaultComm()->getSize() << ")\n";
+  EXPECT_LE(d, 1e-14);
+  EXPECT_LE(dh, 1e-14 * hScale);
+}
