@@ -215,9 +215,10 @@ TEST(LayoutChange, StateTransferReportsTheJumpOfAClampOnAMovingPoint) {
 
 namespace {
 
-/// Plastic test chain (PlasticSpringKernel: k = 100, f_y = 1, mass 2): 21 nodes, node 0
-/// clamped, a force on node 20 ramped to 10 in 0.1 s (the last springs yield at once), and
-/// node p clamped too if \p clampP.
+/// Plastic test chain (PlasticSpringKernel: k = 100, f_y = 1, mass 2): 61 nodes, node 0
+/// clamped, a force 3 sin(2 pi t) (amplitude 3 f_y, period 1 s) on node 60 (the springs near it
+/// yield in tension, unload about their plastic openings, yield in compression), and node p
+/// clamped too if \p clampP.
 BoundaryConditionSet plasticConditions(bool clampP, int p) {
   Teuchos::ParameterList list("Boundary Conditions");
   const auto clamp = [&](const std::string& name, int node) {
@@ -230,16 +231,16 @@ BoundaryConditionSet plasticConditions(bool clampP, int p) {
   if (clampP) clamp("clamp p", p);
   Teuchos::ParameterList& f = list.sublist("pull");
   f.set("Type", "Force");
-  f.set("Nodes", Teuchos::Array<int>(1, 20));
+  f.set("Nodes", Teuchos::Array<int>(1, 60));
   f.set("Components", Teuchos::Array<std::string>(1, "x"));
-  f.sublist("Function").set("Type", "Ramp");
-  f.sublist("Function").set("Value", 10.0);
-  f.sublist("Function").set("Ramp Time", 0.1);
-  return BoundaryConditionSet::create(list, 21, "Nodes");
+  f.sublist("Function").set("Type", "Sine");
+  f.sublist("Function").set("Value", 3.0);
+  f.sublist("Function").set("Frequency", 1.0);
+  return BoundaryConditionSet::create(list, 61, "Nodes");
 }
 
 RCP<MechanicsModelEvaluator> plasticModel(bool clampP, int p) {
-  return rcp(new MechanicsModelEvaluator(rcp(new ChainTopology(21, Tpetra::getDefaultComm())),
+  return rcp(new MechanicsModelEvaluator(rcp(new ChainTopology(61, Tpetra::getDefaultComm())),
                                          std::make_shared<test::PlasticSpringKernel>(),
                                          plasticConditions(clampP, p), "plastic chain"));
 }
@@ -263,10 +264,13 @@ std::vector<double> history(const MechanicsModelEvaluator& model, bool trial) {
 
 // History variables survive a role change: the plastic openings of the springs that yielded
 // before the change are the committed (and trial) history of the new model, bit for bit, on
-// every rank (the straddling cell included); and the continued run, which depends on them,
-// equals the run that started with node 5 clamped (history included).
+// every rank (the straddling cell included); and the continued run, which depends on them (the
+// load cycles with a period of 20 steps, so at the change (step 30, node 5 still at rest)
+// springs that yielded are unloading elastically about their openings: with the history reset to
+// 0 at the change the final state differs by 2e-2 relative), equals the run that started with
+// node 5 clamped (history included).
 TEST(LayoutChange, HistoryVariablesSurviveTheChange) {
-  const int p = 5, changeAt = 12, steps = 40;
+  const int p = 5, changeAt = 30, steps = 80;
   auto l1 = plasticModel(false, p), l2 = plasticModel(true, p);
   const double dt = 0.05;  // dt_crit = 2 / sqrt(4 k / m) = 0.14
   std::vector<double> committedBefore, committedAfter, trialBefore, trialAfter, localBefore, localAfter;
