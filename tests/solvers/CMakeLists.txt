@@ -11,3 +11,10 @@ gb_add_unit_test(NAME solvers_stepper_order_test SOURCES StepperOrderTest.cpp
 gb_add_unit_test(NAME solvers_newton_print_ranks_test SOURCES NewtonPrintRanksTest.cpp
   DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2)
 set_tests_properties(solvers_newton_print_ranks_test solvers_newton_print_ranks_test_np2 PROPERTIES TIMEOUT 120)
+
+# Points that change role during a run (issue 12, item 3): withConditions, StateTransfer and the
+# Integrator's layout hook, against runs that started with the final layout.
+gb_add_unit_test(NAME solvers_layout_change_test SOURCES LayoutChangeTest.cpp
+  DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2)
+target_include_directories(solvers_layout_change_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dem
+  ${PROJECT_SOURCE_DIR}/tests/state)
