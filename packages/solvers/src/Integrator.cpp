@@ -23,6 +23,7 @@ void Integrator::integrate(const StepperContext& context, SolutionState& state, 
   stats.steps = 0;
   stats.newtonIterations = 0;
   stats.maxNewtonIterations = 0;
+  stats.retries = 0;
   stepper_->initialize(context, state);
 
   double dt = 0.0;
