@@ -104,9 +104,7 @@ Final run(const RCP<MechanicsModelEvaluator>& model, int steps, double dt, int c
   solvers::StepperContext context;
   context.model = model;
   context.name = "layout change test";
-  solvers::SolutionState state{model->getNominalValues().get_x()->clone_v(),
-                               model->getNominalValues().get_x_dot()->clone_v(),
-                               Thyra::createMember(model->get_x_space())};
+  solvers::SolutionState state = solvers::SolutionState::nominal(*model);
   solvers::SolverStatistics stats;
   integrator.integrate(context, state, stats);
   EXPECT_EQ(stats.steps, steps);
@@ -306,9 +304,7 @@ TEST(LayoutChange, HistoryVariablesSurviveTheChange) {
     solvers::StepperContext context;
     context.model = model;
     context.name = "plastic layout change";
-    solvers::SolutionState state{model->getNominalValues().get_x()->clone_v(),
-                                 model->getNominalValues().get_x_dot()->clone_v(),
-                                 Thyra::createMember(model->get_x_space())};
+    solvers::SolutionState state = solvers::SolutionState::nominal(*model);
     solvers::SolverStatistics stats;
     integrator.integrate(context, state, stats);
     return Final{test::gatherAll(*state.x), test::gatherAll(*state.v), test::gatherAll(*state.a),

@@ -220,9 +220,7 @@ TEST(Integrator, RetriesAFailedStepAsHalvesAndRestoresTheHistory) {
     solvers::StepperContext context;
     context.model = model;
     context.name = "test";
-    solvers::SolutionState state{model->getNominalValues().get_x()->clone_v(),
-                                 model->getNominalValues().get_x_dot()->clone_v(),
-                                 Thyra::createMember(model->get_x_space())};
+    solvers::SolutionState state = solvers::SolutionState::nominal(*model);
     solvers::SolverStatistics stats;
     if (retries == 2) {
       integrator.integrate(context, state, stats);

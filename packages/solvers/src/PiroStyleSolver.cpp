@@ -106,17 +106,6 @@ void PiroStyleSolver::checkedObserve(const Thyra::VectorBase<double>& x, const T
   if (nonnull(observer_)) observer_->observeSolution(x, v, a, t);
 }
 
-PiroStyleSolver::TransientState PiroStyleSolver::initialState() const {
-  const auto nominal = model_->getNominalValues();
-  TransientState s;
-  s.x = nominal.get_x()->clone_v();
-  s.v = nominal.get_x_dot()->clone_v();
-  s.a = Thyra::createMember(model_->get_x_space());
-  Thyra::assign(s.a.ptr(), 0.0);
-  s.r = Thyra::createMember(model_->get_f_space());
-  return s;
-}
-
 void PiroStyleSolver::recordNewtonStep(long long step, double t, const NewtonLog& log) const {
   stats_.steps = step;
   stats_.finalTime = t;

@@ -36,8 +36,7 @@ void TransientSolver::evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<doub
                                     const Thyra::ModelEvaluatorBase::OutArgs<double>& outArgs) const {
   StepperContext context = context_;
   context.loadFactor = loadFactor(inArgs);
-  const auto initial = initialState();
-  SolutionState state{initial.x, initial.v, initial.a};
+  SolutionState state = SolutionState::nominal(*model_);
   integrator_->integrate(context, state, stats_);
   returnFinalState(outArgs, *state.x);
 }

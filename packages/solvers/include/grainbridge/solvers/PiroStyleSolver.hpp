@@ -39,12 +39,6 @@ class PiroStyleSolver : public Thyra::ResponseOnlyModelEvaluatorBase<double> {
   /// takes its step back out of statistics().steps.
   void observe(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
                const Thyra::VectorBase<double>& a, double t) const;
-  /// The state a transient solver starts from: x and x' from the model's nominal values,
-  /// x'' = 0, and a residual work vector.
-  struct TransientState {
-    Teuchos::RCP<Thyra::VectorBase<double>> x, v, a, r;
-  };
-  TransientState initialState() const;
   /// Records a converged Newton solve of step \p step at time \p t in the statistics.
   void recordNewtonStep(long long step, double t, const class NewtonLog& log) const;
 

@@ -3,6 +3,7 @@
 /// \brief The state a second-order time integrator advances: (x_n, x'_n, x''_n, t_n).
 
 #include <Teuchos_RCP.hpp>
+#include <Thyra_ModelEvaluator.hpp>
 #include <Thyra_VectorBase.hpp>
 #include <Thyra_VectorStdOps.hpp>
 
@@ -15,6 +16,14 @@ struct SolutionState {
   double t = 0.0;                                  ///< t_n
   long long step = 0;                              ///< n
 
+  /// The state a run starts from: x and x' copied from \p model's nominal values, x'' = 0
+  /// (the stepper computes the consistent x''_0), t = 0, step 0.
+  static SolutionState nominal(const Thyra::ModelEvaluator<double>& model) {
+    const auto in = model.getNominalValues();
+    SolutionState s{in.get_x()->clone_v(), in.get_x_dot()->clone_v(), Thyra::createMember(model.get_x_space())};
+    Thyra::assign(s.a.ptr(), 0.0);
+    return s;
+  }
   /// A deep copy (a step that fails is retried from it).
   SolutionState clone() const { return {x->clone_v(), v->clone_v(), a->clone_v(), t, step}; }
   /// Copies \p other's values into this state's vectors (which keep their identity: a stepper
