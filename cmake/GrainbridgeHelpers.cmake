@@ -45,11 +45,18 @@ function(gb_add_package)
   target_compile_options(grainbridge_${GB_NAME} PRIVATE -Wall -Wextra -Wno-stringop-overflow)
 endfunction()
 
-# gb_add_unit_test(NAME <name> SOURCES <...> DEPENDS <...> [MPI_RANKS <n>...] [LABELS <...>])
+# gb_add_unit_test(NAME <name> SOURCES <...> DEPENDS <...> [MPI_RANKS <n>...] [LABELS <...>]
+#                  [LONG_CASES <gtest pattern>...])
 #   A GoogleTest executable registered with ctest once per entry of MPI_RANKS (default 1);
 #   entries > 1 run under mpiexec and are named <name>_np<n>.
+#   LONG_CASES: GoogleTest patterns (Suite.Case, * allowed) of the cases that repeat the same
+#   code over many steps (long-run stability, convergence sweeps). They run as a separate test
+#   <name>_long[_np<n>] labelled long (so the Release suite runs them and the sanitizer pass,
+#   which leaves out `long`, does not: docs/verification.md, "Sanitizers"); <name>[_np<n>] runs
+#   every other case. A pattern that matches no case fails the _long test ("0 tests"), so a
+#   renamed case cannot drop out unnoticed.
 function(gb_add_unit_test)
-  cmake_parse_arguments(GB "" "NAME" "SOURCES;DEPENDS;LABELS;MPI_RANKS" ${ARGN})
+  cmake_parse_arguments(GB "" "NAME" "SOURCES;DEPENDS;LABELS;MPI_RANKS;LONG_CASES" ${ARGN})
   add_executable(${GB_NAME} ${GB_SOURCES})
   target_link_libraries(${GB_NAME} PRIVATE ${GB_DEPENDS} grainbridge_test_main)
   target_compile_options(${GB_NAME} PRIVATE -Wall -Wextra -Wno-stringop-overflow)
@@ -57,17 +64,39 @@ function(gb_add_unit_test)
   if(NOT GB_MPI_RANKS)
     set(GB_MPI_RANKS 1)
   endif()
+  # One ctest entry per (rank count, part): part "all" runs every case ("short": all but the
+  # long ones), part "long" only those.
+  set(parts all)
+  if(GB_LONG_CASES)
+    list(JOIN GB_LONG_CASES ":" long_filter)
+    set(parts short long)
+  endif()
   foreach(np IN LISTS GB_MPI_RANKS)
-    if(np EQUAL 1)
-      add_test(NAME ${GB_NAME} COMMAND $<TARGET_FILE:${GB_NAME}>)
-      set(test_name ${GB_NAME})
-    else()
-      set(test_name ${GB_NAME}_np${np})
-      add_test(NAME ${test_name}
-        COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
-                $<TARGET_FILE:${GB_NAME}>)
+    set(launcher "")
+    if(NOT np EQUAL 1)
+      set(launcher ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe)
     endif()
-    set_tests_properties(${test_name} PROPERTIES PROCESSORS ${np} LABELS "${GB_LABELS}"
-      ENVIRONMENT "${GB_MPI_TEST_ENVIRONMENT}")
+    foreach(part IN LISTS parts)
+      set(filter "")
+      set(suffix "")
+      set(labels ${GB_LABELS})
+      if(part STREQUAL "short")
+        set(filter "--gtest_filter=-${long_filter}")
+      elseif(part STREQUAL "long")
+        set(filter "--gtest_filter=${long_filter}")
+        set(suffix _long)
+        list(APPEND labels long)
+      endif()
+      set(test_name ${GB_NAME}${suffix})
+      if(NOT np EQUAL 1)
+        set(test_name ${test_name}_np${np})
+      endif()
+      add_test(NAME ${test_name} COMMAND ${launcher} $<TARGET_FILE:${GB_NAME}> ${filter})
+      set_tests_properties(${test_name} PROPERTIES PROCESSORS ${np} LABELS "${labels}"
+        ENVIRONMENT "${GB_MPI_TEST_ENVIRONMENT}")
+      if(part STREQUAL "long")
+        set_tests_properties(${test_name} PROPERTIES FAIL_REGULAR_EXPRESSION "PASSED  \\] 0 tests")
+      endif()
+    endforeach()
   endforeach()
 endfunction()

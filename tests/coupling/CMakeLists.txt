@@ -13,14 +13,19 @@ gb_add_unit_test(NAME coupling_model_test SOURCES CoupledModelTest.cpp
 gb_add_unit_test(NAME coupling_patch_test SOURCES GhostForcePatchTest.cpp DEPENDS grainbridge::coupling)
 gb_add_unit_test(NAME coupling_reference_test SOURCES FullDEReferenceTest.cpp
   DEPENDS grainbridge::coupling grainbridge::solvers)
+# LONG_CASES (cmake/GrainbridgeHelpers.cmake): long-run stability and convergence sweeps, left
+# out of the sanitizer pass, where the other cases run the same code.
 gb_add_unit_test(NAME coupling_partitioned_test SOURCES PartitionedCouplingTest.cpp
-  DEPENDS grainbridge::coupling grainbridge::solvers MPI_RANKS 1 2)
+  DEPENDS grainbridge::coupling grainbridge::solvers MPI_RANKS 1 2
+  LONG_CASES PartitionedCoupling.TransverseSceneAgreesWithTheMonolithicSolutionToItsReproducibility)
 target_compile_definitions(coupling_partitioned_test PRIVATE GB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gb_add_unit_test(NAME coupling_dispersion_test SOURCES DispersionTest.cpp
   DEPENDS grainbridge::coupling grainbridge::solvers MPI_RANKS 1 2)
 gb_add_unit_test(NAME coupling_module_registry_test SOURCES ModuleRegistryTest.cpp
   DEPENDS grainbridge::coupling grainbridge::io MPI_RANKS 1 2)
 gb_add_unit_test(NAME coupling_multi_time_step_test SOURCES MultiTimeStepTest.cpp
-  DEPENDS grainbridge::coupling grainbridge::solvers MPI_RANKS 1 2)
+  DEPENDS grainbridge::coupling grainbridge::solvers MPI_RANKS 1 2
+  LONG_CASES MultiTimeStep.TenToOneStaysStableOverAHundredThousandParticleSteps
+             MultiTimeStep.ConvergesAtItsOrder)
 target_compile_definitions(coupling_multi_time_step_test PRIVATE GB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gb_set_test_environment()

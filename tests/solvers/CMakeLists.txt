@@ -1,13 +1,18 @@
+# LONG_CASES (cmake/GrainbridgeHelpers.cmake): long-run stability and convergence sweeps, left
+# out of the sanitizer pass, where the other cases run the same code.
 gb_add_unit_test(NAME solvers_test SOURCES SolverTest.cpp
-  DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2)
+  DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2
+  LONG_CASES CentralDifferenceSolver.StaysBoundedOver100000StepsAt099OfTheCriticalStep
+             CentralDifferenceSolver.ConservesItsDiscreteEnergyOver10000Steps)
 gb_add_unit_test(NAME solvers_partitioned_test SOURCES PartitionedSolverTest.cpp
-  DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2)
+  DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2
+  LONG_CASES PartitionedSolver.JacobiWithConstantRelaxationReachesTheMonolithicSolution)
 gb_add_unit_test(NAME solvers_linear_solver_factory_test SOURCES LinearSolverFactoryTest.cpp
   DEPENDS grainbridge::solvers)
 gb_add_unit_test(NAME solvers_generalized_alpha_spectrum_test SOURCES GeneralizedAlphaSpectrumTest.cpp
   DEPENDS grainbridge::solvers)
 gb_add_unit_test(NAME solvers_stepper_order_test SOURCES StepperOrderTest.cpp
-  DEPENDS grainbridge::solvers MPI_RANKS 1 2)
+  DEPENDS grainbridge::solvers MPI_RANKS 1 2 LONG_CASES StepperOrder.EveryStepperHasItsTheoreticalOrder)
 # Newton -> Print Iterations prints on rank 0 of the model's communicator (each rank its own
 # one-rank model on 2 ranks); a hang would be a failure too.
 gb_add_unit_test(NAME solvers_newton_print_ranks_test SOURCES NewtonPrintRanksTest.cpp
