@@ -20,6 +20,12 @@ gb_add_unit_test(NAME solvers_layout_change_test SOURCES LayoutChangeTest.cpp
   DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2)
 target_include_directories(solvers_layout_change_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dem
   ${PROJECT_SOURCE_DIR}/tests/state)
+# Points and cells added and removed during a run (issue 12, item 3): withTopology,
+# TopologyTransfer (state by point id, history by cell id, new partitions) and the layout hook.
+gb_add_unit_test(NAME solvers_topology_change_test SOURCES TopologyChangeTest.cpp
+  DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2 3)
+target_include_directories(solvers_topology_change_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dem
+  ${PROJECT_SOURCE_DIR}/tests/state)
 gb_add_unit_test(NAME solvers_amesos2_distributed_test SOURCES Amesos2DistributedTest.cpp
   DEPENDS grainbridge::solvers MPI_RANKS 1 2)
 gb_set_test_environment()

@@ -32,6 +32,15 @@ void CellState::assign(const std::vector<double>& values) {
   trial_ = values;
 }
 
+void CellState::assign(const std::vector<double>& committed, const std::vector<double>& trial) {
+  if (committed.size() != committed_.size() || trial.size() != trial_.size())
+    throw std::invalid_argument("CellState::assign: " + std::to_string(committed.size()) + " committed and " +
+                                std::to_string(trial.size()) + " trial values for " +
+                                std::to_string(committed_.size()));
+  committed_ = committed;
+  trial_ = trial;
+}
+
 void CellState::commit() { std::copy(trial_.begin(), trial_.end(), committed_.begin()); }
 
 void CellState::restore() { std::copy(committed_.begin(), committed_.end(), trial_.begin()); }

@@ -18,6 +18,7 @@
 #include "grainbridge/core/Checkpoint.hpp"
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ModelArguments.hpp"
+#include "grainbridge/core/TopologyTransfer.hpp"
 
 namespace grainbridge {
 namespace {
@@ -234,6 +235,22 @@ RCP<MechanicsModelEvaluator> MechanicsModelEvaluator::withConditions(
     if (n > 0)
       for (long long c = from.firstCell(); c < from.firstCell() + from.numCells(); ++c)
         for (int i = 0; i < from.size(); ++i) to.trial(c)[i] = trial[(c - from.firstCell()) * from.size() + i];
+  }
+  return model;
+}
+
+RCP<MechanicsModelEvaluator> MechanicsModelEvaluator::withTopology(const TopologyChange& change,
+                                                                  std::shared_ptr<const CellKernel> kernel,
+                                                                  const BoundaryConditionSet& conditions,
+                                                                  PointDescription points) const {
+  change.checkSizes(numPoints(), change.newNumPoints(), moduleName_ + " and its new layout");
+  auto topology = rcp(new ChainTopology(change.newNumPoints(), topology_->comm()));
+  auto model = rcp(new MechanicsModelEvaluator(topology, std::move(kernel), conditions, moduleName_,
+                                               std::move(points)));
+  if (model->state_) {
+    // The Imports are collective: every rank builds the transfer, also one that holds no cells.
+    const TopologyTransfer::History h = TopologyTransfer(*this, *model, change).history();
+    model->state_->assign(h.committed, h.trial);
   }
   return model;
 }

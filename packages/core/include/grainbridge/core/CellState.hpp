@@ -53,6 +53,9 @@ class CellState {
 
   /// Sets both states of every cell to \p values (numCells() * size(), cell-major): a restart.
   void assign(const std::vector<double>& values);
+  /// Sets the committed state to \p committed and the trial state to \p trial (each
+  /// numCells() * size(), cell-major): a state moved from another layout (TopologyTransfer).
+  void assign(const std::vector<double>& committed, const std::vector<double>& trial);
 
   /// Trial -> committed.
   void commit();

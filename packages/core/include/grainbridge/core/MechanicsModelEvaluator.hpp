@@ -18,6 +18,7 @@
 #include "grainbridge/core/HistoryDependentModel.hpp"
 #include "grainbridge/core/PhysicsModule.hpp"
 #include "grainbridge/core/PointDescription.hpp"
+#include "grainbridge/core/TopologyChange.hpp"
 #include "grainbridge/core/UnknownDescription.hpp"
 
 namespace grainbridge {
@@ -82,6 +83,22 @@ class MechanicsModelEvaluator : public PhysicsModule {
   /// as it is. The nominal state is the rest state; StateTransfer maps a state onto the new
   /// free dofs.
   RCP<MechanicsModelEvaluator> withConditions(const BoundaryConditionSet& newConditions) const;
+  /// \brief The model of a changed chain: points added or removed as \p change says (global
+  /// ids old -> new), the cells following them, on the same communicator and the contiguous
+  /// partition of the new point count (ChainTopology), so points and cells may move between
+  /// ranks. \p kernel is the physics of the new layout (positions, masses and cell laws by new
+  /// id; for a chain grown at its end, the kernel of the longer chain), \p conditions its
+  /// boundary conditions (TopologyChange::mapConditions moves the old ones) and \p points its
+  /// description (default: the kernel's). Maps, W graph, work vectors and masses are built for
+  /// the new layout; the history of the kept cells (committed and trial) is moved by global
+  /// cell id (TopologyTransfer::history: a Tpetra Import), new cells start from the kernel's
+  /// initial history, removed cells' history is dropped. The nominal state is the rest state;
+  /// TopologyTransfer::transfer maps x, x', x'' onto the new free dofs.
+  /// docs/architecture-state.md "Changing the layout during a run".
+  RCP<MechanicsModelEvaluator> withTopology(const TopologyChange& change,
+                                            std::shared_ptr<const CellKernel> kernel,
+                                            const BoundaryConditionSet& conditions,
+                                            PointDescription points = {}) const;
   /// PhysicsModule::withKernel: a new model (rest nominal state, initial history of \p kernel).
   RCP<MechanicsModelEvaluator> withKernel(std::shared_ptr<const CellKernel> kernel,
                                           const BoundaryConditionSet& conditions) const override;

@@ -16,9 +16,10 @@
 
 namespace grainbridge::solvers {
 
-/// \brief A new layout of the run (points that changed role, free <-> prescribed): the model
-/// with the new free / prescribed split and the state on its free dofs (StateTransfer; t and
-/// step as they were). docs/architecture-state.md, "Changing the layout during a run".
+/// \brief A new layout of the run: points that changed role, free <-> prescribed (the model of
+/// MechanicsModelEvaluator::withConditions, the state from StateTransfer), or points and cells
+/// added or removed, possibly on another partition (MechanicsModelEvaluator::withTopology,
+/// TopologyTransfer): the new model and the state on its free dofs (t and step as they were). docs/architecture-state.md, "Changing the layout during a run".
 struct LayoutChange {
   Teuchos::RCP<Thyra::ModelEvaluator<double>> model;
   SolutionState state;

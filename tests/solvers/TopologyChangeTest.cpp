@@ -1,0 +1,406 @@
+// Topology that changes during a run (issue 12, item 3): points and cells added and removed
+// between two steps, on 1, 2 and 3 ranks (solvers_topology_change_test, _np2, _np3), through
+// TopologyChange (the old -> new id map), MechanicsModelEvaluator::withTopology (the model of the
+// new layout, its contiguous partition and the history moved by cell id), TopologyTransfer (x,
+// x', x'' moved by point id) and Integrator::setLayoutChange.
+//
+// Exact by construction, as tests/solvers/LayoutChangeTest.cpp: explicit central differences
+// with a diagonal mass move information by at most one cell per step, so the part of a chain the
+// wave has not reached is exactly at rest (x = x' = x'' = 0, bit for bit). A bond between two
+// points at rest carries exactly zero force, so adding points at rest beyond the front (or
+// removing them) changes no number of the state. The assembly sums each point's forces cell by
+// cell in cell order whatever rank owns it, so the new partition changes no rounding either: from
+// the change on, the continued run and the run that started with the final layout do the same
+// floating-point operations on the same numbers. Each test also shows that it can fail: without
+// the change, or without transferring the state (or the history), the run differs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Tpetra_Core.hpp>
+
+#include "ChainFixtures.hpp"
+#include "ModelTesting.hpp"
+#include "PlasticSpringKernel.hpp"
+#include "SolverTesting.hpp"
+#include "grainbridge/core/BoundaryConditions.hpp"
+#include "grainbridge/core/ChainTopology.hpp"
+#include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/MechanicsModelEvaluator.hpp"
+#include "grainbridge/core/TopologyChange.hpp"
+#include "grainbridge/core/TopologyTransfer.hpp"
+#include "grainbridge/dem/ParticleChainModel.hpp"
+#include "grainbridge/solvers/CriticalTimeStep.hpp"
+#include "grainbridge/solvers/Integrator.hpp"
+#include "grainbridge/solvers/MassMatrixInverse.hpp"
+#include "grainbridge/solvers/StepperRegistry.hpp"
+
+using namespace grainbridge;
+
+namespace {
+
+using Model = RCP<MechanicsModelEvaluator>;
+
+int ranks() { return Tpetra::getDefaultComm()->getSize(); }
+
+/// A final state gathered on every rank.
+struct Final {
+  std::vector<double> x, v, a;  ///< free dofs
+  std::vector<double> q;        ///< displacement of every dof (free and prescribed)
+  std::vector<double> history;  ///< committed history of every cell (empty without history)
+  int changes = 0;
+};
+
+/// Committed (or trial) history of every cell, from its owner, on every rank.
+std::vector<double> history(const MechanicsModelEvaluator& model, bool trial = false) {
+  const CellState* s = model.cellState();
+  if (!s) return {};
+  const ChainTopology& topo = model.topology();
+  std::vector<double> local(static_cast<size_t>(topo.numCells() * s->size()), 0.0), all(local.size());
+  for (long long c = s->firstCell(); c < s->firstCell() + s->numCells(); ++c) {
+    if (!topo.ownsCell(c)) continue;
+    for (int i = 0; i < s->size(); ++i)
+      local[static_cast<size_t>(c * s->size() + i)] = (trial ? s->trial(c) : s->committed(c))[i];
+  }
+  Teuchos::reduceAll<int, double>(*topo.comm(), Teuchos::REDUCE_SUM, static_cast<int>(local.size()),
+                                  local.data(), all.data());
+  return all;
+}
+
+/// A change of layout at the end of step \p at: the model of the new layout built from the
+/// current one (and the id map it used). Without \p transferState the new model starts from rest
+/// (x = x' = x'' = 0), the "not transferred" control; \p inspect sees both models at the change.
+struct Change {
+  int at = 0;
+  std::function<Model(const MechanicsModelEvaluator& current)> build;
+  std::function<TopologyChange(const MechanicsModelEvaluator& current)> map;
+  bool transferState = true;
+  std::function<void(const MechanicsModelEvaluator& from, const MechanicsModelEvaluator& to)> inspect;
+};
+
+/// One central-difference run of \p steps steps of \p dt on \p model, with an optional change.
+Final run(const Model& model, int steps, double dt, const std::optional<Change>& change = std::nullopt) {
+  const auto& entry = solvers::stepperRegistry().at("Central Difference", "Solver Type");
+  Teuchos::ParameterList p;
+  p.set("Time Step", dt);
+  p.set("Final Time", steps * dt);
+  p.validateParametersAndSetDefaults(*entry.validParameters());
+  solvers::Integrator integrator(entry.create(p), solvers::TimeStepControl(p, true),
+                                 [](const solvers::SolutionState&) {});
+  Model current = model;
+  if (change) {
+    integrator.setLayoutChange([&](const solvers::SolutionState& s) -> std::optional<solvers::LayoutChange> {
+      if (s.step != change->at) return std::nullopt;
+      Model next = change->build(*current);
+      if (change->inspect) change->inspect(*current, *next);
+      solvers::SolutionState moved = solvers::SolutionState::nominal(*next);
+      moved.t = s.t;
+      moved.step = s.step;
+      if (change->transferState) {
+        TopologyTransfer transfer(*current, *next, change->map(*current));
+        moved.x = transfer.transfer(*s.x, s.t, 1.0, 0);
+        moved.v = transfer.transfer(*s.v, s.t, 1.0, 1);
+        moved.a = transfer.transfer(*s.a, s.t, 1.0, 2);
+      }
+      current = next;
+      return solvers::LayoutChange{next, moved};
+    });
+  }
+  const solvers::SolutionState state = test::integrateFromNominal(integrator, model, "topology change test", steps);
+  EXPECT_TRUE(state.x->space()->isCompatible(*current->get_x_space()));
+  Vector q(current->dofSplit().allMap());
+  current->allDofValues(state.x.get(), state.t, 1.0, 0, q);
+  return {test::gatherAll(*state.x), test::gatherAll(*state.v), test::gatherAll(*state.a), test::gatherAll(q),
+          history(*current), integrator.layoutChanges()};
+}
+
+/// max |u - w| / max |w| over the common length (w's max over that length).
+double relativeDifference(const std::vector<double>& u, const std::vector<double>& w) {
+  double scale = 0.0, d = 0.0;
+  for (size_t i = 0; i < std::min(u.size(), w.size()); ++i) {
+    scale = std::max(scale, std::abs(w[i]));
+    d = std::max(d, std::abs(u[i] - w[i]));
+  }
+  return scale > 0.0 ? d / scale : d;
+}
+
+/// The largest of the relative differences of x, x'' and x'' (equal lengths expected).
+double stateDifference(const Final& a, const Final& b) {
+  EXPECT_EQ(a.x.size(), b.x.size());
+  return std::max({relativeDifference(a.x, b.x), relativeDifference(a.v, b.v), relativeDifference(a.a, b.a)});
+}
+
+double criticalStep(const MechanicsModelEvaluator& model) {
+  auto in = model.getNominalValues();
+  solvers::MassMatrixInverse Minv(model, in, Teuchos::null);
+  return solvers::criticalTimeStep(model, in, *Minv.diagonal());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The DE chain: Linear bonds, a half-sine force pulse (x and y, 5 us) on particle \p loaded, no
+// support (the pulse starts a wave that runs along the chain and reflects at its free ends).
+
+Teuchos::ParameterList chainScene(int n, int loaded, double origin = 0.0) {
+  auto de = test::chainList(n, "Linear");
+  de.set("Origin", origin);
+  for (const char* c : {"x", "y"}) {
+    Teuchos::ParameterList& l = de.sublist("Boundary Conditions").sublist(std::string("pulse ") + c);
+    l.set("Type", "Force");
+    l.set("Particles", Teuchos::Array<int>(1, loaded));
+    l.set("Components", Teuchos::Array<std::string>(1, c));
+    l.sublist("Function").set("Type", "Half Sine Pulse");
+    l.sublist("Function").set("Value", std::string(c) == "x" ? 1.0e-2 : 3.0e-3);
+    l.sublist("Function").set("Duration", 5.0e-6);
+  }
+  return de;
+}
+
+Model chainModel(int n, int loaded, double origin = 0.0) {
+  auto de = chainScene(n, loaded, origin);
+  return rcp(new dem::ParticleChainModel(de, Tpetra::getDefaultComm()));
+}
+
+/// The change to the layout of \p target by \p map: the new model takes the kernel (positions,
+/// masses, bonds by new id) and the point description of the chain of the new length, and the
+/// current conditions moved by the id map.
+Change changeTo(const Model& target, int at, std::function<TopologyChange(const MechanicsModelEvaluator&)> map) {
+  Change c;
+  c.at = at;
+  c.map = map;
+  c.build = [target, map](const MechanicsModelEvaluator& current) {
+    const TopologyChange change = map(current);
+    return current.withTopology(change, target->kernelPointer(), change.mapConditions(current.conditions()),
+                                target->points());
+  };
+  return c;
+}
+
+constexpr int kChangeAt = 10, kSteps = 100;
+
+/// Checks that run \p a (with the change) equals \p reference, that the change took effect (the
+/// run without it, \p never, differs on the points both have) and that the transfer matters (the
+/// run whose new layout started from rest, \p fromRest, differs).
+void expectEquivalent(const std::string& what, const Final& a, const Final& reference, const Final& never,
+                      const Final& fromRest) {
+  EXPECT_EQ(a.changes, 1);
+  const double d = stateDifference(a, reference);
+  const double effect = relativeDifference(never.q, reference.q);
+  const double notTransferred = relativeDifference(fromRest.q, reference.q);
+  std::cout << "[verification] " << what << ": max relative difference to the run started with the final layout "
+            << d << " (without the change q differs by " << effect << ", without the transfer by "
+            << notTransferred << " relative; ranks " << ranks() << ")\n";
+  // Bit for bit by the argument at the top of the file; 1e-14 leaves room for nothing else.
+  EXPECT_LE(d, 1e-14) << what;
+  EXPECT_GT(effect, 1e-6) << what << ": the wave did not reach the changed end";
+  EXPECT_GT(notTransferred, 1e-2) << what << ": the state carried no information";
+}
+
+}  // namespace
+
+// (a) A chain of 41 particles loaded at particle 0 grows by 19 particles at rest after its last
+// one at the end of step 10 (the wave has moved at most 10 bonds: particles 10..40 are at rest).
+// 90 more steps take the wave to the new end and back. The partition changes (3 ranks: 14/14/13
+// points -> 20/20/20), so points move between ranks. Equal to the 60-particle run.
+TEST(TopologyChange, GrowingAChainAtItsRestingEndEqualsARunStartedLonger) {
+  const int n = 41, k = 19;
+  auto small = chainModel(n, 0), large = chainModel(n + k, 0);
+  const double dt = 0.7 * std::min(criticalStep(*small), criticalStep(*large));
+  Change grow = changeTo(large, kChangeAt, [k](const MechanicsModelEvaluator& m) {
+    return TopologyChange::appended(m.numPoints(), k);
+  });
+  const Final a = run(small, kSteps, dt, grow);
+  const Final reference = run(large, kSteps, dt);
+  const Final never = run(chainModel(n, 0), kSteps, dt);
+  grow.transferState = false;
+  const Final fromRest = run(chainModel(n, 0), kSteps, dt, grow);
+  expectEquivalent("DE chain grown from 41 to 60 particles at step 10 of 100", a, reference, never, fromRest);
+}
+
+// (b) The reverse: 60 particles cut back to 41 at the end of step 10 (particles 40..59 at rest,
+// removed with their bonds); equal to the 41-particle run. The wave then reflects at the new end.
+TEST(TopologyChange, RemovingRestingParticlesEqualsARunStartedShorter) {
+  const int n = 60, k = 19;
+  auto large = chainModel(n, 0), small = chainModel(n - k, 0);
+  const double dt = 0.7 * std::min(criticalStep(*small), criticalStep(*large));
+  Change cut = changeTo(small, kChangeAt, [k](const MechanicsModelEvaluator& m) {
+    return TopologyChange::removedFromEnd(m.numPoints(), k);
+  });
+  const Final a = run(large, kSteps, dt, cut);
+  const Final reference = run(small, kSteps, dt);
+  const Final never = run(chainModel(n, 0), kSteps, dt);
+  cut.transferState = false;
+  const Final fromRest = run(chainModel(n, 0), kSteps, dt, cut);
+  expectEquivalent("DE chain cut from 60 to 41 particles at step 10 of 100", a, reference, never, fromRest);
+}
+
+// (b') An explicit id map: the window moves. 60 particles loaded at the last one, particles 0..18
+// (at rest) removed at step 10 and the others renumbered, old p -> new p - 19, so every kept
+// point and bond changes id (and rank). Equal to the 41-particle run loaded at its last particle
+// whose first particle sits where particle 19 of the long chain does: the reference positions
+// are sums of particle spacings (ParticleChain), and the bond lever arms come from their
+// differences, so a chain started at 0 would have other lever arms in the last bit (the run then
+// differs by 1.3e-13 relative).
+TEST(TopologyChange, RemovingTheRestingStartWithAnIdMapEqualsARunStartedShorter) {
+  const int n = 60, k = 19;
+  auto large = chainModel(n, n - 1);
+  auto small = chainModel(n - k, n - k - 1, large->kernelPointer()->pointPosition(k));
+  const double dt = 0.7 * std::min(criticalStep(*small), criticalStep(*large));
+  const auto shift = [n, k](const MechanicsModelEvaluator&) {
+    std::vector<long long> map(n, -1);
+    for (int p = k; p < n; ++p) map[p] = p - k;
+    return TopologyChange(n - k, map);
+  };
+  Change cut = changeTo(small, kChangeAt, shift);
+  const Final a = run(large, kSteps, dt, cut);
+  const Final reference = run(small, kSteps, dt);
+  // Without the change the chain continues to the left: compare its particles 19..59 with the
+  // reference's 0..40.
+  Final never = run(chainModel(n, n - 1), kSteps, dt);
+  never.q.erase(never.q.begin(), never.q.begin() + 3 * k);
+  cut.transferState = false;
+  const Final fromRest = run(chainModel(n, n - 1), kSteps, dt, cut);
+  expectEquivalent("DE chain, particles 0..18 removed and 19..59 renumbered at step 10 of 100", a, reference, never,
+                   fromRest);
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Plastic test chain (PlasticSpringKernel: k = 100, f_y = 1, mass 2), node 0 clamped, a force
+// 3 sin(2 pi t) (3 f_y, period 1 s = 20 steps of 0.05 s) on node 34: the springs next to it yield.
+
+BoundaryConditionSet plasticConditions(long long n) {
+  Teuchos::ParameterList list("Boundary Conditions");
+  Teuchos::ParameterList& c = list.sublist("clamp");
+  c.set("Type", "Displacement");
+  c.set("Nodes", Teuchos::Array<int>(1, 0));
+  c.set("Components", Teuchos::Array<std::string>(std::vector<std::string>{"x", "y", "rotation"}));
+  Teuchos::ParameterList& f = list.sublist("pull");
+  f.set("Type", "Force");
+  f.set("Nodes", Teuchos::Array<int>(1, 34));
+  f.set("Components", Teuchos::Array<std::string>(1, "x"));
+  f.sublist("Function").set("Type", "Sine");
+  f.sublist("Function").set("Value", 3.0);
+  f.sublist("Function").set("Frequency", 1.0);
+  return BoundaryConditionSet::create(list, n, "Nodes");
+}
+
+Model plasticModel(long long n) {
+  return rcp(new MechanicsModelEvaluator(rcp(new ChainTopology(n, Tpetra::getDefaultComm())),
+                                         std::make_shared<test::PlasticSpringKernel>(), plasticConditions(n),
+                                         "plastic chain"));
+}
+
+}  // namespace
+
+// (c) History moves by cell id across ranks: the plastic chain of 61 nodes grows to 100 at the
+// end of step 20 (the wave from node 34 has reached at most node 54). The new partition moves the
+// springs that yielded (33, 34) to another rank (2 ranks: 31/30 -> 50/50 points, both springs
+// from rank 1 to rank 0; 3 ranks: 21/20/20 -> 34/33/33, spring 33 from rank 1 to rank 0). Their
+// committed and trial openings are those of the old model, bit for bit, the new springs 60..98
+// start at 0, and the continued run (state and history) equals the 100-node run. Without the
+// history transfer (new model with virgin springs, state transferred) the run differs.
+TEST(TopologyChange, HistoryOfRemainingCellsMovesBetweenRanks) {
+  const long long n = 61, grown = 100;
+  const int at = 20, steps = 80;
+  const double dt = 0.05;  // dt_crit = 2 / sqrt(4 k / m) = 0.14
+  const TopologyChange change = TopologyChange::appended(n, grown - n);
+  std::vector<double> before, after, trialBefore, trialAfter;
+  long long moved = 0, yielded = 0;
+  Change grow;
+  grow.at = at;
+  grow.map = [&](const MechanicsModelEvaluator&) { return change; };
+  grow.build = [&](const MechanicsModelEvaluator& current) {
+    return current.withTopology(change, std::make_shared<test::PlasticSpringKernel>(), plasticConditions(grown));
+  };
+  grow.inspect = [&](const MechanicsModelEvaluator& from, const MechanicsModelEvaluator& to) {
+    before = history(from);
+    trialBefore = history(from, true);
+    after = history(to);
+    trialAfter = history(to, true);
+    long long local = 0;
+    for (long long c = 0; c < from.topology().numCells(); ++c)
+      if (from.topology().ownsCell(c) && !to.topology().ownsCell(c) && before[c] != 0.0) ++local;
+    Teuchos::reduceAll<int, long long>(*from.topology().comm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(moved));
+    yielded = std::count_if(before.begin(), before.end(), [](double p) { return p != 0.0; });
+  };
+  const Final a = run(plasticModel(n), steps, dt, grow);
+  const Final reference = run(plasticModel(grown), steps, dt);
+
+  ASSERT_EQ(before.size(), static_cast<size_t>(n - 1));
+  ASSERT_EQ(after.size(), static_cast<size_t>(grown - 1));
+  for (long long c = 0; c < grown - 1; ++c) {
+    EXPECT_EQ(after[c], c < n - 1 ? before[c] : 0.0) << "committed opening of spring " << c;
+    EXPECT_EQ(trialAfter[c], c < n - 1 ? trialBefore[c] : 0.0) << "trial opening of spring " << c;
+  }
+  EXPECT_GT(yielded, 0) << "no spring yielded before the change";
+  if (ranks() > 1) {
+    EXPECT_GT(moved, 0) << "no yielded spring changed rank";
+  }
+
+  // The control: the same change with the history left at its initial value.
+  Change forget = grow;
+  forget.inspect = nullptr;
+  forget.build = [&](const MechanicsModelEvaluator& current) -> Model {
+    return rcp(new MechanicsModelEvaluator(rcp(new ChainTopology(grown, current.topology().comm())),
+                                           std::make_shared<test::PlasticSpringKernel>(), plasticConditions(grown),
+                                           "plastic chain"));
+  };
+  const Final virgin = run(plasticModel(n), steps, dt, forget);
+
+  const double d = stateDifference(a, reference);
+  const double dh = relativeDifference(a.history, reference.history);
+  const double effect = relativeDifference(virgin.q, reference.q);
+  std::cout << "[verification] plastic chain grown from 61 to 100 nodes at step " << at << " of " << steps << ": "
+            << yielded << " springs yielded, " << moved << " of them moved rank; state difference to the run "
+            << "started with 100 nodes " << d << ", history difference " << dh
+            << " (without the history transfer q differs by " << effect << " relative; ranks " << ranks() << ")\n";
+  EXPECT_LE(d, 1e-14);
+  EXPECT_LE(dh, 1e-14);
+  EXPECT_GT(effect, 1e-3) << "the history carried no information";
+}
+
+// Bad input: an id map naming points that do not exist, two points on one, a map of the wrong
+// size for the models, a condition on a removed point: InputError naming the entry.
+TEST(TopologyChange, BadIdMapsAreInputErrors) {
+  const auto expectInputError = [](const std::function<void()>& f, const std::string& words) {
+    try {
+      f();
+      ADD_FAILURE() << "no InputError; expected one saying '" << words << "'";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  expectInputError([] { (void)TopologyChange(5, {0, 1, 7}); }, "old point 2 maps onto point 7, which does not exist");
+  expectInputError([] { (void)TopologyChange(5, {0, -2}); }, "old point 1 maps onto point -2");
+  expectInputError([] { (void)TopologyChange(5, {0, 3, 3}); }, "old points 1 and 2 both map onto new point 3");
+  expectInputError([] { (void)TopologyChange(0, {}); }, "needs at least 1");
+  expectInputError([] { TopologyChange::removedFromEnd(5, 5); }, "cannot remove 5 of the 5 points");
+  expectInputError([] { TopologyChange::appended(5, -1); }, "cannot grow a chain of 5 points by -1");
+
+  auto model = plasticModel(61);
+  expectInputError([&] { TopologyChange::removedFromEnd(61, 30).mapConditions(model->conditions()); },
+                   "pull' acts on point 34, which is removed");
+  auto grown = plasticModel(70);
+  expectInputError([&] { (void)TopologyTransfer(*model, *grown, TopologyChange::appended(61, 8)); },
+                   "have 61 and 70 points, but the id map is one of 61 old points onto 69 new ones");
+  expectInputError([&] {
+    model->withTopology(TopologyChange::appended(60, 9), std::make_shared<test::PlasticSpringKernel>(),
+                        plasticConditions(69));
+  }, "the id map is one of 60 old points");
+  // Two laws with different history variables (plastic springs, breakable DE bonds) are refused.
+  auto breakable = test::chainList(70, "Hertz-Mindlin");
+  breakable.sublist("Bond").set("Breakable", true);
+  expectInputError([&] {
+    dem::ParticleChainModel b(breakable, Tpetra::getDefaultComm());
+    (void)TopologyTransfer(*model, b, TopologyChange::appended(61, 9));
+  }, "the history variables of");
+}
