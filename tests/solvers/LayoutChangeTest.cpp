@@ -21,6 +21,7 @@
 #include <Tpetra_Core.hpp>
 
 #include "ChainFixtures.hpp"
+#include "LayoutChangeTesting.hpp"
 #include "ModelTesting.hpp"
 #include "PlasticSpringKernel.hpp"
 #include "grainbridge/core/BoundaryConditions.hpp"
@@ -70,23 +71,12 @@ RCP<MechanicsModelEvaluator> chainModel(bool clampP, int p) {
   return rcp(new dem::ParticleChainModel(de, Tpetra::getDefaultComm()));
 }
 
-double criticalStep(const MechanicsModelEvaluator& model) {
-  auto in = model.getNominalValues();
-  solvers::MassMatrixInverse Minv(model, in, Teuchos::null);
-  return solvers::criticalTimeStep(model, in, *Minv.diagonal());
-}
-
 /// One central-difference run of \p steps steps of \p dt on \p model; at the end of step
 /// \p changeAt (if > 0) the layout changes to \p newConditions.
 Final run(const RCP<MechanicsModelEvaluator>& model, int steps, double dt, int changeAt = 0,
           const BoundaryConditionSet* newConditions = nullptr, double* jump = nullptr) {
-  const auto& entry = solvers::stepperRegistry().at("Central Difference", "Solver Type");
-  Teuchos::ParameterList p;
-  p.set("Time Step", dt);
-  p.set("Final Time", steps * dt);
-  p.validateParametersAndSetDefaults(*entry.validParameters());
-  solvers::Integrator integrator(entry.create(p), solvers::TimeStepControl(p, true),
-                                 [](const solvers::SolutionState&) {});
+  const auto integratorPointer = test::centralDifferenceIntegrator(dt, steps);
+  solvers::Integrator& integrator = *integratorPointer;
   RCP<MechanicsModelEvaluator> current = model;
   if (changeAt > 0) {
     integrator.setLayoutChange([&](const solvers::SolutionState& s) -> std::optional<solvers::LayoutChange> {
@@ -110,32 +100,15 @@ Final run(const RCP<MechanicsModelEvaluator>& model, int steps, double dt, int c
           integrator.layoutChanges(), test::gatherAll(q)};
 }
 
+using test::criticalStep;
+using test::relativeDifference;
+
 /// max |a - b| / max |b| over x, x', x'' (each scaled by its own max |b|).
 double relativeDifference(const Final& a, const Final& b) {
-  double worst = 0.0;
-  const auto diff = [&](const std::vector<double>& u, const std::vector<double>& w) {
-    EXPECT_EQ(u.size(), w.size());
-    double scale = 0.0, d = 0.0;
-    for (size_t i = 0; i < std::min(u.size(), w.size()); ++i) {
-      scale = std::max(scale, std::abs(w[i]));
-      d = std::max(d, std::abs(u[i] - w[i]));
-    }
-    worst = std::max(worst, scale > 0.0 ? d / scale : d);
-  };
-  diff(a.x, b.x);
-  diff(a.v, b.v);
-  diff(a.a, b.a);
-  return worst;
-}
-
-/// max |u - w| / max |w|.
-double relativeDifference(const std::vector<double>& u, const std::vector<double>& w) {
-  double scale = 0.0, d = 0.0;
-  for (size_t i = 0; i < std::min(u.size(), w.size()); ++i) {
-    scale = std::max(scale, std::abs(w[i]));
-    d = std::max(d, std::abs(u[i] - w[i]));
-  }
-  return d / scale;
+  EXPECT_EQ(a.x.size(), b.x.size());
+  EXPECT_EQ(a.v.size(), b.v.size());
+  EXPECT_EQ(a.a.size(), b.a.size());
+  return std::max({relativeDifference(a.x, b.x), relativeDifference(a.v, b.v), relativeDifference(a.a, b.a)});
 }
 
 /// The step: 0.7 of the smaller critical step of the two layouts (both runs use the same dt).
@@ -238,20 +211,7 @@ RCP<MechanicsModelEvaluator> plasticModel(bool clampP, int p) {
                                          plasticConditions(clampP, p), "plastic chain"));
 }
 
-/// Committed (or trial) history of every cell, from its owner, on every rank.
-std::vector<double> history(const MechanicsModelEvaluator& model, bool trial) {
-  const CellState& s = *model.cellState();
-  const ChainTopology& topo = model.topology();
-  std::vector<double> local(static_cast<size_t>(topo.numCells() * s.size()), 0.0), all(local.size());
-  for (long long c = s.firstCell(); c < s.firstCell() + s.numCells(); ++c) {
-    if (!topo.ownsCell(c)) continue;
-    for (int i = 0; i < s.size(); ++i)
-      local[static_cast<size_t>(c * s.size() + i)] = (trial ? s.trial(c) : s.committed(c))[i];
-  }
-  Teuchos::reduceAll<int, double>(*topo.comm(), Teuchos::REDUCE_SUM, static_cast<int>(local.size()),
-                                  local.data(), all.data());
-  return all;
-}
+using test::cellHistory;
 
 }  // namespace
 
@@ -268,23 +228,18 @@ TEST(LayoutChange, HistoryVariablesSurviveTheChange) {
   const double dt = 0.05;  // dt_crit = 2 / sqrt(4 k / m) = 0.14
   std::vector<double> committedBefore, committedAfter, trialBefore, trialAfter, localBefore, localAfter;
   RCP<MechanicsModelEvaluator> current = l1, last;
-  const auto& entry = solvers::stepperRegistry().at("Central Difference", "Solver Type");
   const auto runOn = [&](const RCP<MechanicsModelEvaluator>& model, bool change) {
-    Teuchos::ParameterList pl;
-    pl.set("Time Step", dt);
-    pl.set("Final Time", steps * dt);
-    pl.validateParametersAndSetDefaults(*entry.validParameters());
-    solvers::Integrator integrator(entry.create(pl), solvers::TimeStepControl(pl, true),
-                                   [](const solvers::SolutionState&) {});
+    const auto integratorPointer = test::centralDifferenceIntegrator(dt, steps);
+    solvers::Integrator& integrator = *integratorPointer;
     current = model;
     if (change)
       integrator.setLayoutChange([&](const solvers::SolutionState& s) -> std::optional<solvers::LayoutChange> {
         if (s.step != changeAt) return std::nullopt;
         RCP<MechanicsModelEvaluator> next = current->withConditions(l2->conditions());
-        committedBefore = history(*current, false);
-        trialBefore = history(*current, true);
-        committedAfter = history(*next, false);
-        trialAfter = history(*next, true);
+        committedBefore = cellHistory(*current, false);
+        trialBefore = cellHistory(*current, true);
+        committedAfter = cellHistory(*next, false);
+        trialAfter = cellHistory(*next, true);
         const CellState &from = *current->cellState(), &to = *next->cellState();
         for (long long c = from.firstCell(); c < from.firstCell() + from.numCells(); ++c) {
           localBefore.push_back(from.committed(c)[0]);
@@ -306,9 +261,9 @@ TEST(LayoutChange, HistoryVariablesSurviveTheChange) {
                  integrator.layoutChanges(), {}};
   };
   const Final a = runOn(l1, true);
-  const auto historyA = history(*current, false);
+  const auto historyA = cellHistory(*current, false);
   const Final b = runOn(l2, false);
-  const auto historyB = history(*current, false);
+  const auto historyB = cellHistory(*current, false);
 
   ASSERT_FALSE(committedBefore.empty());
   EXPECT_EQ(committedAfter, committedBefore);

@@ -28,6 +28,7 @@
 #include <Tpetra_Core.hpp>
 
 #include "ChainFixtures.hpp"
+#include "LayoutChangeTesting.hpp"
 #include "ModelTesting.hpp"
 #include "PlasticSpringKernel.hpp"
 #include "SolverTesting.hpp"
@@ -38,10 +39,7 @@
 #include "grainbridge/core/TopologyChange.hpp"
 #include "grainbridge/core/TopologyTransfer.hpp"
 #include "grainbridge/dem/ParticleChainModel.hpp"
-#include "grainbridge/solvers/CriticalTimeStep.hpp"
 #include "grainbridge/solvers/Integrator.hpp"
-#include "grainbridge/solvers/MassMatrixInverse.hpp"
-#include "grainbridge/solvers/StepperRegistry.hpp"
 
 using namespace grainbridge;
 
@@ -59,20 +57,11 @@ struct Final {
   int changes = 0;
 };
 
-/// Committed (or trial) history of every cell, from its owner, on every rank.
+using test::criticalStep;
+using test::relativeDifference;
+
 std::vector<double> history(const MechanicsModelEvaluator& model, bool trial = false) {
-  const CellState* s = model.cellState();
-  if (!s) return {};
-  const ChainTopology& topo = model.topology();
-  std::vector<double> local(static_cast<size_t>(topo.numCells() * s->size()), 0.0), all(local.size());
-  for (long long c = s->firstCell(); c < s->firstCell() + s->numCells(); ++c) {
-    if (!topo.ownsCell(c)) continue;
-    for (int i = 0; i < s->size(); ++i)
-      local[static_cast<size_t>(c * s->size() + i)] = (trial ? s->trial(c) : s->committed(c))[i];
-  }
-  Teuchos::reduceAll<int, double>(*topo.comm(), Teuchos::REDUCE_SUM, static_cast<int>(local.size()),
-                                  local.data(), all.data());
-  return all;
+  return test::cellHistory(model, trial);
 }
 
 /// A change of layout at the end of step \p at: the model of the new layout built from the
@@ -88,13 +77,8 @@ struct Change {
 
 /// One central-difference run of \p steps steps of \p dt on \p model, with an optional change.
 Final run(const Model& model, int steps, double dt, const std::optional<Change>& change = std::nullopt) {
-  const auto& entry = solvers::stepperRegistry().at("Central Difference", "Solver Type");
-  Teuchos::ParameterList p;
-  p.set("Time Step", dt);
-  p.set("Final Time", steps * dt);
-  p.validateParametersAndSetDefaults(*entry.validParameters());
-  solvers::Integrator integrator(entry.create(p), solvers::TimeStepControl(p, true),
-                                 [](const solvers::SolutionState&) {});
+  const auto integratorPointer = test::centralDifferenceIntegrator(dt, steps);
+  solvers::Integrator& integrator = *integratorPointer;
   Model current = model;
   if (change) {
     integrator.setLayoutChange([&](const solvers::SolutionState& s) -> std::optional<solvers::LayoutChange> {
@@ -122,26 +106,10 @@ Final run(const Model& model, int steps, double dt, const std::optional<Change>&
           history(*current), integrator.layoutChanges()};
 }
 
-/// max |u - w| / max |w| over the common length (w's max over that length).
-double relativeDifference(const std::vector<double>& u, const std::vector<double>& w) {
-  double scale = 0.0, d = 0.0;
-  for (size_t i = 0; i < std::min(u.size(), w.size()); ++i) {
-    scale = std::max(scale, std::abs(w[i]));
-    d = std::max(d, std::abs(u[i] - w[i]));
-  }
-  return scale > 0.0 ? d / scale : d;
-}
-
-/// The largest of the relative differences of x, x'' and x'' (equal lengths expected).
+/// The largest of the relative differences of x, x' and x'' (equal lengths expected).
 double stateDifference(const Final& a, const Final& b) {
   EXPECT_EQ(a.x.size(), b.x.size());
   return std::max({relativeDifference(a.x, b.x), relativeDifference(a.v, b.v), relativeDifference(a.a, b.a)});
-}
-
-double criticalStep(const MechanicsModelEvaluator& model) {
-  auto in = model.getNominalValues();
-  solvers::MassMatrixInverse Minv(model, in, Teuchos::null);
-  return solvers::criticalTimeStep(model, in, *Minv.diagonal());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -185,11 +153,23 @@ Change changeTo(const Model& target, int at, std::function<TopologyChange(const 
 
 constexpr int kChangeAt = 10, kSteps = 100;
 
-/// Checks that run \p a (with the change) equals \p reference, that the change took effect (the
-/// run without it, \p never, differs on the points both have) and that the transfer matters (the
-/// run whose new layout started from rest, \p fromRest, differs).
-void expectEquivalent(const std::string& what, const Final& a, const Final& reference, const Final& never,
-                      const Final& fromRest) {
+/// Runs the chain \p makeOld builds (fresh for each run) for kSteps steps with the change to the
+/// layout of \p target by \p map at step kChangeAt, and checks that the run equals the run of
+/// \p target (to 1e-14 relative: bit for bit by the argument at the top of the file), that the
+/// change took effect (the run without it differs on the points both have, the first
+/// \p skipped points of the old chain left out) and that the transfer matters (the run whose new
+/// layout started from rest differs).
+void expectEquivalent(const std::string& what, const std::function<Model()>& makeOld, const Model& target,
+                      const std::function<TopologyChange(const MechanicsModelEvaluator&)>& map, int skipped = 0) {
+  const double dt = 0.7 * std::min(criticalStep(*makeOld()), criticalStep(*target));
+  Change change = changeTo(target, kChangeAt, map);
+  const Final a = run(makeOld(), kSteps, dt, change);
+  const Final reference = run(target, kSteps, dt);
+  Final never = run(makeOld(), kSteps, dt);
+  never.q.erase(never.q.begin(), never.q.begin() + 3 * skipped);
+  change.transferState = false;
+  const Final fromRest = run(makeOld(), kSteps, dt, change);
+
   EXPECT_EQ(a.changes, 1);
   const double d = stateDifference(a, reference);
   const double effect = relativeDifference(never.q, reference.q);
@@ -197,7 +177,6 @@ void expectEquivalent(const std::string& what, const Final& a, const Final& refe
   std::cout << "[verification] " << what << ": max relative difference to the run started with the final layout "
             << d << " (without the change q differs by " << effect << ", without the transfer by "
             << notTransferred << " relative; ranks " << ranks() << ")\n";
-  // Bit for bit by the argument at the top of the file; 1e-14 leaves room for nothing else.
   EXPECT_LE(d, 1e-14) << what;
   EXPECT_GT(effect, 1e-6) << what << ": the wave did not reach the changed end";
   EXPECT_GT(notTransferred, 1e-2) << what << ": the state carried no information";
@@ -211,34 +190,18 @@ void expectEquivalent(const std::string& what, const Final& a, const Final& refe
 // points -> 20/20/20), so points move between ranks. Equal to the 60-particle run.
 TEST(TopologyChange, GrowingAChainAtItsRestingEndEqualsARunStartedLonger) {
   const int n = 41, k = 19;
-  auto small = chainModel(n, 0), large = chainModel(n + k, 0);
-  const double dt = 0.7 * std::min(criticalStep(*small), criticalStep(*large));
-  Change grow = changeTo(large, kChangeAt, [k](const MechanicsModelEvaluator& m) {
-    return TopologyChange::appended(m.numPoints(), k);
-  });
-  const Final a = run(small, kSteps, dt, grow);
-  const Final reference = run(large, kSteps, dt);
-  const Final never = run(chainModel(n, 0), kSteps, dt);
-  grow.transferState = false;
-  const Final fromRest = run(chainModel(n, 0), kSteps, dt, grow);
-  expectEquivalent("DE chain grown from 41 to 60 particles at step 10 of 100", a, reference, never, fromRest);
+  expectEquivalent("DE chain grown from 41 to 60 particles at step 10 of 100", [] { return chainModel(n, 0); },
+                   chainModel(n + k, 0),
+                   [](const MechanicsModelEvaluator& m) { return TopologyChange::appended(m.numPoints(), k); });
 }
 
 // (b) The reverse: 60 particles cut back to 41 at the end of step 10 (particles 40..59 at rest,
 // removed with their bonds); equal to the 41-particle run. The wave then reflects at the new end.
 TEST(TopologyChange, RemovingRestingParticlesEqualsARunStartedShorter) {
   const int n = 60, k = 19;
-  auto large = chainModel(n, 0), small = chainModel(n - k, 0);
-  const double dt = 0.7 * std::min(criticalStep(*small), criticalStep(*large));
-  Change cut = changeTo(small, kChangeAt, [k](const MechanicsModelEvaluator& m) {
-    return TopologyChange::removedFromEnd(m.numPoints(), k);
-  });
-  const Final a = run(large, kSteps, dt, cut);
-  const Final reference = run(small, kSteps, dt);
-  const Final never = run(chainModel(n, 0), kSteps, dt);
-  cut.transferState = false;
-  const Final fromRest = run(chainModel(n, 0), kSteps, dt, cut);
-  expectEquivalent("DE chain cut from 60 to 41 particles at step 10 of 100", a, reference, never, fromRest);
+  expectEquivalent("DE chain cut from 60 to 41 particles at step 10 of 100", [] { return chainModel(n, 0); },
+                   chainModel(n - k, 0),
+                   [](const MechanicsModelEvaluator& m) { return TopologyChange::removedFromEnd(m.numPoints(), k); });
 }
 
 // (b') An explicit id map: the window moves. 60 particles loaded at the last one, particles 0..18
@@ -247,28 +210,19 @@ TEST(TopologyChange, RemovingRestingParticlesEqualsARunStartedShorter) {
 // whose first particle sits where particle 19 of the long chain does: the reference positions
 // are sums of particle spacings (ParticleChain), and the bond lever arms come from their
 // differences, so a chain started at 0 would have other lever arms in the last bit (the run then
-// differs by 1.3e-13 relative).
+// differs by 1.3e-13 relative). Without the change the chain continues to the left: its particles
+// 19..59 are compared with the reference's 0..40.
 TEST(TopologyChange, RemovingTheRestingStartWithAnIdMapEqualsARunStartedShorter) {
   const int n = 60, k = 19;
-  auto large = chainModel(n, n - 1);
-  auto small = chainModel(n - k, n - k - 1, large->kernelPointer()->pointPosition(k));
-  const double dt = 0.7 * std::min(criticalStep(*small), criticalStep(*large));
-  const auto shift = [n, k](const MechanicsModelEvaluator&) {
-    std::vector<long long> map(n, -1);
-    for (int p = k; p < n; ++p) map[p] = p - k;
-    return TopologyChange(n - k, map);
-  };
-  Change cut = changeTo(small, kChangeAt, shift);
-  const Final a = run(large, kSteps, dt, cut);
-  const Final reference = run(small, kSteps, dt);
-  // Without the change the chain continues to the left: compare its particles 19..59 with the
-  // reference's 0..40.
-  Final never = run(chainModel(n, n - 1), kSteps, dt);
-  never.q.erase(never.q.begin(), never.q.begin() + 3 * k);
-  cut.transferState = false;
-  const Final fromRest = run(chainModel(n, n - 1), kSteps, dt, cut);
-  expectEquivalent("DE chain, particles 0..18 removed and 19..59 renumbered at step 10 of 100", a, reference, never,
-                   fromRest);
+  const double origin = chainModel(n, n - 1)->kernelPointer()->pointPosition(k);
+  expectEquivalent("DE chain, particles 0..18 removed and 19..59 renumbered at step 10 of 100",
+                   [] { return chainModel(n, n - 1); }, chainModel(n - k, n - k - 1, origin),
+                   [](const MechanicsModelEvaluator&) {
+                     std::vector<long long> map(n, -1);
+                     for (int p = k; p < n; ++p) map[p] = p - k;
+                     return TopologyChange(n - k, map);
+                   },
+                   k);
 }
 
 namespace {
