@@ -322,6 +322,47 @@ TEST(TopologyChange, HistoryOfRemainingCellsMovesBetweenRanks) {
   EXPECT_GT(effect, 1e-3) << "the history carried no information";
 }
 
+// The field transfer by point id, value by value: 6 free nodes, old point 0 removed, old points
+// 1..5 become new points 4..8 (shift +3), new points 0..3 and 9 are new, new point 9 clamped. On 2
+// and 3 ranks the kept values cross ranks (6 -> 10 points: rank 0 owns old 0..2, new 0..4).
+// Old x = 1000 p + k on dof k of point p; the new points take setNewPointValues (-(p + 0.1 k +
+// 0.01 derivative)); the jump is the largest |0 - value new point 9 would have had|.
+TEST(TopologyChange, TransferMovesEveryValueByPointId) {
+  const auto model = [](long long n, bool clampLast) {
+    Teuchos::ParameterList list("Boundary Conditions");
+    if (clampLast) {
+      Teuchos::ParameterList& c = list.sublist("clamp");
+      c.set("Type", "Displacement");
+      c.set("Nodes", Teuchos::Array<int>(1, -1));
+      c.set("Components", Teuchos::Array<std::string>(std::vector<std::string>{"x", "y", "rotation"}));
+    }
+    return rcp(new MechanicsModelEvaluator(rcp(new ChainTopology(n, Tpetra::getDefaultComm())),
+                                           std::make_shared<test::PlasticSpringKernel>(),
+                                           BoundaryConditionSet::create(list, n, "Nodes"), "transfer chain"));
+  };
+  auto from = model(6, false), to = model(10, true);
+  TopologyTransfer transfer(*from, *to, TopologyChange(10, {-1, 4, 5, 6, 7, 8}));
+  const auto newValue = [](long long p, int derivative, int k) { return -(p + 0.1 * k + 0.01 * derivative); };
+  transfer.setNewPointValues([&](long long p, int derivative, double* v) {
+    for (int k = 0; k < 3; ++k) v[k] = newValue(p, derivative, k);
+  });
+  auto x = Thyra::createMember(from->get_x_space());
+  std::vector<double> old(18);
+  for (int p = 0; p < 6; ++p)
+    for (int k = 0; k < 3; ++k) old[3 * p + k] = 1000.0 * p + k;
+  test::scatterAll(old, *x);
+  for (int derivative : {0, 2}) {
+    double jump = -1.0;
+    const std::vector<double> moved = test::gatherAll(*transfer.transfer(*x, 0.0, 1.0, derivative, &jump));
+    ASSERT_EQ(moved.size(), 27u);  // points 0..8 free, 9 clamped
+    for (int p = 0; p < 9; ++p)
+      for (int k = 0; k < 3; ++k)
+        EXPECT_EQ(moved[3 * p + k], p >= 4 ? 1000.0 * (p - 3) + k : newValue(p, derivative, k))
+            << "dof " << k << " of new point " << p;
+    EXPECT_EQ(jump, std::abs(newValue(9, derivative, 2)));  // the largest |value| of point 9
+  }
+}
+
 // Bad input: an id map naming points that do not exist, two points on one, a map of the wrong
 // size for the models, a condition on a removed point: InputError naming the entry.
 TEST(TopologyChange, BadIdMapsAreInputErrors) {

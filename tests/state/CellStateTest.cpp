@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "PlasticSpringKernel.hpp"
 #include "grainbridge/core/CellState.hpp"
@@ -39,6 +40,19 @@ TEST(CellState, HoldsTwoContiguousCellMajorArrays) {
   EXPECT_EQ(s.committed(5)[0], 5.0);
   s.restore();
   EXPECT_EQ(s.trial(4)[1], -2.0);
+}
+
+// assign(committed, trial) (a history moved from another layout, TopologyTransfer) sets the two
+// arrays apart, and refuses arrays of the wrong size.
+TEST(CellState, AssignsCommittedAndTrialApart) {
+  CellState s(2, 3, {"a"});
+  s.assign({1.0, 2.0, 3.0}, {4.0, 5.0, 6.0});
+  EXPECT_EQ(s.committed(3)[0], 2.0);
+  EXPECT_EQ(s.trial(3)[0], 5.0);
+  s.restore();
+  EXPECT_EQ(s.trial(4)[0], 3.0);
+  EXPECT_THROW(s.assign({1.0, 2.0}, {4.0, 5.0, 6.0}), std::invalid_argument);
+  EXPECT_THROW(s.assign({1.0, 2.0, 3.0}, {4.0}), std::invalid_argument);
 }
 
 TEST(CellState, ZeroVariablesAllocateNothing) {
