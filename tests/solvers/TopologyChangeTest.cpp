@@ -256,9 +256,9 @@ Model plasticModel(long long n) {
 }  // namespace
 
 // (c) History moves by cell id across ranks: the plastic chain of 61 nodes grows to 100 at the
-// end of step 20 (the wave from node 34 has reached at most node 54). The new partition moves the
-// springs that yielded (33, 34) to another rank (2 ranks: 31/30 -> 50/50 points, both springs
-// from rank 1 to rank 0; 3 ranks: 21/20/20 -> 34/33/33, spring 33 from rank 1 to rank 0). Their
+// end of step 20 (the wave from node 34 has reached at most node 54). The new partition moves
+// springs that yielded to another rank (10 springs around node 34 have yielded; 2 ranks: 31/30 ->
+// 50/50 points, 8 of them move from rank 1 to rank 0; 3 ranks: 21/20/20 -> 34/33/33, 5). Their
 // committed and trial openings are those of the old model, bit for bit, the new springs 60..98
 // start at 0, and the continued run (state and history) equals the 100-node run. Without the
 // history transfer (new model with virgin springs, state transferred) the run differs.
