@@ -19,6 +19,18 @@ include(GrainbridgeDependencies)
 include(GrainbridgeHelpers)
 include(Sanitizers)  # GRAINBRIDGE_SANITIZE=ON: ASan + UBSan on our targets (tools/dev sanitize)
 
+# LLVM's lld links our ~60 executables (each against the static package libraries and ~150
+# Trilinos shared libraries) in a fifth of GNU ld's time: 0.5 s CPU against 2.8 s for a test
+# executable (docs/performance.md, "Test suite and CI"). The linker does not change the program.
+option(GRAINBRIDGE_USE_LLD "Link with lld when the compiler accepts -fuse-ld=lld" ON)
+if(GRAINBRIDGE_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX "-fuse-ld=lld" GRAINBRIDGE_HAVE_LLD)
+  if(GRAINBRIDGE_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")

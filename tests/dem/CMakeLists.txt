@@ -11,6 +11,9 @@ gb_add_unit_test(NAME dem_breaking_chain_test SOURCES BreakingChainTest.cpp DEPE
 gb_add_unit_test(NAME dem_striker_test SOURCES StrikerTest.cpp DEPENDS grainbridge::solvers grainbridge::dem)
 # Heterogeneous chains (issue 14, item 2): distributions against closed forms, per-pair laws,
 # the CSV reader, bad input, the weakest bond of a random chain on 1 and 2 ranks.
+# LONG_CASES (cmake/GrainbridgeHelpers.cmake): the sampled moments of every distribution (a sweep
+# of 1e5-sample runs), left out of the sanitizer pass, where the chains built from them still run.
 gb_add_unit_test(NAME dem_heterogeneous_chain_test SOURCES HeterogeneousChainTest.cpp
-  DEPENDS grainbridge::solvers grainbridge::dem MPI_RANKS 1 2)
+  DEPENDS grainbridge::solvers grainbridge::dem MPI_RANKS 1 2
+  LONG_CASES HeterogeneousChain.DistributionsHaveTheirClosedFormMomentsAndCdf)
 gb_set_test_environment()
