@@ -10,24 +10,48 @@
 
 namespace grainbridge::io {
 
+namespace {
+
+/// " (the state is blowing up; largest at <where>)" for the messages of a non-finite balance.
+std::string blowingUp(const std::function<std::string()>& where) {
+  const std::string place = where ? where() : "";
+  return std::string(" (the state is blowing up") + (place.empty() ? "" : "; largest at " + place) + ")";
+}
+
+}  // namespace
+
 void EnergyBalance::update(const std::vector<RCP<const Vector>>& q,
                            const std::vector<RCP<const Vector>>& F, double mechanical,
                            const std::function<std::string()>& where, double dissipated,
                            const std::vector<RCP<const Vector>>& damping) {
-  const auto blowingUp = [&where] {
-    const std::string place = where ? where() : "";
-    return std::string(" (the state is blowing up") + (place.empty() ? "" : "; largest at " + place) + ")";
-  };
   // A finite but exploding state (e.g. an unstable time step the scene allowed) overflows its
   // energies first: stop before anything non-finite is recorded or written.
-  if (!std::isfinite(mechanical))
-    throw RunError("non-finite mechanical energy T + U = " + std::to_string(mechanical) + blowingUp());
+  checkMechanical(mechanical, where);
   const double work = work_ + (first_ ? 0.0 : trapezoid(q, F, lastF_));
-  if (!std::isfinite(work))
-    throw RunError("non-finite external work W_ext = " + std::to_string(work) + blowingUp());
   const double dampingWork = dampingWork_ + (first_ || damping.empty() ? 0.0 : trapezoid(q, damping, lastDamping_));
+  accept(work, dampingWork, mechanical, dissipated, where);
+  lastQ_ = q;
+  lastF_ = F;
+  lastDamping_ = damping;
+}
+
+void EnergyBalance::record(double externalWork, double mechanical, const std::function<std::string()>& where,
+                           double dissipated) {
+  checkMechanical(mechanical, where);
+  accept(externalWork, dampingWork_, mechanical, dissipated, where);
+}
+
+void EnergyBalance::checkMechanical(double mechanical, const std::function<std::string()>& where) {
+  if (!std::isfinite(mechanical))
+    throw RunError("non-finite mechanical energy T + U = " + std::to_string(mechanical) + blowingUp(where));
+}
+
+void EnergyBalance::accept(double work, double dampingWork, double mechanical, double dissipated,
+                           const std::function<std::string()>& where) {
+  if (!std::isfinite(work))
+    throw RunError("non-finite external work W_ext = " + std::to_string(work) + blowingUp(where));
   if (!std::isfinite(dampingWork))
-    throw RunError("non-finite damping work W_damp = " + std::to_string(dampingWork) + blowingUp());
+    throw RunError("non-finite damping work W_damp = " + std::to_string(dampingWork) + blowingUp(where));
   work_ = work;
   dampingWork_ = dampingWork;
   total_ = mechanical + dissipated + dampingWork_ - work_;
@@ -35,9 +59,6 @@ void EnergyBalance::update(const std::vector<RCP<const Vector>>& q,
   first_ = false;
   maxMechanical_ = std::max(maxMechanical_, std::abs(mechanical));
   maxError_ = std::max(maxError_, std::abs(total_ - total0_));
-  lastQ_ = q;
-  lastF_ = F;
-  lastDamping_ = damping;
 }
 
 double EnergyBalance::trapezoid(const std::vector<RCP<const Vector>>& q, const std::vector<RCP<const Vector>>& F,

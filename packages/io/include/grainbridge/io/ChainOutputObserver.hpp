@@ -11,6 +11,7 @@
 #include "grainbridge/io/BodyTable.hpp"
 #include "grainbridge/io/CellFailureTable.hpp"
 #include "grainbridge/io/EnergyBalance.hpp"
+#include "grainbridge/io/ExternalWork.hpp"
 #include "grainbridge/io/ModuleOutput.hpp"
 #include "grainbridge/io/OutputFile.hpp"
 #include "grainbridge/io/ResumableOutput.hpp"
@@ -23,7 +24,11 @@ namespace grainbridge::io {
 /// Every observed step updates the external work by the trapezoidal rule,
 ///   W_ext += 1/2 (F_n + F_{n+1}) . (q_{n+1} - q_n),
 /// with F the force the surroundings apply: f_ext on free dofs, the reaction M a + f_int on
-/// prescribed dofs. Every Output Interval steps (and at the end, see finish()) rank 0 appends
+/// prescribed dofs (ExternalWork: from the conditions alone, O(loaded + held dofs) per step).
+/// The model's fields and energies are evaluated only at the steps written (every Output Interval
+/// steps and the last one, at finish()) and, while a held dof moves, at the steps whose
+/// reactions enter W_ext; the balance (and its maxRelativeEnergyError()) is that of those steps.
+/// Every Output Interval steps (and at the end, see finish()) rank 0 appends
 ///  - to the point table: step,time,id,x0,<displacements>,<internal forces>,role
 ///    (role: prescribed if any dof of the point is prescribed, else free);
 ///  - to energy.csv: step,time,kinetic,potential,external_work,total (total = T + U - W_ext,
@@ -62,7 +67,15 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   void observeState(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                     const Thyra::VectorBase<double>& xDotDot, double t) override;
   void write(const ChainFields& f, double t);
-  RCP<Vector> environmentForce(const ChainFields& f) const;
+  /// Must the state of step \p step, at \p t, be evaluated (written, or a held dof moving)?
+  bool mustEvaluate(long long step, double t) const;
+  /// The balance at an evaluated state whose W_ext is \p externalWork (RunError if non-finite).
+  void recordBalance(const ChainFields& f, double externalWork);
+  /// Keeps a copy of a state that was not evaluated (for finish()).
+  void hold(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+            const Thyra::VectorBase<double>& xDotDot, double t);
+  /// Collective: evaluates the held state into last_ and the balance.
+  void evaluateHeld();
 
   Teuchos::RCP<const PhysicsModule> model_;
   int interval_;
@@ -70,10 +83,14 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   ModuleOutput points_;
   OutputFile energy_;
   EnergyBalance balance_;
+  ExternalWork work_;
   std::unique_ptr<CellFailureTable> failures_;  ///< null unless the cells can fail
   std::vector<std::unique_ptr<BodyTable>> bodies_;  ///< one per PointDescription::Body
   long long step_ = -1, lastWritten_ = -1;
-  ChainFields last_;
+  ChainFields last_;  ///< the fields of the last evaluated state
+  bool lastEvaluated_ = false;  ///< is last_ that of step_?
+  RCP<Thyra::VectorBase<double>> heldX_, heldV_, heldA_;  ///< step_'s state if not evaluated
+  double heldT_ = 0.0;
 };
 
 }  // namespace grainbridge::io

@@ -37,6 +37,11 @@ class EnergyBalance {
   void update(const std::vector<RCP<const Vector>>& q, const std::vector<RCP<const Vector>>& F,
               double mechanical, const std::function<std::string()>& where = {}, double dissipated = 0.0,
               const std::vector<RCP<const Vector>>& damping = {});
+  /// Records a step whose external work \p externalWork is accumulated elsewhere (ExternalWork,
+  /// which needs no field evaluation per step): the same checks and balance as update(), without
+  /// a damping force. Steps need not be consecutive (the observers record the written ones).
+  void record(double externalWork, double mechanical, const std::function<std::string()>& where = {},
+              double dissipated = 0.0);
   /// Its accumulated values into records \p name.* (on every rank; they are the same on all).
   void save(Checkpoint& checkpoint, const std::string& name) const;
   /// Continues a balance saved by save() at the step whose displacements, environment forces and
@@ -56,6 +61,11 @@ class EnergyBalance {
   /// sum over modules of 1/2 (F_m + last_m) . (q_m - lastQ_m) (null forces count as zero).
   double trapezoid(const std::vector<RCP<const Vector>>& q, const std::vector<RCP<const Vector>>& F,
                    const std::vector<RCP<const Vector>>& last) const;
+  /// RunError (naming \p where) unless \p mechanical is finite.
+  static void checkMechanical(double mechanical, const std::function<std::string()>& where);
+  /// The step's W_ext and W_damp become \p work and \p dampingWork (RunError if either is not
+  /// finite) and the balance is updated.
+  void accept(double work, double dampingWork, double mechanical, double dissipated, const std::function<std::string()>& where);
   std::vector<RCP<const Vector>> lastQ_, lastF_, lastDamping_;
   double dampingWork_ = 0.0;
   double work_ = 0.0, total_ = 0.0, total0_ = 0.0, maxError_ = 0.0, maxMechanical_ = 0.0;
