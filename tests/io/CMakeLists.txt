@@ -22,3 +22,7 @@ target_compile_definitions(io_energy_plot_test PRIVATE GB_SOURCE_DIR="${PROJECT_
 # OutputFile and summary.json strings (issue 17): checked writes (/dev/full), links, atomic replace, UTF-8.
 gb_add_unit_test(NAME io_output_file_test SOURCES OutputFileTest.cpp DEPENDS grainbridge::io)
 gb_set_test_environment()
+# The chain observer evaluates the model only at written steps (issue 16, point 2); the balance
+# at them is the every-step one.
+gb_add_unit_test(NAME io_output_cost_test SOURCES OutputCostTest.cpp
+                 DEPENDS grainbridge::io grainbridge::dem grainbridge::solvers MPI_RANKS 1 2)
