@@ -16,3 +16,10 @@ target_link_libraries(bench_cost_growth PRIVATE
   grainbridge::dem grainbridge::micropolar grainbridge::coupling grainbridge::solvers
   benchmark::benchmark)
 target_compile_options(bench_cost_growth PRIVATE -Wall -Wextra -Wno-stringop-overflow)
+
+# The cost of the outputs (issue 16, point 2): the same explicit chain solved bare, with the chain
+# observer every 1000 steps and every step, interleaved (docs/performance.md, "Output cost"). Not
+# a test; run through drivers/bench/output_cost.sh.
+add_executable(bench_output_cost BenchOutputCost.cpp)
+target_link_libraries(bench_output_cost PRIVATE grainbridge::dem grainbridge::io grainbridge::solvers)
+target_compile_options(bench_output_cost PRIVATE -Wall -Wextra -Wno-stringop-overflow)

@@ -81,14 +81,14 @@ RunCheckpoint::RunCheckpoint(const Teuchos::ParameterList& output, const Teuchos
 }
 
 void RunCheckpoint::install(solvers::PiroStyleSolver& solver, io::ResumableOutput& outputs) {
-  if (!solver.acceptsResume()) {
-    if (interval_ > 0 || wallInterval_ > 0.0)
-      throw InputError("Output->Checkpoint: " + solver.resumeLimitation() +
-                       " (docs/checkpoint.md); set Interval and Wall Time Interval to 0");
-    return;
-  }
-  solver.setStepEndHook([this, &solver, &outputs](const solvers::StepEnd& end) {
-    if (due(end)) write(end, solver, outputs);
+  const bool resumable = solver.acceptsResume();
+  if (!resumable && (interval_ > 0 || wallInterval_ > 0.0))
+    throw InputError("Output->Checkpoint: " + solver.resumeLimitation() +
+                     " (docs/checkpoint.md); set Interval and Wall Time Interval to 0");
+  solver.setStepEndHook([this, resumable, &solver, &outputs](const solvers::StepEnd& end) {
+    // A stop: the outputs evaluate the last state (they may evaluate only the written steps).
+    if (end.stopping) outputs.prepareStop(end.x, end.v, end.a, end.t);
+    if (resumable && due(end)) write(end, solver, outputs);
   });
 }
 

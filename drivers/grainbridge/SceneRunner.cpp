@@ -522,6 +522,20 @@ void buildSingle(const Scene& scene, const Arguments& args, const Teuchos::RCP<c
   run.observer = Teuchos::rcp(new io::ChainOutputObserver(run.model, scene.outDir, scene.interval, scene.vtk));
   run.solver = solvers::SolverFactory().createSolver(Teuchos::sublist(scene.list, "Piro"), run.model,
                                                      withProgress(run, args, comm->getRank() == 0, run.observer));
+  // A transient solver of grainbridge's ends at its Final Time (validated by now): the observer
+  // evaluates the last step as it sees it, a stop by signal is announced (RunCheckpoint), and no
+  // state is kept per step (a run that fails within a step ends its tables at the last
+  // evaluated step).
+  const Teuchos::ParameterList& piroList = scene.sublist("Piro");
+  if (solvers::stepperRegistry().contains(scene.solverType))
+    run.observer->setFinalTime(validatedFinalTime(piroList, scene.solverType));
+  // A scene that allows an unstable step expects a blow-up: every step's energy is checked, so the
+  // run stops at the first non-finite one (issue 16: otherwise at the next written step).
+  if (piroList.isSublist(scene.solverType)) {
+    const Teuchos::ParameterList& stepper = piroList.sublist(scene.solverType);
+    run.observer->setEvaluateEveryStep(stepper.isType<bool>("Allow Unstable Time Step") &&
+                                       stepper.get<bool>("Allow Unstable Time Step"));
+  }
 }
 
 /// Builds everything \p scene asks for, then prepares the output directory: every input error

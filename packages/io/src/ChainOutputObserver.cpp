@@ -1,6 +1,7 @@
 #include "grainbridge/io/ChainOutputObserver.hpp"
 
 #include <cmath>
+#include <utility>
 #include <iomanip>
 #include <sstream>
 
@@ -31,12 +32,13 @@ ChainOutputObserver::ChainOutputObserver(Teuchos::RCP<const PhysicsModule> model
 }
 
 bool ChainOutputObserver::mustEvaluate(long long step, double t) const {
-  if (step % interval_ == 0 || step_ < 0) return true;
+  if (step % interval_ == 0 || step_ < 0 || everyStep_) return true;
+  const double dt = t - lastTime();
+  if (t + 0.5 * dt >= finalTime_) return true;  // the last step (never with finalTime_ NaN)
   // The reactions of held dofs enter W_ext only over an interval in which a held dof moves; it
   // needs them at both ends, so a state is evaluated if its interval from the last one or the
   // next (predicted from the last step length; checked up to two steps ahead so that rounding of
   // the time grid cannot hide the start of a motion) has a held dof moving.
-  const double dt = t - lastTime();
   return work_.prescribedMotion(lastTime(), t) || work_.prescribedMotion(t, t + dt) ||
          work_.prescribedMotion(t, t + 2.0 * dt);
 }
@@ -47,11 +49,12 @@ void ChainOutputObserver::observeState(const Thyra::VectorBase<double>& x,
   const auto xt = Extract::getConstTpetraVector(Teuchos::rcpFromRef(x));
   if (!mustEvaluate(step_ + 1, t)) {
     // A step nobody writes: W_ext from the loads and held values alone, O(loaded + held dofs),
-    // and the state kept in case it is the last one (finish()).
+    // and, unless the last step is known, the state kept in case it is the last one (finish()).
     work_.trial(*xt, t, nullptr);
     work_.accept();
     ++step_;
-    hold(x, xDot, xDotDot, t);
+    lastEvaluated_ = false;
+    if (std::isnan(finalTime_)) hold(x, xDot, xDotDot, t);
     if (failures_) failures_->observe(step_, t);
     return;
   }
@@ -65,6 +68,9 @@ void ChainOutputObserver::observeState(const Thyra::VectorBase<double>& x,
   ++step_;
   last_ = f;
   lastEvaluated_ = true;
+  held_ = false;
+  lastEvaluatedStep_ = step_;
+  lastEvaluatedTime_ = t;
   if (failures_) failures_->observe(step_, t);
   if (step_ % interval_ == 0) write(f, t);
 }
@@ -77,8 +83,8 @@ void ChainOutputObserver::recordBalance(const ChainFields& f, double externalWor
 
 void ChainOutputObserver::hold(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                                const Thyra::VectorBase<double>& xDotDot, double t) {
-  lastEvaluated_ = false;
   heldT_ = t;
+  held_ = true;
   const std::pair<RCP<Thyra::VectorBase<double>>*, const Thyra::VectorBase<double>*> copies[] = {
       {&heldX_, &x}, {&heldV_, &xDot}, {&heldA_, &xDotDot}};
   for (const auto& [held, from] : copies) {
@@ -87,11 +93,24 @@ void ChainOutputObserver::hold(const Thyra::VectorBase<double>& x, const Thyra::
   }
 }
 
+void ChainOutputObserver::prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                                      const Thyra::VectorBase<double>& xDotDot, double t) {
+  if (lastEvaluated_ || step_ < 0) return;
+  ChainFields f = model_->evaluateFields(x, &xDot, &xDotDot, t);
+  recordBalance(f, work_.total(work_.localSum()));
+  last_ = f;
+  lastEvaluated_ = true;
+  lastEvaluatedStep_ = step_;
+  lastEvaluatedTime_ = t;
+}
+
 void ChainOutputObserver::evaluateHeld() {
   ChainFields f = model_->evaluateFields(*heldX_, heldV_.get(), heldA_.get(), heldT_);
   recordBalance(f, work_.total(work_.localSum()));
   last_ = f;
   lastEvaluated_ = true;
+  lastEvaluatedStep_ = step_;
+  lastEvaluatedTime_ = heldT_;
 }
 
 void ChainOutputObserver::write(const ChainFields& f, double t) {
@@ -141,6 +160,8 @@ void ChainOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Vect
   lastWritten_ = steps[1];
   last_ = f;
   lastEvaluated_ = true;
+  lastEvaluatedStep_ = step_;
+  lastEvaluatedTime_ = t;
   setLastTime(t);
   points_.resume(checkpoint, "output." + model_->points().setName, lastWritten_);
   if (failures_) failures_->resume(step_);
@@ -153,8 +174,19 @@ void ChainOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Vect
 
 void ChainOutputObserver::finish(const std::string& stopMessage) {
   if (step_ >= 0 && lastWritten_ != step_) {
-    if (!lastEvaluated_) evaluateHeld();
-    write(last_, lastTime());
+    if (!lastEvaluated_ && held_) {
+      evaluateHeld();
+      write(last_, lastTime());
+    } else if (lastEvaluated_) {
+      write(last_, lastTime());
+    } else if (lastEvaluatedStep_ > lastWritten_) {
+      // The run stopped within a step and only the last step was to be kept (setFinalTime()): the
+      // last evaluated state is the last one there is.
+      const long long stopped = step_;
+      step_ = lastEvaluatedStep_;
+      write(last_, lastEvaluatedTime_);
+      step_ = stopped;
+    }
   }
   points_.finish(stopMessage);
   if (failures_) failures_->finish();

@@ -1,7 +1,7 @@
 #include "grainbridge/io/PointTableWriter.hpp"
 
-#include <iomanip>
-#include <sstream>
+#include <charconv>
+#include <string>
 
 #include "grainbridge/core/Types.hpp"
 
@@ -10,25 +10,60 @@ namespace grainbridge::io {
 PointTableWriter::PointTableWriter(std::string directory, PointTableLayout layout, PointSet points)
     : directory_(std::move(directory)), layout_(std::move(layout)), points_(std::move(points)) {}
 
+namespace {
+
+/// Appends \p v as std::ostream with precision 17 writes it (printf's %.17g), by std::to_chars
+/// (the same characters, several times faster: a written step of 1e5 points took 0.4 s through
+/// ostream, docs/performance.md "Output cost").
+void appendReal(std::string& s, double v) {
+  char buffer[40];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 17).ptr;
+  s.append(buffer, end);
+}
+
+void appendInteger(std::string& s, long long v) {
+  char buffer[24];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+  s.append(buffer, end);
+}
+
+}  // namespace
+
 void PointTableWriter::write(long long step, double t, const std::vector<double>& q,
                              const std::vector<double>& f) {
-  std::ostringstream rows;
+  std::string rows;
   if (!file_.isOpen()) {
     file_ = OutputFile(directory_ + "/" + layout_.fileName);
-    rows << "step,time,id,x0";
-    for (const auto& c : layout_.displacementColumns) rows << "," << c;
-    for (const auto& c : layout_.forceColumns) rows << "," << c;
-    rows << ",role\n";
+    rows += "step,time,id,x0";
+    for (const auto& c : layout_.displacementColumns) rows += "," + c;
+    for (const auto& c : layout_.forceColumns) rows += "," + c;
+    rows += ",role\n";
   }
-  rows << std::setprecision(17);
+  std::string stepTime;  // the same at the start of every row
+  appendInteger(stepTime, step);
+  stepTime += ',';
+  appendReal(stepTime, t);
+  stepTime += ',';
+  rows.reserve(rows.size() + static_cast<size_t>(points_.numPoints()) * (stepTime.size() + 8 * 25 + 16));
   for (long long p = 0; p < points_.numPoints(); ++p) {
     const auto i = static_cast<size_t>(p);
-    rows << step << ',' << t << ',' << p << ',' << points_.x0[i];
-    for (int k = 0; k < kDofsPerPoint; ++k) rows << ',' << q[i * kDofsPerPoint + k];
-    for (int k = 0; k < kDofsPerPoint; ++k) rows << ',' << f[i * kDofsPerPoint + k];
-    rows << ',' << points_.roles[i] << '\n';
+    rows += stepTime;
+    appendInteger(rows, p);
+    rows += ',';
+    appendReal(rows, points_.x0[i]);
+    for (int k = 0; k < kDofsPerPoint; ++k) {
+      rows += ',';
+      appendReal(rows, q[i * kDofsPerPoint + k]);
+    }
+    for (int k = 0; k < kDofsPerPoint; ++k) {
+      rows += ',';
+      appendReal(rows, f[i * kDofsPerPoint + k]);
+    }
+    rows += ',';
+    rows += points_.roles[i];
+    rows += '\n';
   }
-  file_.write(rows.str());
+  file_.write(rows);
 }
 
 void PointTableWriter::resume(const Checkpoint& /*checkpoint*/, const std::string& /*name*/, long long lastWritten) {

@@ -2,6 +2,7 @@
 /// \file ChainOutputObserver.hpp
 /// \brief Writes the point table and the energy balance of a chain module while a solver runs.
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,6 +54,19 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   /// stopMessage is empty for a completed run, else why it stopped (see PointSetWriter::finish()).
   void finish(const std::string& stopMessage = {});
 
+  /// The time of the run's last step (the solver's Final Time): that step is evaluated as it is
+  /// observed, so no state needs to be kept for finish(). Without it (the default) every state
+  /// that is not evaluated is copied, in case it is the last; a run that fails within a step
+  /// then writes its last good state at finish(), whereas with a final time it ends its tables
+  /// at the last evaluated step.
+  void setFinalTime(double t) { finalTime_ = t; }
+  /// Evaluates (and checks the energies of) every step, as before issue 16: for a run expected to
+  /// blow up (an unstable time step the scene allows), so that it stops at the first non-finite
+  /// energy, not at the next written step.
+  void setEvaluateEveryStep(bool every) { everyStep_ = every; }
+
+  void prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                   const Thyra::VectorBase<double>& xDotDot, double t) override;
   void saveCheckpoint(Checkpoint& checkpoint) const override;
   void resume(const Checkpoint& checkpoint, const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
               const Thyra::VectorBase<double>& xDotDot, double t) override;
@@ -91,6 +105,11 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   bool lastEvaluated_ = false;  ///< is last_ that of step_?
   RCP<Thyra::VectorBase<double>> heldX_, heldV_, heldA_;  ///< step_'s state if not evaluated
   double heldT_ = 0.0;
+  bool held_ = false;  ///< do heldX_... hold step_'s state?
+  long long lastEvaluatedStep_ = -1;  ///< the step of last_
+  double lastEvaluatedTime_ = 0.0;
+  double finalTime_ = std::numeric_limits<double>::quiet_NaN();  ///< NaN: not known
+  bool everyStep_ = false;
 };
 
 }  // namespace grainbridge::io

@@ -16,6 +16,10 @@ namespace grainbridge::io {
 class ResumableOutput {
  public:
   virtual ~ResumableOutput() = default;
+  /// Collective: the run stops after the step just observed, whose state this is (a signal,
+  /// StopRequest): an output that evaluates only some steps evaluates it now, for its last rows.
+  virtual void prepareStop(const Thyra::VectorBase<double>& /*x*/, const Thyra::VectorBase<double>& /*xDot*/,
+                           const Thyra::VectorBase<double>& /*xDotDot*/, double /*t*/) {}
   /// Collective: its state at the end of the step just observed, into records output.* of
   /// \p checkpoint (set on rank 0).
   virtual void saveCheckpoint(Checkpoint& checkpoint) const = 0;
