@@ -4,10 +4,13 @@
 /// chain observer writing every 1000 steps and writing every step, interleaved in one process,
 /// several repetitions. A performance tool, not a test (docs/performance.md, "Output cost").
 ///
-/// usage: bench_output_cost SCENE.xml N STEPS DT REPETITIONS [INTERVAL...]
-///   (default intervals 1000 and 1; 0 stands for bare). Prints one row per repetition and mode:
-///   CPU and wall seconds of the solve (setup excluded; the model is built anew each time) and
-///   the CPU ratio to the bare solve of the same repetition.
+/// usage: bench_output_cost SCENE.xml N STEPS DT REPETITIONS [MODE...]
+///   MODE: 0 for bare, else the observer's Output Interval (default: 0 1000 1). Prints one row
+///   per repetition and mode: CPU seconds of the setup (model, observer, solver) and of the
+///   solve, wall seconds of the solve, and the solve's CPU ratio to the bare solve of the same
+///   repetition (when bare is among the modes and comes first). With the single mode 0 the
+///   process is "the bare run" whose whole CPU time drivers/bench/output_cost.sh compares
+///   with that of `grainbridge` itself.
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -28,11 +31,14 @@ using namespace grainbridge;
 namespace {
 
 struct Timing {
-  double cpu = 0.0, wall = 0.0;
+  double setup = 0.0, cpu = 0.0, wall = 0.0;
 };
+
+double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 /// One solve of the scene's chain; \p interval 0: no observer.
 Timing solve(const Teuchos::ParameterList& scene, int interval, const RCP<const Comm>& comm) {
+  const double s0 = cpuSeconds();
   Teuchos::ParameterList de = scene.sublist("Discrete Elements");
   auto model = Teuchos::rcp(new dem::ParticleChainModel(de, comm));
   Teuchos::RCP<io::ChainOutputObserver> observer;
@@ -44,18 +50,21 @@ Timing solve(const Teuchos::ParameterList& scene, int interval, const RCP<const 
     }
     comm->barrier();
     observer = Teuchos::rcp(new io::ChainOutputObserver(model, dir, interval));
+    // As the grainbridge driver does for its transient solvers: the last step is known.
+    observer->setFinalTime(scene.sublist("Piro").sublist("Central Difference").get<double>("Final Time"));
   }
   auto piro = Teuchos::rcp(new Teuchos::ParameterList(scene.sublist("Piro")));
   auto solver = solvers::SolverFactory().createSolver(piro, model, observer);
   auto in = solver->createInArgs();
   auto out = solver->createOutArgs();
+  Timing t;
+  t.setup = cpuSeconds() - s0;
   comm->barrier();
-  const std::clock_t c0 = std::clock();
+  const double c0 = cpuSeconds();
   const auto w0 = std::chrono::steady_clock::now();
   solver->evalModel(in, out);
   if (nonnull(observer)) observer->finish();
-  Timing t;
-  t.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  t.cpu = cpuSeconds() - c0;
   t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   return t;
 }
@@ -72,22 +81,28 @@ int main(int argc, char** argv) {
   auto scene = Teuchos::getParametersFromXmlFile(argv[1]);
   const int n = std::stoi(argv[2]), steps = std::stoi(argv[3]), reps = std::stoi(argv[5]);
   const double dt = std::stod(argv[4]);
-  std::vector<int> intervals = {1000, 1};
-  if (argc > 6) intervals.clear();
-  for (int i = 6; i < argc; ++i) intervals.push_back(std::stoi(argv[i]));
+  std::vector<int> modes = {0, 1000, 1};
+  if (argc > 6) modes.clear();
+  for (int i = 6; i < argc; ++i) modes.push_back(std::stoi(argv[i]));
   scene->sublist("Discrete Elements").set("Number of Particles", n);
   Teuchos::ParameterList& cd = scene->sublist("Piro").sublist("Central Difference");
   cd.set("Time Step", dt);
   cd.set("Final Time", steps * dt);
   cd.set("Check Time Step", false);
   const bool root = comm->getRank() == 0;
-  if (root) std::printf("N = %d, %d steps of %g s, %d rank(s)\nrep mode cpu_s wall_s cpu_ratio_to_bare\n", n, steps, dt, comm->getSize());
+  if (root)
+    std::printf("N = %d, %d steps of %g s, %d rank(s)\nrep mode setup_cpu_s solve_cpu_s solve_wall_s cpu_ratio_to_bare\n", n,
+                steps, dt, comm->getSize());
   for (int r = 0; r < reps; ++r) {
-    const Timing bare = solve(*scene, 0, comm);
-    if (root) std::printf("%d bare %.3f %.3f 1\n", r, bare.cpu, bare.wall);
-    for (int interval : intervals) {
-      const Timing t = solve(*scene, interval, comm);
-      if (root) std::printf("%d interval_%d %.3f %.3f %.4f\n", r, interval, t.cpu, t.wall, t.cpu / bare.cpu);
+    double bare = 0.0;
+    for (int mode : modes) {
+      const Timing t = solve(*scene, mode, comm);
+      if (mode == 0) bare = t.cpu;
+      const std::string name = mode == 0 ? std::string("bare") : "interval_" + std::to_string(mode);
+      if (root) {
+        std::printf("%d %s %.3f %.3f %.3f ", r, name.c_str(), t.setup, t.cpu, t.wall);
+        if (bare > 0.0) std::printf("%.4f\n", t.cpu / bare); else std::printf("-\n");
+      }
       std::fflush(stdout);
     }
   }

@@ -18,6 +18,7 @@
 #include <Teuchos_Array.hpp>
 #include <Tpetra_Core.hpp>
 
+#include "../dem/ChainFixtures.hpp"
 #include "SolverTesting.hpp"
 #include "grainbridge/dem/ParticleChainModel.hpp"
 #include "grainbridge/io/ChainOutputObserver.hpp"
@@ -64,18 +65,7 @@ void condition(Teuchos::ParameterList& de, const std::string& name, const std::s
 /// ranks); with \p movingEnd, particle 11 is pulled along x by a ramp over the first 75 steps
 /// (its reaction does work) instead of being pushed.
 Teuchos::ParameterList chain(bool movingEnd) {
-  Teuchos::ParameterList de("Discrete Elements");
-  de.set("Number of Particles", kParticles);
-  de.set("Radius", 5.0e-4);
-  de.set("Density", 2650.0);
-  de.set("Young's Modulus", 2.9e10);
-  de.set("Poisson's Ratio", 0.25);
-  Teuchos::ParameterList& bond = de.sublist("Bond");
-  bond.set("Law", "Linear");
-  bond.set("Initial Overlap", 0.0);
-  bond.set("Normal Stiffness", 1.0e6);
-  bond.set("Tangential Stiffness", 4.0e5);
-  bond.set("Bending Stiffness", 0.05);
+  Teuchos::ParameterList de = test::chainList(kParticles, "Linear");  // k_n = 1e6 N/m
   for (const char* c : {"x", "y", "rotation"}) condition(de, std::string("clamp ") + c, "Displacement", 0, c, "", 0, "", 0);
   condition(de, "push 3", "Force", 3, "y", "Half Sine Pulse", 0.02, "Duration", 30 * kDt);
   condition(de, "push 3 along", "Force", 3, "x", "Half Sine Pulse", -0.05, "Duration", 20 * kDt);
