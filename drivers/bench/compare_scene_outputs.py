@@ -7,7 +7,8 @@ Both executables write into DIR/<scene>/{old,new}; every *.csv both wrote is com
 row: the same header, the same steps and ids, and per numeric column the largest difference
 relative to the column's largest magnitude (0 means bit-equal as printed, 17 digits). Prints
 one line per table and the largest relative difference over all; exit 1 if a table differs in
-shape or exists in one run only. Used for docs/verification.md ("Output cost bounded by the
+shape or exists in one run only. Under mpirun as root, export OMPI_ALLOW_RUN_AS_ROOT=1 and
+OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 first (as the ctest environment does). Used for docs/verification.md ("Output cost bounded by the
 interval": main against the branch).
 """
 import argparse
@@ -72,6 +73,10 @@ def main():
         codes = [run(exe, scene, d, args.ranks) for exe, d in zip((args.old, args.new), dirs)]
         if codes[0] != codes[1]:
             print(f"{name}: exit codes {codes[0]} and {codes[1]}")
+            bad += 1
+            continue
+        if codes[0] != 0 and not glob.glob(os.path.join(dirs[0], "*.csv")):
+            print(f"{name}: no tables (exit {codes[0]})")
             bad += 1
             continue
         tables = sorted({os.path.relpath(t, dirs[0]) for t in glob.glob(os.path.join(dirs[0], "*.csv"))} |
