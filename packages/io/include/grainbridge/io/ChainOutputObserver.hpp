@@ -2,6 +2,7 @@
 /// \file ChainOutputObserver.hpp
 /// \brief Writes the point table and the energy balance of a chain module while a solver runs.
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "grainbridge/io/BodyTable.hpp"
 #include "grainbridge/io/CellFailureTable.hpp"
 #include "grainbridge/io/EnergyBalance.hpp"
+#include "grainbridge/io/ExternalWork.hpp"
 #include "grainbridge/io/ModuleOutput.hpp"
 #include "grainbridge/io/OutputFile.hpp"
 #include "grainbridge/io/ResumableOutput.hpp"
@@ -23,7 +25,11 @@ namespace grainbridge::io {
 /// Every observed step updates the external work by the trapezoidal rule,
 ///   W_ext += 1/2 (F_n + F_{n+1}) . (q_{n+1} - q_n),
 /// with F the force the surroundings apply: f_ext on free dofs, the reaction M a + f_int on
-/// prescribed dofs. Every Output Interval steps (and at the end, see finish()) rank 0 appends
+/// prescribed dofs (ExternalWork: from the conditions alone, O(loaded + held dofs) per step).
+/// The model's fields and energies are evaluated only at the steps written (every Output Interval
+/// steps and the last one, at finish()) and, while a held dof moves, at the steps whose
+/// reactions enter W_ext; the balance (and its maxRelativeEnergyError()) is that of those steps.
+/// Every Output Interval steps (and at the end, see finish()) rank 0 appends
 ///  - to the point table: step,time,id,x0,<displacements>,<internal forces>,role
 ///    (role: prescribed if any dof of the point is prescribed, else free);
 ///  - to energy.csv: step,time,kinetic,potential,external_work,total (total = T + U - W_ext,
@@ -48,6 +54,19 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   /// stopMessage is empty for a completed run, else why it stopped (see PointSetWriter::finish()).
   void finish(const std::string& stopMessage = {});
 
+  /// The time of the run's last step (the solver's Final Time): that step is evaluated as it is
+  /// observed, so no state needs to be kept for finish(). Without it (the default) every state
+  /// that is not evaluated is copied, in case it is the last; a run that fails within a step
+  /// then writes its last good state at finish(), whereas with a final time it ends its tables
+  /// at the last evaluated step.
+  void setFinalTime(double t) { finalTime_ = t; }
+  /// Evaluates (and checks the energies of) every step, as before issue 16: for a run expected to
+  /// blow up (an unstable time step the scene allows), so that it stops at the first non-finite
+  /// energy, not at the next written step.
+  void setEvaluateEveryStep(bool every) { everyStep_ = every; }
+
+  void prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                   const Thyra::VectorBase<double>& xDotDot, double t) override;
   void saveCheckpoint(Checkpoint& checkpoint) const override;
   void resume(const Checkpoint& checkpoint, const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
               const Thyra::VectorBase<double>& xDotDot, double t) override;
@@ -62,7 +81,15 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   void observeState(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                     const Thyra::VectorBase<double>& xDotDot, double t) override;
   void write(const ChainFields& f, double t);
-  RCP<Vector> environmentForce(const ChainFields& f) const;
+  /// Must the state of step \p step, at \p t, be evaluated (written, or a held dof moving)?
+  bool mustEvaluate(long long step, double t) const;
+  /// The balance at an evaluated state whose W_ext is \p externalWork (RunError if non-finite).
+  void recordBalance(const ChainFields& f, double externalWork);
+  /// Keeps a copy of a state that was not evaluated (for finish()).
+  void hold(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+            const Thyra::VectorBase<double>& xDotDot, double t);
+  /// Collective: evaluates the held state into last_ and the balance.
+  void evaluateHeld();
 
   Teuchos::RCP<const PhysicsModule> model_;
   int interval_;
@@ -70,10 +97,19 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   ModuleOutput points_;
   OutputFile energy_;
   EnergyBalance balance_;
+  ExternalWork work_;
   std::unique_ptr<CellFailureTable> failures_;  ///< null unless the cells can fail
   std::vector<std::unique_ptr<BodyTable>> bodies_;  ///< one per PointDescription::Body
   long long step_ = -1, lastWritten_ = -1;
-  ChainFields last_;
+  ChainFields last_;  ///< the fields of the last evaluated state
+  bool lastEvaluated_ = false;  ///< is last_ that of step_?
+  RCP<Thyra::VectorBase<double>> heldX_, heldV_, heldA_;  ///< step_'s state if not evaluated
+  double heldT_ = 0.0;
+  bool held_ = false;  ///< do heldX_... hold step_'s state?
+  long long lastEvaluatedStep_ = -1;  ///< the step of last_
+  double lastEvaluatedTime_ = 0.0;
+  double finalTime_ = std::numeric_limits<double>::quiet_NaN();  ///< NaN: not known
+  bool everyStep_ = false;
 };
 
 }  // namespace grainbridge::io
