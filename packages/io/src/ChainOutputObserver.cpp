@@ -49,12 +49,13 @@ void ChainOutputObserver::observeState(const Thyra::VectorBase<double>& x,
   const auto xt = Extract::getConstTpetraVector(Teuchos::rcpFromRef(x));
   if (!mustEvaluate(step_ + 1, t)) {
     // A step nobody writes: W_ext from the loads and held values alone, O(loaded + held dofs),
-    // and, unless the last step is known, the state kept in case it is the last one (finish()).
+    // and the state kept (three vector copies) in case it is the last good one: a run that stops
+    // within the next step writes it at finish() (exit 3 writes the last good state).
     work_.trial(*xt, t, nullptr);
     work_.accept();
     ++step_;
     lastEvaluated_ = false;
-    if (std::isnan(finalTime_)) hold(x, xDot, xDotDot, t);
+    hold(x, xDot, xDotDot, t);
     if (failures_) failures_->observe(step_, t);
     return;
   }
@@ -69,8 +70,6 @@ void ChainOutputObserver::observeState(const Thyra::VectorBase<double>& x,
   last_ = f;
   lastEvaluated_ = true;
   held_ = false;
-  lastEvaluatedStep_ = step_;
-  lastEvaluatedTime_ = t;
   if (failures_) failures_->observe(step_, t);
   if (step_ % interval_ == 0) write(f, t);
 }
@@ -100,8 +99,6 @@ void ChainOutputObserver::prepareStop(const Thyra::VectorBase<double>& x, const 
   recordBalance(f, work_.total(work_.localSum()));
   last_ = f;
   lastEvaluated_ = true;
-  lastEvaluatedStep_ = step_;
-  lastEvaluatedTime_ = t;
 }
 
 void ChainOutputObserver::evaluateHeld() {
@@ -109,8 +106,6 @@ void ChainOutputObserver::evaluateHeld() {
   recordBalance(f, work_.total(work_.localSum()));
   last_ = f;
   lastEvaluated_ = true;
-  lastEvaluatedStep_ = step_;
-  lastEvaluatedTime_ = heldT_;
 }
 
 void ChainOutputObserver::write(const ChainFields& f, double t) {
@@ -160,8 +155,6 @@ void ChainOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Vect
   lastWritten_ = steps[1];
   last_ = f;
   lastEvaluated_ = true;
-  lastEvaluatedStep_ = step_;
-  lastEvaluatedTime_ = t;
   setLastTime(t);
   points_.resume(checkpoint, "output." + model_->points().setName, lastWritten_);
   if (failures_) failures_->resume(step_);
@@ -179,13 +172,6 @@ void ChainOutputObserver::finish(const std::string& stopMessage) {
       write(last_, lastTime());
     } else if (lastEvaluated_) {
       write(last_, lastTime());
-    } else if (lastEvaluatedStep_ > lastWritten_) {
-      // The run stopped within a step and only the last step was to be kept (setFinalTime()): the
-      // last evaluated state is the last one there is.
-      const long long stopped = step_;
-      step_ = lastEvaluatedStep_;
-      write(last_, lastEvaluatedTime_);
-      step_ = stopped;
     }
   }
   points_.finish(stopMessage);

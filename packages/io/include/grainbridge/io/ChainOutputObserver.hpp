@@ -55,10 +55,9 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   void finish(const std::string& stopMessage = {});
 
   /// The time of the run's last step (the solver's Final Time): that step is evaluated as it is
-  /// observed, so no state needs to be kept for finish(). Without it (the default) every state
-  /// that is not evaluated is copied, in case it is the last; a run that fails within a step
-  /// then writes its last good state at finish(), whereas with a final time it ends its tables
-  /// at the last evaluated step.
+  /// observed. Without it (the default) the last step is evaluated at finish() from its kept
+  /// copy. Every state that is not evaluated is copied either way, so that a run that fails
+  /// within a step writes its last good state at finish().
   void setFinalTime(double t) { finalTime_ = t; }
   /// Evaluates (and checks the energies of) every step, as before issue 16: for a run expected to
   /// blow up (an unstable time step the scene allows), so that it stops at the first non-finite
@@ -106,8 +105,6 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   RCP<Thyra::VectorBase<double>> heldX_, heldV_, heldA_;  ///< step_'s state if not evaluated
   double heldT_ = 0.0;
   bool held_ = false;  ///< do heldX_... hold step_'s state?
-  long long lastEvaluatedStep_ = -1;  ///< the step of last_
-  double lastEvaluatedTime_ = 0.0;
   double finalTime_ = std::numeric_limits<double>::quiet_NaN();  ///< NaN: not known
   bool everyStep_ = false;
 };
