@@ -60,6 +60,13 @@ function(gb_add_unit_test)
   add_executable(${GB_NAME} ${GB_SOURCES})
   target_link_libraries(${GB_NAME} PRIVATE ${GB_DEPENDS} grainbridge_test_main)
   target_compile_options(${GB_NAME} PRIVATE -Wall -Wextra -Wno-stringop-overflow)
+  # Under the sanitizers the test's own translation units are compiled without optimisation: they
+  # are the heaviest compiles (GoogleTest, every Trilinos template a test touches) and -O0 halves
+  # them (SolverTest.cpp 43 s against 22 s CPU), while the code under test, the package libraries
+  # and the driver, keeps -O1. Both are instrumented alike.
+  if(GRAINBRIDGE_SANITIZE)
+    target_compile_options(${GB_NAME} PRIVATE -O0)
+  endif()
   set_target_properties(${GB_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
   if(NOT GB_MPI_RANKS)
     set(GB_MPI_RANKS 1)

@@ -1,6 +1,6 @@
 # Sanitizers
 # ----------
-# GRAINBRIDGE_SANITIZE=ON builds grainbridge's own targets (packages, driver, benchmarks, tests)
+# GRAINBRIDGE_SANITIZE=ON builds grainbridge's own targets (packages, driver, tests; no benchmarks)
 # with AddressSanitizer and UndefinedBehaviorSanitizer:
 #   -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 # on compile and link. The options are directory-scoped (add_compile_options/add_link_options in

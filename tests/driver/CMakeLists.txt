@@ -329,10 +329,13 @@ gb_check_script(study_quick 120 ${PROJECT_SOURCE_DIR}/drivers/study/check_study.
 # smallest size (N = 1000 dofs) once, so that the benchmark keeps building and running; the
 # complexity fit of a single size is not asked for. Fails if a benchmark reports an error other
 # than the documented skip of the coupled explicit step (non-diagonal mass).
-add_test(NAME bench_cost_growth_smoke
-  COMMAND $<TARGET_FILE:bench_cost_growth> --benchmark_filter=/1000$ --benchmark_min_time=0.001)
-set_tests_properties(bench_cost_growth_smoke PROPERTIES TIMEOUT 60 LABELS "regression"
-  FAIL_REGULAR_EXPRESSION "ERROR OCCURRED: '(the|[^s])")
+# The sanitizer build has no benchmarks (drivers/CMakeLists.txt).
+if(TARGET bench_cost_growth)
+  add_test(NAME bench_cost_growth_smoke
+    COMMAND $<TARGET_FILE:bench_cost_growth> --benchmark_filter=/1000$ --benchmark_min_time=0.001)
+  set_tests_properties(bench_cost_growth_smoke PROPERTIES TIMEOUT 60 LABELS "regression"
+    FAIL_REGULAR_EXPRESSION "ERROR OCCURRED: '(the|[^s])")
+endif()
 
 # A dynamic coupled run whose continuum is not matched to the chain (calibration None: the scene's
 # quartz disc, 1/1378 of the chain's mass per length) warns that waves reflect (issue 13); the
