@@ -74,7 +74,7 @@ mkdir -p "$OUT"
 RESULTS="$OUT/results.csv"
 echo "n,code,rep,steps,user_s,sys_s,wall_s,maxrss_kib,u0,ke" > "$RESULTS"
 
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(grep MemTotal /proc/meminfo | tr -s ' ')"
+echo "machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(grep MemTotal /proc/meminfo | tr -s ' ')"
 echo "grainbridge: $BIN/grainbridge; LAMMPS: $(lmp -h | grep -m1 -E '^Large-scale|LAMMPS \(' | sed 's/^ *//')"
 echo "load before: $(uptime)"
 echo "chain: R = $R m, rho = $RHO kg/m^3, E = $E Pa, nu = $NU, delta0 = $DELTA0 m; pulse $P N for $T s;" \
@@ -106,12 +106,12 @@ u0 = None
 with open(d + "/particles.csv") as f:
     for row in csv.DictReader(f):
         if row["id"] == "0" and int(row["step"]) == steps:
-            u0 = row["ux"]
+            u0 = row["qx"]
 if u0 is None:
     sys.exit("particles.csv has no row of particle 0 at the last step")
 print(u0, repr(s["kinetic_energy"]))
 EOF
-)
+) || { echo "grainbridge's outputs (N = $n, $steps steps) lack the result" >&2; return 1; }
   read -r u t e m < "$OUT/time.txt"
   echo "$n,grainbridge,$rep,$steps,$u,$t,$e,$m,${u0ke% *},${u0ke#* }" >> "$RESULTS"
   echo "  N = $n rep $rep grainbridge: $steps steps, CPU $u + $t s, wall $e s, max RSS $m KiB"
