@@ -11,18 +11,26 @@ section 9). Standard library only.
         grainbridge: F_n = 4/3 E* sqrt(R*) delta^(3/2), k_t = 8 G* sqrt(R* delta)
         LAMMPS:      F_n = kn delta sqrt(R* delta),     F_t = kt sqrt(R* delta) xi
       so kn = 4/3 E*, kt = 8 G*, and F0 = F_n(delta0), the preload LAMMPS balances at the struck end.
+  lammps_peer.py wave E NU R DELTA0 RHO FINAL_TIME N
+      prints nwave, the particles the comparison of kinetic energies covers: ten times the
+      distance (in spacings) the pulse front travels by FINAL_TIME at the long-wave speed of the
+      glued chain, omega d with omega = sqrt(k_n / m), k_n = 2 E* sqrt(R* delta0),
+      m = rho 4/3 pi R^3 (docs/theory/dem-bonds.md), plus 100; at most N - 1.
   lammps_peer.py table RESULTS.csv STEPS TOLERANCE
-      reads the rows the script wrote (n,code,rep,steps,user_s,sys_s,wall_s,maxrss_kib,u0,ke),
+      reads the rows the script wrote (n,code,rep,steps,user_s,sys_s,wall_s,maxrss_kib,u0,ke,ke_rest),
       prints the physical check of every size (grainbridge against LAMMPS: displacement of the
-      struck particle u0 and kinetic energy after the run, relative difference <= TOLERANCE) and
+      struck particle u0 and kinetic energy after the run -- LAMMPS's of the wave region, see
+      lammps_chain.in -- relative difference <= TOLERANCE) and
       the markdown table; exit 1 if a check fails or a run is missing.
 """
 import csv
+import math
 import statistics
 import sys
 
 
 def constants(E, nu, R, delta0):
+    """kn, kt, F0 of the docstring."""
     Estar = 1.0 / (2.0 * (1.0 - nu * nu) / E)
     Gstar = 1.0 / (2.0 * 2.0 * (2.0 - nu) * (1.0 + nu) / E)
     Rstar = R / 2.0
@@ -30,6 +38,14 @@ def constants(E, nu, R, delta0):
     kt = 8.0 * Gstar
     F0 = 4.0 / 3.0 * Estar * Rstar ** 0.5 * delta0 ** 1.5
     return kn, kt, F0
+
+
+def wave_particles(E, nu, R, delta0, rho, final_time, n):
+    Estar = 1.0 / (2.0 * (1.0 - nu * nu) / E)
+    kn = 2.0 * Estar * (R / 2.0 * delta0) ** 0.5
+    m = rho * 4.0 / 3.0 * math.pi * R ** 3
+    front = final_time * (kn / m) ** 0.5
+    return int(min(n - 1, 10 * math.ceil(front) + 100))
 
 
 def relative(a, b):
@@ -68,8 +84,9 @@ def table(path, steps, tolerance):
         ok = ok and good
         checks.append(f"N = {n}: u0 grainbridge {float(g['u0']):.12e} m, LAMMPS {float(l['u0']):.12e} m "
                       f"(relative difference {du:.2e}); kinetic energy {float(g['ke']):.12e} J, "
-                      f"{float(l['ke']):.12e} J ({dk:.2e}): {'agree' if good else 'DISAGREE'} "
-                      f"(tolerance {tolerance:g})")
+                      f"LAMMPS's wave region {float(l['ke']):.12e} J ({dk:.2e}): "
+                      f"{'agree' if good else 'DISAGREE'} (tolerance {tolerance:g}); "
+                      f"LAMMPS's round-off motion beyond the wave region {float(l['ke_rest']):.3e} J")
     # Where the time goes: a one-step run (start, setup, outputs, one step, exit) against the
     # median of the full runs; the difference over STEPS - 1 steps is the stepping alone.
     split = ["", "| N | code | one-step run CPU s | stepping CPU s (median - one-step run) | "
@@ -100,6 +117,9 @@ def table(path, steps, tolerance):
 def main(argv):
     if len(argv) == 6 and argv[1] == "constants":
         print(" ".join(repr(x) for x in constants(*map(float, argv[2:]))))
+        return 0
+    if len(argv) == 9 and argv[1] == "wave":
+        print(wave_particles(*map(float, argv[2:8]), int(argv[8])))
         return 0
     if len(argv) == 5 and argv[1] == "table":
         return table(argv[2], int(argv[3]), float(argv[4]))

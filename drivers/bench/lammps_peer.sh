@@ -64,7 +64,10 @@ R=5e-4 RHO=2650 E=2.9e10 NU=0.25 DELTA0=5e-7 P=0.05 T=2e-5 DT=1e-7
 # (an error of ulp(x) / delta0, about 3e-11 relative where the pulse is), grainbridge from
 # displacement differences with the preload subtracted in closed form. Over STEPS steps of a
 # stable linear-like wave that stays far below 1e-6, so a larger difference is a modelling
-# difference (law, preload, load timing, masses), not round-off.
+# difference (law, preload, load timing, masses), not round-off. LAMMPS's kinetic energy is taken
+# over the wave region (lammps_chain.in): beyond it its chain moves with the round-off of its
+# coordinates (7.8e-14 J at N = 1e6 without any pulse, 3e-6 of the pulse's energy), grainbridge's
+# not at all.
 TOLERANCE=1e-6
 read -r KN KT F0 <<<"$("$PY" "$here/lammps_peer.py" constants "$E" "$NU" "$R" "$DELTA0")"
 FINAL=$("$PY" -c "print(repr($STEPS * $DT))")
@@ -72,7 +75,7 @@ FINAL=$("$PY" -c "print(repr($STEPS * $DT))")
 export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mkdir -p "$OUT"
 RESULTS="$OUT/results.csv"
-echo "n,code,rep,steps,user_s,sys_s,wall_s,maxrss_kib,u0,ke" > "$RESULTS"
+echo "n,code,rep,steps,user_s,sys_s,wall_s,maxrss_kib,u0,ke,ke_rest" > "$RESULTS"
 
 echo "machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(grep MemTotal /proc/meminfo | tr -s ' ')"
 echo "grainbridge: $BIN/grainbridge; LAMMPS: $(lmp -h | grep -m1 -E '^Large-scale|LAMMPS \(' | sed 's/^ *//')"
@@ -113,25 +116,27 @@ print(u0, repr(s["kinetic_energy"]))
 EOF
 ) || { echo "grainbridge's outputs (N = $n, $steps steps) lack the result" >&2; return 1; }
   read -r u t e m < "$OUT/time.txt"
-  echo "$n,grainbridge,$rep,$steps,$u,$t,$e,$m,${u0ke% *},${u0ke#* }" >> "$RESULTS"
+  echo "$n,grainbridge,$rep,$steps,$u,$t,$e,$m,${u0ke% *},${u0ke#* }," >> "$RESULTS"
   echo "  N = $n rep $rep grainbridge: $steps steps, CPU $u + $t s, wall $e s, max RSS $m KiB"
 }
 
 # run_lammps N STEPS REP: one whole process; appends its row to results.csv.
 run_lammps() {
-  local n=$1 steps=$2 rep=$3
+  local n=$1 steps=$2 rep=$3 nwave
+  nwave=$("$PY" "$here/lammps_peer.py" wave "$E" "$NU" "$R" "$DELTA0" "$RHO" "$("$PY" -c "print(repr($steps * $DT))")" "$n")
   /usr/bin/time -f "%U %S %e %M" -o "$OUT/time.txt" lmp -in "$here/lammps_chain.in" -log none -echo none \
     -var N "$n" -var R "$R" -var rho "$RHO" -var delta0 "$DELTA0" -var kn "$KN" -var kt "$KT" \
-    -var F0 "$F0" -var P "$P" -var T "$T" -var dt "$DT" -var steps "$steps" \
+    -var F0 "$F0" -var P "$P" -var T "$T" -var dt "$DT" -var steps "$steps" -var nwave "$nwave" \
     > "$OUT/lammps_$n.log" 2>&1 || { echo "lmp failed (N = $n, $steps steps):" >&2; tail -5 "$OUT/lammps_$n.log" >&2; return 1; }
   local line
   line=$(grep '^PEER_RESULT' "$OUT/lammps_$n.log") || { echo "lmp wrote no PEER_RESULT line (N = $n)" >&2; return 1; }
-  # PEER_RESULT atoms A held 1 struck 1 u0 U ke K
+  # PEER_RESULT atoms A held 1 struck 1 wave W u0 U ke K ke_rest K2
   set -- $line
-  [ "$3" = "$n" ] && [ "$5" = 1 ] && [ "$7" = 1 ] || { echo "LAMMPS made $3 atoms ($5 held, $7 struck), not $n (1, 1)" >&2; return 1; }
+  [ "$3" = "$n" ] && [ "$5" = 1 ] && [ "$7" = 1 ] && [ "$9" = "$nwave" ] ||
+    { echo "LAMMPS made $3 atoms ($5 held, $7 struck, $9 in the wave region), not $n (1, 1, $nwave)" >&2; return 1; }
   grep -q "^Neighbor list builds = 0" "$OUT/lammps_$n.log" || echo "  note: LAMMPS rebuilt its neighbour list: $(grep '^Neighbor list builds' "$OUT/lammps_$n.log")"
   read -r u t e m < "$OUT/time.txt"
-  echo "$n,lammps,$rep,$steps,$u,$t,$e,$m,$9,${11}" >> "$RESULTS"
+  echo "$n,lammps,$rep,$steps,$u,$t,$e,$m,${11},${13},${15}" >> "$RESULTS"
   echo "  N = $n rep $rep LAMMPS:      $steps steps, CPU $u + $t s, wall $e s, max RSS $m KiB" \
        "(loop $(grep -m1 '^Loop time' "$OUT/lammps_$n.log" | awk '{print $4}') s, pair $(awk '/^Pair /{print $5}' "$OUT/lammps_$n.log") s)"
 }
