@@ -127,18 +127,18 @@ run_lammps() {
   /usr/bin/time -f "%U %S %e %M" -o "$OUT/time.txt" lmp -in "$here/lammps_chain.in" -log none -echo none \
     -var N "$n" -var R "$R" -var rho "$RHO" -var delta0 "$DELTA0" -var kn "$KN" -var kt "$KT" \
     -var F0 "$F0" -var P "$P" -var T "$T" -var dt "$DT" -var steps "$steps" -var nwave "$nwave" \
-    > "$OUT/lammps_$n.log" 2>&1 || { echo "lmp failed (N = $n, $steps steps):" >&2; tail -5 "$OUT/lammps_$n.log" >&2; return 1; }
+    > "$OUT/lammps_${n}_$steps.log" 2>&1 || { echo "lmp failed (N = $n, $steps steps):" >&2; tail -5 "$OUT/lammps_${n}_$steps.log" >&2; return 1; }
   local line
-  line=$(grep '^PEER_RESULT' "$OUT/lammps_$n.log") || { echo "lmp wrote no PEER_RESULT line (N = $n)" >&2; return 1; }
+  line=$(grep '^PEER_RESULT' "$OUT/lammps_${n}_$steps.log") || { echo "lmp wrote no PEER_RESULT line (N = $n)" >&2; return 1; }
   # PEER_RESULT atoms A held 1 struck 1 wave W u0 U ke K ke_rest K2
   set -- $line
   [ "$3" = "$n" ] && [ "$5" = 1 ] && [ "$7" = 1 ] && [ "$9" = "$nwave" ] ||
     { echo "LAMMPS made $3 atoms ($5 held, $7 struck, $9 in the wave region), not $n (1, 1, $nwave)" >&2; return 1; }
-  grep -q "^Neighbor list builds = 0" "$OUT/lammps_$n.log" || echo "  note: LAMMPS rebuilt its neighbour list: $(grep '^Neighbor list builds' "$OUT/lammps_$n.log")"
+  grep -q "^Neighbor list builds = 0" "$OUT/lammps_${n}_$steps.log" || echo "  note: LAMMPS rebuilt its neighbour list: $(grep '^Neighbor list builds' "$OUT/lammps_${n}_$steps.log")"
   read -r u t e m < "$OUT/time.txt"
   echo "$n,lammps,$rep,$steps,$u,$t,$e,$m,${11},${13},${15}" >> "$RESULTS"
   echo "  N = $n rep $rep LAMMPS:      $steps steps, CPU $u + $t s, wall $e s, max RSS $m KiB" \
-       "(loop $(grep -m1 '^Loop time' "$OUT/lammps_$n.log" | awk '{print $4}') s, pair $(awk '/^Pair /{print $5}' "$OUT/lammps_$n.log") s)"
+       "(loop $(grep -m1 '^Loop time' "$OUT/lammps_${n}_$steps.log" | awk '{print $4}') s, pair $(awk '/^Pair /{print $5}' "$OUT/lammps_${n}_$steps.log") s)"
 }
 
 status=0
