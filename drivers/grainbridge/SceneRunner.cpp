@@ -767,6 +767,14 @@ double addResults(const Run& run, io::RunSummary& summary) {
     if (k.failureVariable() >= 0)
       summary.set("failed_" + k.cellWord() + "s", o->lastEnergies().failedCells);
   }
+  if (run.coupled) {  // the same for the coupled modules' cells (breakable bonds of the DE window)
+    if (c->cellsDissipate()) summary.set("dissipated_energy", c->cellDissipation());
+    const std::pair<const PhysicsModule*, const ChainEnergies*> modules[] = {
+        {&run.coupled->particleModule(), &c->particleEnergies()}, {&run.coupled->continuumModule(), &c->nodeEnergies()}};
+    for (const auto& [module, energies] : modules)
+      if (module->kernel().failureVariable() >= 0)
+        summary.set("failed_" + module->kernel().cellWord() + "s", energies->failedCells);
+  }
   const double energyError = run.coupled ? c->maxRelativeEnergyError() : o->maxRelativeEnergyError();
   summary.set("max_relative_energy_error", energyError);
   return energyError;

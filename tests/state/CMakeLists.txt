@@ -7,5 +7,7 @@ gb_add_unit_test(NAME state_stateless_kernel_test SOURCES StatelessKernelTest.cp
   MPI_RANKS 1 2)
 # ChainFixtures.hpp (DE chain scene lists)
 target_include_directories(state_stateless_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dem)
-gb_add_unit_test(NAME state_weighted_history_test SOURCES WeightedHistoryTest.cpp DEPENDS grainbridge::coupling)
+gb_add_unit_test(NAME state_weighted_history_test SOURCES WeightedHistoryTest.cpp
+  DEPENDS grainbridge::coupling grainbridge::dem)
+target_include_directories(state_weighted_history_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dem)
 gb_set_test_environment()

@@ -9,7 +9,8 @@ WeightedCellKernel::WeightedCellKernel(std::shared_ptr<const CellKernel> kernel,
                                        std::vector<double> pointWeights)
     : kernel_(std::move(kernel)),
       cellWeights_(std::move(cellWeights)),
-      pointWeights_(std::move(pointWeights)) {
+      pointWeights_(std::move(pointWeights)),
+      dissipation_(kernel_->dissipationVariables()) {
   for (double w : cellWeights_)
     if (!(w >= 0.0)) throw std::invalid_argument("WeightedCellKernel: negative cell weight");
   for (double w : pointWeights_)
@@ -27,6 +28,9 @@ void WeightedCellKernel::evaluateCellWithHistory(long long cell, const double* q
                                                  double* hessian) const {
   kernel_->evaluateCellWithHistory(cell, q, committed, trial, energy, gradient, hessian);
   weigh(cell, energy, gradient, hessian);
+  // The cell's share of what it dissipated in this step (see the class comment).
+  const double w = cellWeight(cell);
+  for (int i : dissipation_) trial[i] = committed[i] + w * (trial[i] - committed[i]);
 }
 
 void WeightedCellKernel::weigh(long long cell, double* energy, double* gradient, double* hessian) const {

@@ -39,7 +39,16 @@ CoupledOutputObserver::CoupledOutputObserver(Teuchos::RCP<const coupling::Couple
       interval_(std::max(1, interval)),
       directory_(directory),
       particles_(model_->particleModule(), directory, model_->particleRoles(), vtk),
-      nodes_(model_->continuumModule(), directory, model_->nodeRoles(), vtk) {}
+      nodes_(model_->continuumModule(), directory, model_->nodeRoles(), vtk) {
+  for (const PhysicsModule* m : {&model_->particleModule(), &model_->continuumModule()})
+    if (m->hasHistory() && m->kernel().failureVariable() >= 0)
+      failures_.push_back(std::make_unique<CellFailureTable>(*m, directory));
+}
+
+bool CoupledOutputObserver::cellsDissipate() const {
+  return !model_->particleModule().kernel().dissipationVariables().empty() ||
+         !model_->continuumModule().kernel().dissipationVariables().empty();
+}
 
 CoupledOutputObserver::Step CoupledOutputObserver::evaluate(const Thyra::VectorBase<double>& x,
                                                             const Thyra::VectorBase<double>& xDot,
@@ -56,6 +65,7 @@ CoupledOutputObserver::Step CoupledOutputObserver::evaluate(const Thyra::VectorB
   s.kinetic = s.particles.energies.kinetic + s.nodes.energies.kinetic;
   s.potential = s.particles.energies.potential + s.nodes.energies.potential + s.constraint;
   s.interfaceDissipation = model_->integratorDissipation();
+  s.cellDissipation = s.particles.energies.totalDissipated() + s.nodes.energies.totalDissipated();
   // The handshake damping's force on the particles (FineScaleDamping), integrated like the loads.
   if (model_->handshakeDamping()) {
     auto g = rcp(new Vector(de.v->getMap()));
@@ -79,9 +89,10 @@ void CoupledOutputObserver::observeState(const Thyra::VectorBase<double>& x,
                     return largestWorkDof({{&model_->particleModule(), s.particles.q.get(), s.particles.internal.get()},
                                            {&model_->continuumModule(), s.nodes.q.get(), s.nodes.internal.get()}});
                   },
-                  s.interfaceDissipation, s.damping);
+                  s.interfaceDissipation + s.cellDissipation, s.damping);
   ++step_;
   last_ = s;
+  for (const auto& table : failures_) table->observe(step_, t);
   if (step_ % interval_ == 0) write(s, t);
 }
 
@@ -106,6 +117,27 @@ double CoupledOutputObserver::overlapEnergy(const PhysicsModule& module, const s
   return energy;  // meaningful on rank 0, which writes it
 }
 
+std::vector<std::string> CoupledOutputObserver::cellColumns() const {
+  const PhysicsModule* modules[] = {&model_->particleModule(), &model_->continuumModule()};
+  const char* suffixes[] = {"_de", "_fe"};
+  std::vector<std::string> names[2];
+  for (int m = 0; m < 2; ++m) {
+    const CellKernel& k = modules[m]->kernel();
+    const auto all = k.historyNames();
+    for (int i : k.dissipationVariables()) names[m].push_back(all[static_cast<size_t>(i)]);
+  }
+  // The kernels' own names (those of a single module's energy.csv), unless both modules use one.
+  bool clash = false;
+  for (const auto& a : names[0])
+    for (const auto& b : names[1]) clash = clash || a == b;
+  std::vector<std::string> columns;
+  for (int m = 0; m < 2; ++m)
+    for (const auto& n : names[m]) columns.push_back(clash ? n + suffixes[m] : n);
+  for (const PhysicsModule* m : modules)
+    if (m->kernel().failureVariable() >= 0) columns.push_back("failed_" + m->kernel().cellWord() + 's');
+  return columns;
+}
+
 void CoupledOutputObserver::write(const Step& s, double t) {
   lastWritten_ = step_;
   particles_.write(step_, t, *s.particles.q, *s.particles.internal);
@@ -118,15 +150,22 @@ void CoupledOutputObserver::write(const Step& s, double t) {
     if (!energy_.isOpen()) {
       energy_ = OutputFile(directory_ + "/energy.csv");
       row << "step,time,kinetic,potential,external_work,total,kinetic_de,potential_de,"
-             "kinetic_fe,potential_fe,overlap_de,overlap_fe,constraint,damping_work,interface_dissipation\n";
+             "kinetic_fe,potential_fe,overlap_de,overlap_fe,constraint,damping_work,interface_dissipation";
+      for (const std::string& name : cellColumns()) row << ',' << name;
+      row << '\n';
     }
     row << std::setprecision(17);
     const double W = balance_.externalWork(), D = balance_.dampingWork();
     row << step_ << ',' << t << ',' << s.kinetic << ',' << s.potential << ',' << W << ','
-        << s.kinetic + s.potential + D + s.interfaceDissipation - W << ',' << s.particles.energies.kinetic << ','
-        << s.particles.energies.potential << ',' << s.nodes.energies.kinetic << ','
-        << s.nodes.energies.potential << ',' << overlapDE << ',' << overlapFE << ',' << s.constraint << ',' << D << ','
-        << s.interfaceDissipation << '\n';
+        << s.kinetic + s.potential + D + s.interfaceDissipation + s.cellDissipation - W << ','
+        << s.particles.energies.kinetic << ',' << s.particles.energies.potential << ',' << s.nodes.energies.kinetic
+        << ',' << s.nodes.energies.potential << ',' << overlapDE << ',' << overlapFE << ',' << s.constraint << ','
+        << D << ',' << s.interfaceDissipation;
+    for (const ChainFields* f : {&s.particles, &s.nodes})
+      for (double d : f->energies.dissipated) row << ',' << d;
+    for (const auto& [module, f] : {std::pair{&model_->particleModule(), &s.particles}, {&model_->continuumModule(), &s.nodes}})
+      if (module->kernel().failureVariable() >= 0) row << ',' << f->energies.failedCells;
+    row << '\n';
     energy_.write(row.str());
   });
 }
@@ -149,6 +188,7 @@ void CoupledOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Ve
   lastWritten_ = steps[1];
   last_ = s;
   setLastTime(t);
+  for (const auto& table : failures_) table->resume(step_);
   particles_.resume(checkpoint, "output." + model_->particleModule().points().setName, lastWritten_);
   nodes_.resume(checkpoint, "output." + model_->continuumModule().points().setName, lastWritten_);
   const long long written = lastWritten_;
@@ -161,6 +201,7 @@ void CoupledOutputObserver::finish(const std::string& stopMessage) {
   if (step_ >= 0 && lastWritten_ != step_) write(last_, lastTime());
   particles_.finish(stopMessage);
   nodes_.finish(stopMessage);
+  for (const auto& table : failures_) table->finish();
   onRankZero(*model_->particleModule().topology().comm(), [&] { energy_.close(); });
 }
 

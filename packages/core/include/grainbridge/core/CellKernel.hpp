@@ -78,9 +78,9 @@ class CellKernel {
   virtual int failureVariable() const { return -1; }
   /// The word for failure mode \p code (> 0) of failureVariable(), e.g. "tension".
   virtual std::string failureModeName(int /*code*/) const { return "failed"; }
-  /// Indices of the history variables that accumulate energy dissipated by a cell (friction
-  /// work, energy released by a break), each with the name historyNames() gives it. They only
-  /// grow, and the energy balance adds their sum over the cells to T + U. Default: none.
+  /// Indices of the history variables that accumulate energy dissipated by a cell (friction work,
+  /// break energy; named by historyNames()); they only grow, the balance adds their sum to T + U.
+  /// Accumulators: no response may depend on them (WeightedCellKernel weighs them). Default: none.
   virtual std::vector<int> dissipationVariables() const { return {}; }
   //@}
 

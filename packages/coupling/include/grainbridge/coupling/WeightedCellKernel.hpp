@@ -18,6 +18,18 @@ namespace grainbridge::coupling {
 /// T = 1/2 sum_p v_p m_p qdot_p^2 + sum_e w_FE,e T_e (eq. 28). Energy, gradient and Hessian scale
 /// together, so forces stay the exact derivative of the weighted energy and the Jacobian stays
 /// symmetric. Weight 1 everywhere is the unweighted kernel.
+///
+/// *Cells that fail and dissipate* (breakable DE bonds, docs/theory/dem-bonds.md). Whether a cell
+/// fails is decided by the unweighted law, on the cell's own deformation: a bond of the overlap
+/// breaks at the deformation at which the same bond of the full chain breaks (its strength is a
+/// property of the grains' contact, not of its share of the energy). What the cell dissipates is
+/// its share: the energy a weighted cell stores and releases is w_c times the law's, so the
+/// increment of each dissipation variable is weighted,
+///   D_c^trial = D_c^committed + w_c (D_c^law - D_c^committed),
+/// which keeps T + U + D - W_ext of the coupled system constant as it is for the full chain. This
+/// needs the law's response not to depend on its dissipation variables (they are accumulators:
+/// CellKernel::dissipationVariables()); the failure variable and every other history variable pass
+/// through unweighted.
 class WeightedCellKernel final : public CellKernel {
  public:
   /// \param cellWeights one weight per cell (>= 0); \param pointWeights one per point (>= 0).
@@ -36,6 +48,11 @@ class WeightedCellKernel final : public CellKernel {
   void initialHistory(long long cell, double* h) const override { kernel_->initialHistory(cell, h); }
   void evaluateCellWithHistory(long long cell, const double* q, const double* committed, double* trial,
                                double* energy, double* gradient, double* hessian) const override;
+  int failureVariable() const override { return kernel_->failureVariable(); }
+  std::string failureModeName(int code) const override { return kernel_->failureModeName(code); }
+  std::vector<int> dissipationVariables() const override { return kernel_->dissipationVariables(); }
+  /// The law's bound: the weights are at most 1, so a weighted stiffening cell stiffens no more.
+  double stiffeningSquaredFrequency() const override { return kernel_->stiffeningSquaredFrequency(); }
   void pointMass(long long point, double* m) const override;
   bool hasCellMass() const override { return kernel_->hasCellMass(); }
   void cellMass(long long cell, double* M) const override;
@@ -50,6 +67,7 @@ class WeightedCellKernel final : public CellKernel {
 
   std::shared_ptr<const CellKernel> kernel_;
   std::vector<double> cellWeights_, pointWeights_;
+  std::vector<int> dissipation_;  ///< the law's dissipation variables
 };
 
 }  // namespace grainbridge::coupling

@@ -2,11 +2,13 @@
 /// \file CoupledOutputObserver.hpp
 /// \brief Writes both point tables and the energy balance of a coupled run.
 
+#include <memory>
 #include <string>
 #include <vector>
 
 
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
+#include "grainbridge/io/CellFailureTable.hpp"
 #include "grainbridge/io/EnergyBalance.hpp"
 #include "grainbridge/io/ModuleOutput.hpp"
 #include "grainbridge/io/OutputFile.hpp"
@@ -25,7 +27,13 @@ namespace grainbridge::io {
 ///    kinetic_de,potential_de,kinetic_fe,potential_fe (weighted), overlap_de,overlap_fe (the
 ///    weighted potential of the bonds and elements whose weight lies strictly between 0 and 1)
 ///    and constraint (the penalty energy), then damping_work (the energy the handshake damping has
-///    removed, FineScaleDamping; 0 without it), which total includes: total = T + U + W_damp - W_ext;
+///    removed, FineScaleDamping; 0 without it) and interface_dissipation (a multi-time-step
+///    stepper's), then, for a module whose cells dissipate (breakable DE bonds), one column per
+///    dissipation variable (friction_work, break_energy: the weighted shares, WeightedCellKernel)
+///    and failed_<cells> (failed_bonds) for one whose cells fail; total includes every dissipated
+///    energy: total = T + U + W_damp + D_interface + D - W_ext;
+///  - with a module whose cells fail, every step's newly failed cells to CellFailureTable
+///    (bond_failures.csv);
 ///  - with \p vtk, the same steps as VTK files (VtkPointSetWriter): particles.pvd, nodes.pvd and
 ///    vtk/particles_NNNNNN.vtu, vtk/nodes_NNNNNN.vtu.
 /// The external work counts the loads and the reactions of the dofs held by Displacement
@@ -49,6 +57,13 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
   double potentialEnergy() const { return last_.potential; }
   double externalWork() const { return balance_.externalWork(); }
   double dampingWork() const { return balance_.dampingWork(); }
+  /// Energy dissipated by the modules' cells (friction, breaks) at the last step, and whether any
+  /// module's cells dissipate at all.
+  double cellDissipation() const { return last_.cellDissipation; }
+  bool cellsDissipate() const;
+  /// The energies of each module at the last step (their failedCells count broken DE bonds).
+  const ChainEnergies& particleEnergies() const { return last_.particles.energies; }
+  const ChainEnergies& nodeEnergies() const { return last_.nodes.energies; }
   double maxRelativeEnergyError() const { return balance_.maxRelativeError(); }
 
  private:
@@ -59,6 +74,8 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
     double kinetic = 0, potential = 0, constraint = 0;
     /// Energy the time integrator removed (a multi-time-step stepper's interface dissipation).
     double interfaceDissipation = 0;
+    /// Energy the modules' cells dissipated (ChainEnergies::totalDissipated() of both).
+    double cellDissipation = 0;
     std::vector<RCP<const Vector>> damping;  ///< handshake damping force per module (empty: none)
   };
   /// The fields and energies of both modules at a state.
@@ -67,6 +84,8 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
   /// The environment force of each module (loads, and reactions of held dofs).
   std::vector<RCP<const Vector>> environmentForces(const Step& s) const;
   void write(const Step& s, double t);
+  /// The names of the energy.csv columns after interface_dissipation (cells that dissipate or fail).
+  std::vector<std::string> cellColumns() const;
   /// Weighted potential of the cells of a module whose weight (\p cellWeights, the layout's)
   /// is strictly between 0 and 1.
   static double overlapEnergy(const PhysicsModule& module, const std::vector<double>& cellWeights,
@@ -80,6 +99,7 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
   EnergyBalance balance_;
   long long step_ = -1, lastWritten_ = -1;
   Step last_;
+  std::vector<std::unique_ptr<CellFailureTable>> failures_;  ///< one per module whose cells can fail
 };
 
 }  // namespace grainbridge::io
