@@ -9,18 +9,35 @@
      A 20 us half-sine pull of P = 1.05e-2 N on node 10 runs left (c = d sqrt(k_n/m) = 499 m/s,
      k_n = 2 E* sqrt(R* delta0) the glued bond's tangent), through the overlap into the particles,
      and reflects at the clamp, where incident and reflected tension add up to 2P. The bonds'
-     tensile strength sigma_c = 4e7 Pa gives F* = sigma_c pi R* delta0 = 1.571e-2 N = 1.5 P
+     tensile strength sigma_c = 4e7 Pa gives F* = sigma_c pi R* delta0 = 1.571e-2 N = 1.496 P
      (Potyondy-Cundall on the glued disc, docs/theory/dem-bonds.md): no bond breaks on the way in
      (tension P), bond 0 breaks at the clamp as the reflection builds up (2P > F*), and the release
      of its tension sends an unloading wave to the right, so no other bond breaks.
      The overlap's bonds would break at the same deformation as in a full chain; their dissipation
      would enter with their weight (WeightedCellKernel). Damage belongs in B^DE, where the window
      is: the continuum has no failure. -->
-<!-- Energy: the break releases bond 0's stored energy at F* (break_energy in energy.csv):
-     with C = E* sqrt(R*), delta* = ((F_n(delta0) - F*) / (4/3 C))^(2/3),
-     U* = V(delta*) - V(delta0) + F_n(delta0) (delta0 - delta*), V = 8/15 C delta^(5/2):
-     NUMBERS_TO_COME -->
+<!-- When: the pull enters the chain at x = 40d; bond 0 sits at x = d/2, so its tension is
+     P [sin(pi (t - t_i)/tau) + sin(pi (t - t_r)/tau)], t_i = 39.5 d/c, t_r = 40.5 d/c (incident and
+     reflected), which reaches F* = 1.496 P at t* = 85.59 us (long waves at c, the overlap
+     transparent). Measured 85.47 us (-0.14 %); asserted within 1 %: the step brackets t* to
+     dt = 0.13 us (0.15 %), the rest is the dispersion of the 20 us pulse in the chain and the
+     continuum and the overlap's reflection. -->
+<!-- How much: the break releases bond 0's stored energy at the breaking force F_b (break_energy
+     of energy.csv): with C = E* sqrt(R*), delta_b = ((F_n(delta0) - F_b) / (4/3 C))^(2/3),
+     U_b = V(delta_b) - V(delta0) + F_n(delta0) (delta0 - delta_b), V = 8/15 C delta^(5/2). At
+     F_b = F*: 3.6832658e-10 J. The tension grows by 1.8 % of F* per step at t*, so F_b exceeds F*
+     by at most that and U_b (~ F_b^2 / 2k_n at F*/F_n(delta0) = 0.14) by at most 3.6 %: asserted
+     within 4e-2, measured +1.5 % (+6.1 %, +0.97 %, +0.08 % at Critical Step Fraction 0.2, 0.05,
+     0.025: it converges to the closed form). -->
+<!-- Balance: T + U + D - W_ext stays within 5.4e-5 of max(T + U) until the break (central
+     differences' O((omega dt)^2) oscillation) and jumps at the breaking step by the O(F* dq)
+     work of a force that jumps (docs/theory/dem-bonds.md §6.4): 4.3e-3 at this step, first order
+     in dt (8.9e-3, 2.1e-3, 1.0e-3 at 0.2, 0.05, 0.025). 1 and 2 ranks agree to 1e-12, which bond
+     broke and when included (ranks_agree_coupled_axial_tension_pulse_breaks). -->
 <!-- check: failed_bonds = 1 within 0 -->
+<!-- check: first_failure bond = 0 at time = 8.559021e-5 within 1e-2 -->
+<!-- check: dissipated_energy = 3.6832657828480685e-10 within 4e-2 -->
+<!-- check: max_relative_energy_error < 5e-3 -->
 <ParameterList name="grainbridge">
   <Parameter name="Title" type="string" value="A tension pulse through a coupled bar breaks the bond at the clamp"/>
 

@@ -54,6 +54,10 @@ LONGER = {
     "dem_striker_hits_chain": (["--set", "Output/Interval=20", "--set", "Output/VTK=true"], 100,
                                "Piro/Central Difference/Final Time"),
     "coupled_axial_pulse_bridging_scale": (["--set", "Output/Interval=3"], 20, "Piro/Newmark/Final Time"),
+    # 4535 steps; bond 0 breaks in step ~3230, after the first checkpoints (the failure table,
+    # the weighted break energy and the history continue across the restart).
+    "coupled_axial_tension_pulse_breaks": (["--set", "Piro/Central Difference/Critical Step Fraction=0.02",
+                                            "--set", "Output/Interval=7"], 500, "Piro/Central Difference/Final Time"),
     # 200 continuum steps of 10 particle steps (Gravouil-Combescure, stable).
     "coupled_axial_pulse_multirate": (["--set", "Output/Interval=3", "--set", "Piro/Multi-Time-Step/Final Time=1.2e-3"],
                                       20, "Piro/Multi-Time-Step/Final Time"),

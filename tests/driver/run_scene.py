@@ -14,7 +14,9 @@
                                            '<!-- check: weakest_bond_breaks_first delta0 = D -->':
                                            the first bond of bond_failures.csv is
                                            argmin_i sigma_c,i pi R*_i D over realized_chain.csv
-                                           (a glued Hertz bond's strength in tension, computed here)
+                                           (a glued Hertz bond's strength in tension, computed here),
+                                           '<!-- check: first_failure bond = B at time = T within REL -->':
+                                           the first row of bond_failures.csv is bond B at T
   run_scene.py EXE SCENE OUTDIR --on-ranks N MPIEXEC
                                            the same checks with the scene run on N ranks
   run_scene.py EXE SCENE OUTDIR --bad      the scene is refused: exit 2, a message containing
@@ -232,6 +234,18 @@ def check_weakest_bond(outdir, delta0):
         fail(f"bond {first} broke first; the weakest is bond {weakest}")
 
 
+def check_first_failure(outdir, cell, time, rel):
+    """The first row of bond_failures.csv is bond \p cell, at a time within \p rel of \p time
+    (a closed-form arrival time the scene derives)."""
+    fh, broken = table(os.path.join(outdir, "bond_failures.csv"))
+    if not broken:
+        fail("no bond broke")
+    first, t = int(broken[0][fh.index("bond")]), float(broken[0][fh.index("time")])
+    print(f"  check first broken bond {first} at t = {t:.6e}, expected bond {cell} at {time:.6e} within {rel}")
+    if first != cell or not abs(t - time) <= rel * abs(time):
+        fail(f"bond {first} broke first at t = {t:.6e}; expected bond {cell} at t = {time:.6e} within {rel} relative")
+
+
 def main():
     exe, scene, outdir = sys.argv[1:4]
     mode = sys.argv[4] if len(sys.argv) > 4 else ""
@@ -317,6 +331,10 @@ def main():
             for delta0 in re.findall(r"<!--\s*check:\s*weakest_bond_breaks_first\s+delta0\s*=\s*([0-9.eE+-]+)\s*-->",
                                      text):
                 check_weakest_bond(outdir, float(delta0))
+            number = r"([0-9.eE+-]+)"
+            for cell, time, rel in re.findall(r"<!--\s*check:\s*first_failure\s+bond\s*=\s*(\d+)\s+at\s+time\s*=\s*" +
+                                              number + r"\s+within\s+" + number + r"\s*-->", text):
+                check_first_failure(outdir, int(cell), float(time), float(rel))
             f.seek(0)
             pattern = r"<!--\s*check:\s*(\w+\.csv)\s+id=(-?\d+)\s+(\w+)\s*=\s*([0-9.eE+-]+)\s+within\s+([0-9.eE+-]+)\s*-->"
             for name, pid, column, expected, rel in re.findall(pattern, f.read()):

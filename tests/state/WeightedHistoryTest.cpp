@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -100,8 +101,11 @@ TEST(WeightedCellKernel, WeighsWhatABreakingBondDissipatesNotWhetherItBreaks) {
     ASSERT_EQ(share.committed[state], full.committed[state]) << "step " << k;
     ASSERT_EQ(share.committed[slip], full.committed[slip]) << "step " << k;
     if (breakStep < 0 && full.committed[state] != dem::kIntact) breakStep = static_cast<int>(k);
+    // Equal but for round-off: each step's increment is formed and added with a few roundings
+    // (relative eps each), which accumulate over the k + 1 increments so far.
+    const double roundOff = 4.0 * static_cast<double>(k + 1) * std::numeric_limits<double>::epsilon();
     for (int d : law->dissipationVariables())
-      ASSERT_NEAR(share.committed[d], w * full.committed[d], 1e-15 * std::abs(full.committed[d])) << "step " << k;
+      ASSERT_NEAR(share.committed[d], w * full.committed[d], roundOff * std::abs(full.committed[d])) << "step " << k;
   }
   // The path did what it is for: a break in tension on the way out, friction work on the way back.
   EXPECT_GT(breakStep, 0);
