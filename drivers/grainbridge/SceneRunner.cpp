@@ -469,6 +469,24 @@ std::string tableList(const std::vector<const PhysicsModule*>& modules, bool vtk
   return vtk ? tables + series + ", vtk/" : tables;
 }
 
+/// The output observer's schedule (io::OutputSchedule) from the scene's solver.
+template <class Observer>
+void scheduleOutputs(const Scene& scene, Observer& observer) {
+  // A transient solver of grainbridge's ends at its Final Time (validated by now): the observer
+  // evaluates the last step as it sees it (a stop by signal is announced by RunCheckpoint; a run
+  // that fails within a step writes the state the observer kept).
+  const Teuchos::ParameterList& piroList = scene.sublist("Piro");
+  if (solvers::stepperRegistry().contains(scene.solverType))
+    observer.setFinalTime(validatedFinalTime(piroList, scene.solverType));
+  // A scene that allows an unstable step expects a blow-up: every step's energy is checked, so the
+  // run stops at the first non-finite one (issue 16: otherwise at the next written step).
+  if (piroList.isSublist(scene.solverType)) {
+    const Teuchos::ParameterList& stepper = piroList.sublist(scene.solverType);
+    observer.setEvaluateEveryStep(stepper.isType<bool>("Allow Unstable Time Step") &&
+                                  stepper.get<bool>("Allow Unstable Time Step"));
+  }
+}
+
 /// Both modules (built by the ModuleRegistry), coupled, and their solver (SolverFactory:
 /// monolithic or, with Piro -> Solution = Partitioned, block-iterative).
 void buildCoupled(const Scene& scene, const Arguments& args, const Teuchos::RCP<const Comm>& comm, Run& run) {
@@ -509,6 +527,7 @@ void buildCoupled(const Scene& scene, const Arguments& args, const Teuchos::RCP<
       piro, run.coupled, withProgress(run, args, comm->getRank() == 0, run.coupledObserver));
   run.solution = piro->get<std::string>("Solution");
   run.tables = tableList({&run.coupled->particleModule(), &run.coupled->continuumModule()}, scene.vtk);
+  scheduleOutputs(scene, *run.coupledObserver);
 }
 
 /// The scene's one module, built by the ModuleRegistry from its sublist, and its solver
@@ -522,20 +541,7 @@ void buildSingle(const Scene& scene, const Arguments& args, const Teuchos::RCP<c
   run.observer = Teuchos::rcp(new io::ChainOutputObserver(run.model, scene.outDir, scene.interval, scene.vtk));
   run.solver = solvers::SolverFactory().createSolver(Teuchos::sublist(scene.list, "Piro"), run.model,
                                                      withProgress(run, args, comm->getRank() == 0, run.observer));
-  // A transient solver of grainbridge's ends at its Final Time (validated by now): the observer
-  // evaluates the last step as it sees it, a stop by signal is announced (RunCheckpoint), and no
-  // state is kept per step (a run that fails within a step ends its tables at the last
-  // evaluated step).
-  const Teuchos::ParameterList& piroList = scene.sublist("Piro");
-  if (solvers::stepperRegistry().contains(scene.solverType))
-    run.observer->setFinalTime(validatedFinalTime(piroList, scene.solverType));
-  // A scene that allows an unstable step expects a blow-up: every step's energy is checked, so the
-  // run stops at the first non-finite one (issue 16: otherwise at the next written step).
-  if (piroList.isSublist(scene.solverType)) {
-    const Teuchos::ParameterList& stepper = piroList.sublist(scene.solverType);
-    run.observer->setEvaluateEveryStep(stepper.isType<bool>("Allow Unstable Time Step") &&
-                                       stepper.get<bool>("Allow Unstable Time Step"));
-  }
+  scheduleOutputs(scene, *run.observer);
 }
 
 /// Builds everything \p scene asks for, then prepares the output directory: every input error

@@ -131,6 +131,15 @@ function(gb_driver_check name script np timeout input workdir case)
     ENVIRONMENT "${GB_MPI_TEST_ENVIRONMENT}" SKIP_RETURN_CODE 77)
 endfunction()
 
+# An output interval changes which steps are written, not what is written (issue 16, point 2):
+# the coupled observer evaluates only the written steps, and its tables at Interval 7 are those
+# of the run at Interval 1 (every step evaluated), the breaking bond's tables included.
+add_test(NAME driver_output_interval_coupled
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_output_interval.py $<TARGET_FILE:grainbridge> 1
+          $<TARGET_FILE:grainbridge> 7 ${PROJECT_SOURCE_DIR}/input/coupled_axial_tension_pulse_breaks.xml
+          ${GB_OUT}/output_interval_coupled)
+set_tests_properties(driver_output_interval_coupled PROPERTIES LABELS "regression" TIMEOUT 300)
+
 # Output failures are collective: a bad output directory (below a regular file, or a regular
 # file) is bad input, exit 2 naming it, nothing written; a file that cannot be written during
 # the run (energy.csv, summary.json, vtk/) stops it, exit 3 naming the file; on 1 and 2 ranks,

@@ -543,6 +543,11 @@ void CoupledModelEvaluator::moduleStates(const Thyra::VectorBase<double>& x,
   affineStates(xDotDot ? tpetraOf(*xDotDot).get() : nullptr, t, lambda, 2, *particles.a, *nodes.a);
 }
 
+void CoupledModelEvaluator::moduleDisplacements(const Thyra::VectorBase<double>& x, double t, Vector& q,
+                                                Vector& d) const {
+  affineStates(tpetraOf(x).get(), t, 1.0, 0, q, d);
+}
+
 void CoupledModelEvaluator::restrictToUnknowns(const Vector& q, const Vector& d,
                                                Thyra::VectorBase<double>& x) const {
   const RCP<Vector> xt = Extract::getTpetraVector(Teuchos::rcpFromRef(x));

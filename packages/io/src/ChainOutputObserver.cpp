@@ -1,7 +1,6 @@
 #include "grainbridge/io/ChainOutputObserver.hpp"
 
 #include <cmath>
-#include <utility>
 #include <iomanip>
 #include <sstream>
 
@@ -22,7 +21,7 @@ using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>;
 ChainOutputObserver::ChainOutputObserver(Teuchos::RCP<const PhysicsModule> model,
                                          const std::string& directory, int interval, bool vtk)
     : model_(std::move(model)),
-      interval_(std::max(1, interval)),
+      schedule_(interval),
       directory_(directory),
       points_(*model_, directory, model_->pointRoles(), vtk),
       work_(*model_) {
@@ -31,31 +30,18 @@ ChainOutputObserver::ChainOutputObserver(Teuchos::RCP<const PhysicsModule> model
   for (const auto& body : model_->points().bodies) bodies_.push_back(std::make_unique<BodyTable>(*model_, body, directory));
 }
 
-bool ChainOutputObserver::mustEvaluate(long long step, double t) const {
-  if (step % interval_ == 0 || step_ < 0 || everyStep_) return true;
-  const double dt = t - lastTime();
-  if (t + 0.5 * dt >= finalTime_) return true;  // the last step (never with finalTime_ NaN)
-  // The reactions of held dofs enter W_ext only over an interval in which a held dof moves; it
-  // needs them at both ends, so a state is evaluated if its interval from the last one or the
-  // next (predicted from the last step length; checked up to two steps ahead so that rounding of
-  // the time grid cannot hide the start of a motion) has a held dof moving.
-  return work_.prescribedMotion(lastTime(), t) || work_.prescribedMotion(t, t + dt) ||
-         work_.prescribedMotion(t, t + 2.0 * dt);
-}
-
 void ChainOutputObserver::observeState(const Thyra::VectorBase<double>& x,
                                           const Thyra::VectorBase<double>& xDot,
                                           const Thyra::VectorBase<double>& xDotDot, double t) {
   const auto xt = Extract::getConstTpetraVector(Teuchos::rcpFromRef(x));
-  if (!mustEvaluate(step_ + 1, t)) {
+  if (!schedule_.mustEvaluate(step_ + 1, t, lastTime(),
+                              [&](double t0, double t1) { return work_.prescribedMotion(t0, t1); })) {
     // A step nobody writes: W_ext from the loads and held values alone, O(loaded + held dofs),
-    // and the state kept (three vector copies) in case it is the last good one: a run that stops
-    // within the next step writes it at finish() (exit 3 writes the last good state).
+    // and the state kept in case it is the last good one (OutputSchedule).
     work_.trial(*xt, t, nullptr);
     work_.accept();
     ++step_;
-    lastEvaluated_ = false;
-    hold(x, xDot, xDotDot, t);
+    schedule_.skipped(x, xDot, xDotDot, t);
     if (failures_) failures_->observe(step_, t);
     return;
   }
@@ -68,10 +54,9 @@ void ChainOutputObserver::observeState(const Thyra::VectorBase<double>& x,
   work_.accept();
   ++step_;
   last_ = f;
-  lastEvaluated_ = true;
-  held_ = false;
+  schedule_.evaluated();
   if (failures_) failures_->observe(step_, t);
-  if (step_ % interval_ == 0) write(f, t);
+  if (schedule_.writes(step_)) write(f, t);
 }
 
 void ChainOutputObserver::recordBalance(const ChainFields& f, double externalWork) {
@@ -80,32 +65,18 @@ void ChainOutputObserver::recordBalance(const ChainFields& f, double externalWor
                   f.energies.totalDissipated());
 }
 
-void ChainOutputObserver::hold(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                               const Thyra::VectorBase<double>& xDotDot, double t) {
-  heldT_ = t;
-  held_ = true;
-  const std::pair<RCP<Thyra::VectorBase<double>>*, const Thyra::VectorBase<double>*> copies[] = {
-      {&heldX_, &x}, {&heldV_, &xDot}, {&heldA_, &xDotDot}};
-  for (const auto& [held, from] : copies) {
-    if (is_null(*held)) *held = from->clone_v();  // once; then copied into
-    else Thyra::V_V(held->ptr(), *from);
-  }
-}
-
 void ChainOutputObserver::prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                                       const Thyra::VectorBase<double>& xDotDot, double t) {
-  if (lastEvaluated_ || step_ < 0) return;
+  if (schedule_.lastEvaluated() || step_ < 0) return;
+  evaluateLast(x, xDot, xDotDot, t);
+}
+
+void ChainOutputObserver::evaluateLast(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                                       const Thyra::VectorBase<double>& xDotDot, double t) {
   ChainFields f = model_->evaluateFields(x, &xDot, &xDotDot, t);
   recordBalance(f, work_.total(work_.localSum()));
   last_ = f;
-  lastEvaluated_ = true;
-}
-
-void ChainOutputObserver::evaluateHeld() {
-  ChainFields f = model_->evaluateFields(*heldX_, heldV_.get(), heldA_.get(), heldT_);
-  recordBalance(f, work_.total(work_.localSum()));
-  last_ = f;
-  lastEvaluated_ = true;
+  schedule_.evaluated();
 }
 
 void ChainOutputObserver::write(const ChainFields& f, double t) {
@@ -154,7 +125,7 @@ void ChainOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Vect
   step_ = steps[0];
   lastWritten_ = steps[1];
   last_ = f;
-  lastEvaluated_ = true;
+  schedule_.evaluated();
   setLastTime(t);
   points_.resume(checkpoint, "output." + model_->points().setName, lastWritten_);
   if (failures_) failures_->resume(step_);
@@ -167,12 +138,9 @@ void ChainOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Vect
 
 void ChainOutputObserver::finish(const std::string& stopMessage) {
   if (step_ >= 0 && lastWritten_ != step_) {
-    if (!lastEvaluated_ && held_) {
-      evaluateHeld();
-      write(last_, lastTime());
-    } else if (lastEvaluated_) {
-      write(last_, lastTime());
-    }
+    if (!schedule_.lastEvaluated() && schedule_.holds())
+      evaluateLast(schedule_.heldX(), schedule_.heldXDot(), schedule_.heldXDotDot(), schedule_.heldTime());
+    if (schedule_.lastEvaluated()) write(last_, lastTime());
   }
   points_.finish(stopMessage);
   if (failures_) failures_->finish();

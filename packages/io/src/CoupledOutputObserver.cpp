@@ -36,10 +36,16 @@ RCP<const Vector> environmentForce(const ChainFields& f, Held held) {
 CoupledOutputObserver::CoupledOutputObserver(Teuchos::RCP<const coupling::CoupledModelEvaluator> model,
                                              const std::string& directory, int interval, bool vtk)
     : model_(std::move(model)),
-      interval_(std::max(1, interval)),
+      schedule_(interval),
       directory_(directory),
       particles_(model_->particleModule(), directory, model_->particleRoles(), vtk),
-      nodes_(model_->continuumModule(), directory, model_->nodeRoles(), vtk) {
+      nodes_(model_->continuumModule(), directory, model_->nodeRoles(), vtk),
+      particleWork_(model_->particleModule()),
+      nodeWork_(model_->continuumModule()),
+      qParticles_(model_->particleModule().dofSplit().freeMap()),
+      qNodes_(model_->continuumModule().dofSplit().freeMap()) {
+  // The handshake damping's work needs its force G(v) at every step (EnergyBalance::update()).
+  if (model_->handshakeDamping()) schedule_.setEvaluateEveryStep(true);
   for (const PhysicsModule* m : {&model_->particleModule(), &model_->continuumModule()})
     if (m->hasHistory() && m->kernel().failureVariable() >= 0)
       failures_.push_back(std::make_unique<CellFailureTable>(*m, directory));
@@ -61,6 +67,8 @@ CoupledOutputObserver::Step CoupledOutputObserver::evaluate(const Thyra::VectorB
   };
   s.particles = fields(model_->particleModule(), de);
   s.nodes = fields(model_->continuumModule(), fe);
+  s.freeParticles = de.q;
+  s.freeNodes = fe.q;
   s.constraint = model_->constraintEnergy(x, t, 1.0);
   s.kinetic = s.particles.energies.kinetic + s.nodes.energies.kinetic;
   s.potential = s.particles.energies.potential + s.nodes.energies.potential + s.constraint;
@@ -80,20 +88,69 @@ std::vector<RCP<const Vector>> CoupledOutputObserver::environmentForces(const St
           environmentForce(s.nodes, [&](LO i) { return model_->nodeDofHeld(i); })};
 }
 
+bool CoupledOutputObserver::heldDofMoves(double t0, double t1) const {
+  return particleWork_.prescribedMotion(t0, t1) || nodeWork_.prescribedMotion(t0, t1);
+}
+
 void CoupledOutputObserver::observeState(const Thyra::VectorBase<double>& x,
                                             const Thyra::VectorBase<double>& xDot,
                                             const Thyra::VectorBase<double>& xDotDot, double t) {
+  if (!schedule_.mustEvaluate(step_ + 1, t, lastTime(), [&](double t0, double t1) { return heldDofMoves(t0, t1); })) {
+    // A step nobody writes: W_ext of each module from its loads and held values alone, at the
+    // modules' displacements (no field evaluation), and the state kept (OutputSchedule).
+    model_->moduleDisplacements(x, t, qParticles_, qNodes_);
+    particleWork_.trial(qParticles_, t, nullptr);
+    nodeWork_.trial(qNodes_, t, nullptr);
+    particleWork_.accept();
+    nodeWork_.accept();
+    ++step_;
+    schedule_.skipped(x, xDot, xDotDot, t);
+    for (const auto& table : failures_) table->observe(step_, t);
+    return;
+  }
   const Step s = evaluate(x, xDot, xDotDot, t);
   // As in ChainOutputObserver: a refused state is not a step.
-  balance_.update({s.particles.q, s.nodes.q}, environmentForces(s), s.kinetic + s.potential, [&] {
-                    return largestWorkDof({{&model_->particleModule(), s.particles.q.get(), s.particles.internal.get()},
-                                           {&model_->continuumModule(), s.nodes.q.get(), s.nodes.internal.get()}});
-                  },
-                  s.interfaceDissipation + s.cellDissipation, s.damping);
+  if (model_->handshakeDamping()) {
+    // Every step is evaluated: W_ext and W_damp by EnergyBalance's trapezoid over the full vectors.
+    balance_.update({s.particles.q, s.nodes.q}, environmentForces(s), s.kinetic + s.potential, where(s),
+                    s.interfaceDissipation + s.cellDissipation, s.damping);
+  } else {
+    const double work = particleWork_.total(particleWork_.trial(*s.freeParticles, t, &s.particles)) +
+                        nodeWork_.total(nodeWork_.trial(*s.freeNodes, t, &s.nodes));
+    recordBalance(s, work);
+    particleWork_.accept();
+    nodeWork_.accept();
+  }
   ++step_;
   last_ = s;
+  schedule_.evaluated();
   for (const auto& table : failures_) table->observe(step_, t);
-  if (step_ % interval_ == 0) write(s, t);
+  if (schedule_.writes(step_)) write(s, t);
+}
+
+std::function<std::string()> CoupledOutputObserver::where(const Step& s) const {
+  return [this, &s] {
+    return largestWorkDof({{&model_->particleModule(), s.particles.q.get(), s.particles.internal.get()},
+                           {&model_->continuumModule(), s.nodes.q.get(), s.nodes.internal.get()}});
+  };
+}
+
+void CoupledOutputObserver::recordBalance(const Step& s, double externalWork) {
+  balance_.record(externalWork, s.kinetic + s.potential, where(s), s.interfaceDissipation + s.cellDissipation);
+}
+
+void CoupledOutputObserver::evaluateLast(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                                         const Thyra::VectorBase<double>& xDotDot, double t) {
+  const Step s = evaluate(x, xDot, xDotDot, t);
+  recordBalance(s, particleWork_.total(particleWork_.localSum()) + nodeWork_.total(nodeWork_.localSum()));
+  last_ = s;
+  schedule_.evaluated();
+}
+
+void CoupledOutputObserver::prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                                        const Thyra::VectorBase<double>& xDotDot, double t) {
+  if (schedule_.lastEvaluated() || step_ < 0) return;
+  evaluateLast(x, xDot, xDotDot, t);
 }
 
 double CoupledOutputObserver::overlapEnergy(const PhysicsModule& module, const std::vector<double>& cellWeights,
@@ -173,6 +230,8 @@ void CoupledOutputObserver::write(const Step& s, double t) {
 void CoupledOutputObserver::saveCheckpoint(Checkpoint& checkpoint) const {
   checkpoint.setIntegers("output.steps", {step_, lastWritten_});
   balance_.save(checkpoint, "output.energy");
+  particleWork_.save(checkpoint, "output.energy.external_work.particles");
+  nodeWork_.save(checkpoint, "output.energy.external_work.nodes");
   particles_.save(checkpoint, "output." + model_->particleModule().points().setName);
   nodes_.save(checkpoint, "output." + model_->continuumModule().points().setName);
 }
@@ -184,9 +243,15 @@ void CoupledOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Ve
   if (steps.size() != 2) throw InputError("checkpoint " + checkpoint.source() + ": record output.steps is not 2 integers");
   Step s = evaluate(x, xDot, xDotDot, t);
   balance_.resume(checkpoint, "output.energy", {s.particles.q, s.nodes.q}, environmentForces(s), s.damping);
+  // W_ext per module and rank (a checkpoint without these records, written before they existed,
+  // gives the particles' part the whole W_ext it saved).
+  particleWork_.resume(checkpoint, "output.energy.external_work.particles", *s.freeParticles, t, s.particles,
+                       balance_.externalWork());
+  nodeWork_.resume(checkpoint, "output.energy.external_work.nodes", *s.freeNodes, t, s.nodes, 0.0);
   step_ = steps[0];
   lastWritten_ = steps[1];
   last_ = s;
+  schedule_.evaluated();
   setLastTime(t);
   for (const auto& table : failures_) table->resume(step_);
   particles_.resume(checkpoint, "output." + model_->particleModule().points().setName, lastWritten_);
@@ -198,7 +263,11 @@ void CoupledOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Ve
 }
 
 void CoupledOutputObserver::finish(const std::string& stopMessage) {
-  if (step_ >= 0 && lastWritten_ != step_) write(last_, lastTime());
+  if (step_ >= 0 && lastWritten_ != step_) {
+    if (!schedule_.lastEvaluated() && schedule_.holds())
+      evaluateLast(schedule_.heldX(), schedule_.heldXDot(), schedule_.heldXDotDot(), schedule_.heldTime());
+    if (schedule_.lastEvaluated()) write(last_, lastTime());
+  }
   particles_.finish(stopMessage);
   nodes_.finish(stopMessage);
   for (const auto& table : failures_) table->finish();

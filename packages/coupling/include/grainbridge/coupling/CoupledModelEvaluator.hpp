@@ -89,7 +89,8 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
   void reportFinalPoint(const Thyra::ModelEvaluatorBase::InArgs<double>&, bool) override {}
   //@}
 
-  /// One module's state on its all-dof map: displacement, velocity, acceleration.
+  /// One module's state on its free-dof map (the unknowns of the module's own model):
+  /// displacement, velocity, acceleration.
   struct ModuleState {
     RCP<Vector> q, v, a;
   };
@@ -97,6 +98,9 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
   void moduleStates(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>* xDot,
                     const Thyra::VectorBase<double>* xDotDot, double t, double loadFactor,
                     ModuleState& particles, ModuleState& nodes) const;
+  /// The displacements alone (load factor 1) into \p q and \p d, on the modules' free-dof maps:
+  /// what moduleStates() gives as particles.q and nodes.q, without allocating.
+  void moduleDisplacements(const Thyra::VectorBase<double>& x, double t, Vector& q, Vector& d) const;
 
   /// x of the module states \p q (particles) and \p d (nodes), on the modules' all-dof maps:
   /// the values of the free dofs, multipliers 0 (the inverse of moduleStates() on states that

@@ -2,7 +2,6 @@
 /// \file ChainOutputObserver.hpp
 /// \brief Writes the point table and the energy balance of a chain module while a solver runs.
 
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +14,7 @@
 #include "grainbridge/io/ExternalWork.hpp"
 #include "grainbridge/io/ModuleOutput.hpp"
 #include "grainbridge/io/OutputFile.hpp"
+#include "grainbridge/io/OutputSchedule.hpp"
 #include "grainbridge/io/ResumableOutput.hpp"
 #include "grainbridge/io/SecondOrderObserver.hpp"
 
@@ -58,11 +58,11 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   /// observed. Without it (the default) the last step is evaluated at finish() from its kept
   /// copy. Every state that is not evaluated is copied either way, so that a run that fails
   /// within a step writes its last good state at finish().
-  void setFinalTime(double t) { finalTime_ = t; }
+  void setFinalTime(double t) { schedule_.setFinalTime(t); }
   /// Evaluates (and checks the energies of) every step, as before issue 16: for a run expected to
   /// blow up (an unstable time step the scene allows), so that it stops at the first non-finite
   /// energy, not at the next written step.
-  void setEvaluateEveryStep(bool every) { everyStep_ = every; }
+  void setEvaluateEveryStep(bool every) { schedule_.setEvaluateEveryStep(every); }
 
   void prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                    const Thyra::VectorBase<double>& xDotDot, double t) override;
@@ -80,18 +80,15 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   void observeState(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                     const Thyra::VectorBase<double>& xDotDot, double t) override;
   void write(const ChainFields& f, double t);
-  /// Must the state of step \p step, at \p t, be evaluated (written, or a held dof moving)?
-  bool mustEvaluate(long long step, double t) const;
   /// The balance at an evaluated state whose W_ext is \p externalWork (RunError if non-finite).
   void recordBalance(const ChainFields& f, double externalWork);
-  /// Keeps a copy of a state that was not evaluated (for finish()).
-  void hold(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-            const Thyra::VectorBase<double>& xDotDot, double t);
-  /// Collective: evaluates the held state into last_ and the balance.
-  void evaluateHeld();
+  /// Collective: evaluates the last observed state, not evaluated when observed, into last_ and
+  /// the balance (its W_ext is already accumulated).
+  void evaluateLast(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                    const Thyra::VectorBase<double>& xDotDot, double t);
 
   Teuchos::RCP<const PhysicsModule> model_;
-  int interval_;
+  OutputSchedule schedule_;
   std::string directory_;
   ModuleOutput points_;
   OutputFile energy_;
@@ -101,12 +98,6 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   std::vector<std::unique_ptr<BodyTable>> bodies_;  ///< one per PointDescription::Body
   long long step_ = -1, lastWritten_ = -1;
   ChainFields last_;  ///< the fields of the last evaluated state
-  bool lastEvaluated_ = false;  ///< is last_ that of step_?
-  RCP<Thyra::VectorBase<double>> heldX_, heldV_, heldA_;  ///< step_'s state if not evaluated
-  double heldT_ = 0.0;
-  bool held_ = false;  ///< do heldX_... hold step_'s state?
-  double finalTime_ = std::numeric_limits<double>::quiet_NaN();  ///< NaN: not known
-  bool everyStep_ = false;
 };
 
 }  // namespace grainbridge::io

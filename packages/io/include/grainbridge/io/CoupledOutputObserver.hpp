@@ -2,6 +2,7 @@
 /// \file CoupledOutputObserver.hpp
 /// \brief Writes both point tables and the energy balance of a coupled run.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,8 +11,10 @@
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
 #include "grainbridge/io/CellFailureTable.hpp"
 #include "grainbridge/io/EnergyBalance.hpp"
+#include "grainbridge/io/ExternalWork.hpp"
 #include "grainbridge/io/ModuleOutput.hpp"
 #include "grainbridge/io/OutputFile.hpp"
+#include "grainbridge/io/OutputSchedule.hpp"
 #include "grainbridge/io/ResumableOutput.hpp"
 #include "grainbridge/io/SecondOrderObserver.hpp"
 
@@ -37,7 +40,11 @@ namespace grainbridge::io {
 ///  - with \p vtk, the same steps as VTK files (VtkPointSetWriter): particles.pvd, nodes.pvd and
 ///    vtk/particles_NNNNNN.vtu, vtk/nodes_NNNNNN.vtu.
 /// The external work counts the loads and the reactions of the dofs held by Displacement
-/// conditions; the forces between the models are internal. A file that rank 0 cannot write throws
+/// conditions; the forces between the models are internal. As in ChainOutputObserver, the fields
+/// and energies are evaluated only at the steps OutputSchedule names (written, last, a held dof
+/// moving), W_ext of each module accumulated at every step by ExternalWork from the modules'
+/// displacements alone; with the handshake damping every step is evaluated (its work needs the
+/// damping force at every step). A file that rank 0 cannot write throws
 /// RunError naming it on every rank (onRankZero()), so the run stops on all ranks together.
 class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput {
  public:
@@ -48,6 +55,14 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
   /// stopMessage is empty for a completed run, else why it stopped (see PointSetWriter::finish()).
   void finish(const std::string& stopMessage = {});
 
+  /// The time of the run's last step (the solver's Final Time), evaluated as it is observed;
+  /// see ChainOutputObserver::setFinalTime().
+  void setFinalTime(double t) { schedule_.setFinalTime(t); }
+  /// Evaluates every step (a run expected to blow up); always so with the handshake damping.
+  void setEvaluateEveryStep(bool every) { schedule_.setEvaluateEveryStep(every || model_->handshakeDamping()); }
+
+  void prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                   const Thyra::VectorBase<double>& xDotDot, double t) override;
   void saveCheckpoint(Checkpoint& checkpoint) const override;
   void resume(const Checkpoint& checkpoint, const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
               const Thyra::VectorBase<double>& xDotDot, double t) override;
@@ -77,7 +92,18 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
     /// Energy the modules' cells dissipated (ChainEnergies::totalDissipated() of both).
     double cellDissipation = 0;
     std::vector<RCP<const Vector>> damping;  ///< handshake damping force per module (empty: none)
+    RCP<const Vector> freeParticles, freeNodes;  ///< the modules' displacements on their free-dof maps
   };
+  /// Does a held dof of either module move between \p t0 and \p t1?
+  bool heldDofMoves(double t0, double t1) const;
+  /// Where the largest work of \p s is (for the message of a non-finite balance).
+  std::function<std::string()> where(const Step& s) const;
+  /// The balance at an evaluated state whose W_ext is \p externalWork (RunError if non-finite).
+  void recordBalance(const Step& s, double externalWork);
+  /// Collective: evaluates the last observed state, not evaluated when observed, into last_ and
+  /// the balance (its W_ext is already accumulated).
+  void evaluateLast(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                    const Thyra::VectorBase<double>& xDotDot, double t);
   /// The fields and energies of both modules at a state.
   Step evaluate(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                 const Thyra::VectorBase<double>& xDotDot, double t) const;
@@ -92,11 +118,13 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
                               const Vector& q);
 
   Teuchos::RCP<const coupling::CoupledModelEvaluator> model_;
-  int interval_;
+  OutputSchedule schedule_;
   std::string directory_;
   ModuleOutput particles_, nodes_;
   OutputFile energy_;
   EnergyBalance balance_;
+  ExternalWork particleWork_, nodeWork_;  ///< W_ext of each module (not with the handshake damping)
+  Vector qParticles_, qNodes_;            ///< the modules' displacements at a step not evaluated
   long long step_ = -1, lastWritten_ = -1;
   Step last_;
   std::vector<std::unique_ptr<CellFailureTable>> failures_;  ///< one per module whose cells can fail
