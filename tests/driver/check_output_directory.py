@@ -54,20 +54,28 @@ def steps_of(path):
         return [int(line.split(b",")[0]) for line in f.read().split(b"\n")[1:] if line[:1].isdigit()]
 
 
+# The first run of case_lock writes every 200th step only: at Interval 1 its 200-particle table
+# grew by about 100 MB/s (std::to_chars), and on a loaded machine the test read 8.8 GB of it and
+# timed out (the run, in a session of its own, outlived the test and kept writing).
+LOCK_RUN = check_interruption.LONG + ["--set", "Output/Interval=200"]
+
+
 def case_lock(r, inputs, outdir):
     pulse = os.path.join(inputs, "dem_axial_pulse.xml")
-    first = check_interruption.start(r.command(pulse, outdir, check_interruption.LONG))
-    check_interruption.wait_for_rows(outdir, 3, first)
-    code, out = r.run(os.path.join(inputs, "dem_axial_compression.xml"), outdir, ["--set", "Output/Plot=false"])
-    if code != 2 or "is in use by another grainbridge run" not in out or outdir not in out:
-        fail(f"the second run into a directory in use: exit {code}, expected 2 naming {outdir} as in use")
-    time.sleep(0.3)
-    if first.poll() is not None:
-        fail("the first run ended while the second was refused")
-    steps = steps_of(os.path.join(outdir, "particles.csv"))
-    if any(b < a for a, b in zip(steps, steps[1:])) or steps[0] != 0:
-        fail("particles.csv of the first run does not count its steps up from 0: another run wrote into it")
-    check_interruption.kill_job(first, outdir)
+    first = check_interruption.start(r.command(pulse, outdir, LOCK_RUN))
+    try:
+        check_interruption.wait_for_rows(outdir, 3, first)
+        code, out = r.run(os.path.join(inputs, "dem_axial_compression.xml"), outdir, ["--set", "Output/Plot=false"])
+        if code != 2 or "is in use by another grainbridge run" not in out or outdir not in out:
+            fail(f"the second run into a directory in use: exit {code}, expected 2 naming {outdir} as in use")
+        time.sleep(0.3)
+        if first.poll() is not None:
+            fail("the first run ended while the second was refused")
+        steps = steps_of(os.path.join(outdir, "particles.csv"))
+        if any(b < a for a, b in zip(steps, steps[1:])) or steps[0] != 0:
+            fail("particles.csv of the first run does not count its steps up from 0: another run wrote into it")
+    finally:  # whatever failed, the first run does not outlive the test
+        check_interruption.kill_job(first, outdir)
     code, out = r.run(os.path.join(inputs, "dem_axial_compression.xml"), outdir, ["--set", "Output/Plot=false"])
     if code != 0:
         fail(f"a run after a killed one: exit {code}, expected 0 (no stale lock)")
