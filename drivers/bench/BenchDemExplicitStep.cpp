@@ -1,15 +1,18 @@
 /// \file BenchDemExplicitStep.cpp
-/// \brief Cost of one explicit central-difference step of an N-particle DE chain (issue 2):
-/// through the Thyra::ModelEvaluator of grainbridge::dem::ParticleChainModel, and as a plain C++
-/// loop over std::vector<double> with the same physics (Linear bond law, same lever arms, same
-/// bond kinematics, same lumped masses, particle 0 clamped).
+/// \brief Cost of one explicit central-difference step of an N-particle DE chain (issues 2 and
+/// 16): through the Thyra::ModelEvaluator of grainbridge::dem::ParticleChainModel stepped by the
+/// registered "Central Difference" stepper (its fused step, through the Stepper interface), through
+/// the same model stepped by Thyra vector operations (BenchCommon's ExplicitStepper, the generic
+/// path), and as a plain C++ loop over std::vector<double> with the same physics (Linear bond law,
+/// same lever arms, same bond kinematics, same lumped masses, particle 0 clamped).
 ///
-/// One step (both paths): v += dt/2 a; x += dt v; f = f(x, x'' = 0, t); a = -M^-1 f; v += dt/2 a.
+/// One step (all paths): v += dt/2 a; x += dt v; f = f(x, x'' = 0, t); a = -M^-1 f; v += dt/2 a.
 ///
-/// Before a size is benchmarked, both paths are built (plain loop first, then the model), their
-/// resident-set growth is measured, they run 10 steps from the same initial velocity field, and the
-/// run aborts unless their states agree to 1e-12 (relative, max norm). The benchmarks then keep
-/// stepping these states. At the end a table "N, ME ns/step, plain ns/step, ..." is printed.
+/// Before a size is benchmarked, the paths are built (plain loop first, then the Thyra path, then
+/// the stepper), their resident-set growth is measured, they run 10 steps from the same initial
+/// velocity field, and the run aborts unless their states agree to 1e-12 (relative, max norm). The
+/// benchmarks then keep stepping these states. At the end a table "N, stepper ns/step, ..." is
+/// printed.
 ///
 /// Run: build/bin/bench_dem_explicit_step --benchmark_min_time=0.2
 
@@ -41,6 +44,9 @@
 #include "grainbridge/dem/ParticleChainModel.hpp"
 #include "grainbridge/solvers/CriticalTimeStep.hpp"
 #include "grainbridge/solvers/MassMatrixInverse.hpp"
+#include "grainbridge/solvers/SolutionState.hpp"
+#include "grainbridge/solvers/Stepper.hpp"
+#include "grainbridge/solvers/StepperRegistry.hpp"
 
 namespace {
 
@@ -73,20 +79,56 @@ struct ModelEvaluatorPath {
       }
       stepper = std::make_unique<ExplicitStepper>(model, *massInverse.inverseDiagonal(), timeStep);
     }
-    {
-      const auto& split = model->dofSplit();
-      auto vt = Extract::getTpetraVector(stepper->v);
-      auto view = vt->getLocalViewHost(Tpetra::Access::OverwriteAll);
-      for (long long p = 0; p < n; ++p)
-        for (int k = 0; k < grainbridge::kDofsPerPoint; ++k) {
-          const LO lid = model->topology().ownedDof(p, k);
-          if (!split.isPrescribed(lid)) view(split.splitLid(lid), 0) = initialVelocity(p, k);
-        }
-    }
+    setInitialVelocity(*model, n, *stepper->v);
     stepper->accelerate();
   }
 
   void step() { stepper->step(); }
+};
+
+/// Sets the free dofs of \p v to initialVelocity().
+void setInitialVelocity(const ParticleChainModel& model, long long n, ThyraVector& v) {
+  const auto& split = model.dofSplit();
+  auto vt = Extract::getTpetraVector(Teuchos::rcpFromRef(v));
+  auto view = vt->getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (long long p = 0; p < n; ++p)
+    for (int k = 0; k < grainbridge::kDofsPerPoint; ++k) {
+      const LO lid = model.topology().ownedDof(p, k);
+      if (!split.isPrescribed(lid)) view(split.splitLid(lid), 0) = initialVelocity(p, k);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Path 1b: the same model stepped by the registered Central Difference stepper
+
+struct StepperPath {
+  RCP<ParticleChainModel> model;
+  std::unique_ptr<grainbridge::solvers::Stepper> stepper;
+  grainbridge::solvers::SolutionState state;
+  double dt;
+
+  StepperPath(long long n, double timeStep) : dt(timeStep) {
+    Teuchos::ParameterList de = chainParameters(n);
+    model = Teuchos::rcp(new ParticleChainModel(de, Tpetra::getDefaultComm()));
+    const auto& entry = grainbridge::solvers::stepperRegistry().at("Central Difference", "Solver Type");
+    Teuchos::ParameterList p;
+    p.set("Time Step", timeStep);
+    p.set("Final Time", 1.0);
+    p.set("Check Time Step", false);
+    p.validateParametersAndSetDefaults(*entry.validParameters());
+    stepper = entry.create(p);
+    state = grainbridge::solvers::SolutionState::nominal(*model);
+    setInitialVelocity(*model, n, *state.v);
+    grainbridge::solvers::StepperContext context;
+    context.model = model;
+    context.name = "Central Difference";
+    stepper->initialize(context, state);
+  }
+
+  void step() {
+    stepper->takeStep(state, dt, state.t + dt);
+    state.t += dt;
+  }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -164,26 +206,29 @@ struct Fixture {
   long long n;
   std::unique_ptr<PlainLoopPath> plain;
   std::unique_ptr<ModelEvaluatorPath> me;
+  std::unique_ptr<StepperPath> fused;
   double plainBytesPerParticle = 0.0, meBytesPerParticle = 0.0, mePeakBuildBytesPerParticle = -1.0;
+  double fusedBytesPerParticle = 0.0;
 };
 
 struct Row {
   double meNs = -1.0, plainNs = -1.0, meBytes = -1.0, plainBytes = -1.0, mePeakBytes = -1.0;
+  double fusedNs = -1.0, fusedBytes = -1.0;
 };
 
 double g_dt = 0.0;
 std::unique_ptr<Fixture> g_fixture;
 std::map<long long, Row> g_rows;
 
-double relativeDifference(const PlainLoopPath& plain, const ModelEvaluatorPath& me,
+double relativeDifference(const PlainLoopPath& plain, const ParticleChainModel& model,
                           const std::vector<double>& ref, const ThyraVector& vec) {
   auto vt = Extract::getConstTpetraVector(Teuchos::rcpFromRef(vec));
   auto view = vt->getLocalViewHost(Tpetra::Access::ReadOnly);
-  const auto& split = me.model->dofSplit();
+  const auto& split = model.dofSplit();
   double diff = 0.0, scale = 0.0;
   for (long long p = 0; p < plain.n; ++p)
     for (int k = 0; k < 3; ++k) {
-      const LO lid = me.model->topology().ownedDof(p, k);
+      const LO lid = model.topology().ownedDof(p, k);
       const double m = split.isPrescribed(lid) ? 0.0 : view(split.splitLid(lid), 0);
       const double r = ref[3 * p + k];
       diff = std::max(diff, std::abs(m - r));
@@ -207,23 +252,36 @@ Fixture& fixture(long long n) {
   const long long peak = peakReset ? peakResidentBytes() : -1;
   malloc_trim(0);  // give back what the construction freed (e.g. the W graph's row sets)
   const long long afterMe = residentBytes();
+  fx->fused = std::make_unique<StepperPath>(n, g_dt);
+  malloc_trim(0);
+  const long long afterFused = residentBytes();
   const double dn = static_cast<double>(n);
   fx->plainBytesPerParticle = static_cast<double>(afterPlain - before) / dn;
   fx->meBytesPerParticle = static_cast<double>(afterMe - afterPlain) / dn;
   if (peak > 0) fx->mePeakBuildBytesPerParticle = static_cast<double>(peak - afterPlain) / dn;
+  fx->fusedBytesPerParticle = static_cast<double>(afterFused - afterMe) / dn;
 
   for (int s = 0; s < kCheckSteps; ++s) {
     fx->plain->step();
     fx->me->step();
+    fx->fused->step();
   }
-  const double dq = relativeDifference(*fx->plain, *fx->me, fx->plain->q, *fx->me->stepper->x);
-  const double dv = relativeDifference(*fx->plain, *fx->me, fx->plain->v, *fx->me->stepper->v);
-  const double da = relativeDifference(*fx->plain, *fx->me, fx->plain->a, *fx->me->stepper->a);
-  std::fprintf(stderr,
-               "check N=%lld: after %d steps, max-norm relative difference ME vs plain: "
-               "x %.2e, v %.2e, a %.2e (tolerance %.0e)\n",
-               n, kCheckSteps, dq, dv, da, kCheckTolerance);
-  if (!(dq <= kCheckTolerance && dv <= kCheckTolerance && da <= kCheckTolerance)) {
+  double worst = 0.0;
+  const auto compare = [&](const char* path, const ParticleChainModel& model, const ThyraVector& x,
+                           const ThyraVector& v, const ThyraVector& a) {
+    const double dq = relativeDifference(*fx->plain, model, fx->plain->q, x);
+    const double dv = relativeDifference(*fx->plain, model, fx->plain->v, v);
+    const double da = relativeDifference(*fx->plain, model, fx->plain->a, a);
+    std::fprintf(stderr,
+                 "check N=%lld: after %d steps, max-norm relative difference %s vs plain: "
+                 "x %.2e, v %.2e, a %.2e (tolerance %.0e)\n",
+                 n, kCheckSteps, path, dq, dv, da, kCheckTolerance);
+    worst = std::max({worst, dq, dv, da});
+    if (!(dq == dq && dv == dv && da == da)) worst = 1.0;  // NaN
+  };
+  compare("ME (Thyra ops)", *fx->me->model, *fx->me->stepper->x, *fx->me->stepper->v, *fx->me->stepper->a);
+  compare("ME (stepper)", *fx->fused->model, *fx->fused->state.x, *fx->fused->state.v, *fx->fused->state.a);
+  if (!(worst <= kCheckTolerance)) {
     std::fprintf(stderr,
                  "bench_dem_explicit_step: the ModelEvaluator and plain-loop paths disagree for "
                  "N = %lld; the comparison would not be honest. Aborting.\n",
@@ -234,6 +292,7 @@ Fixture& fixture(long long n) {
   row.meBytes = fx->meBytesPerParticle;
   row.plainBytes = fx->plainBytesPerParticle;
   row.mePeakBytes = fx->mePeakBuildBytesPerParticle;
+  row.fusedBytes = fx->fusedBytesPerParticle;
   g_fixture = std::move(fx);
   return *g_fixture;
 }
@@ -277,6 +336,16 @@ void BM_ModelEvaluatorStep(benchmark::State& state) {
   if (row.plainNs > 0) state.counters["plain_over_ME"] = row.plainNs / ns;
 }
 
+void BM_StepperStep(benchmark::State& state) {
+  const long long n = state.range(0);
+  Fixture& fx = fixture(n);
+  const double ns = timedLoop(state, *fx.fused);
+  Row& row = g_rows[n];
+  row.fusedNs = ns;
+  setCommonCounters(state, n, fx.fusedBytesPerParticle);
+  if (row.plainNs > 0) state.counters["plain_over_stepper"] = row.plainNs / ns;
+}
+
 /// Half the critical step of central differences (grainbridge::solvers::criticalTimeStep) of a
 /// 101-particle chain; omega_max of a uniform chain grows with N towards its infinite-chain limit,
 /// which the factor 1/2 covers with a wide margin.
@@ -289,17 +358,20 @@ double stableTimeStep() {
                                                        *massInverse.diagonal());
 }
 
+std::string ratio(double num, double den) {
+  return num > 0 && den > 0 ? std::to_string(num / den).substr(0, 5) : std::string("-");
+}
+
 void printTable() {
   std::printf("\nDE chain, one explicit central-difference step (ns/step from the final timed run)\n");
-  std::printf("| N | ME ns/step | plain ns/step | ratio plain/ME | ME bytes/particle | "
-              "plain bytes/particle | ME peak build bytes/particle |\n");
-  std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
-  for (const auto& [n, r] : g_rows) {
-    std::printf("| %lld | %.0f | %.0f | %s | %.0f | %.0f | %.0f |\n", n, r.meNs, r.plainNs,
-                r.meNs > 0 && r.plainNs > 0 ? std::to_string(r.plainNs / r.meNs).substr(0, 5).c_str()
-                                            : "-",
+  std::printf("| N | stepper ns/step | Thyra-ops ns/step | plain ns/step | ratio plain/stepper | "
+              "ratio plain/Thyra-ops | stepper bytes/particle | Thyra-ops bytes/particle | "
+              "plain bytes/particle | Thyra-ops peak build bytes/particle |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const auto& [n, r] : g_rows)
+    std::printf("| %lld | %.0f | %.0f | %.0f | %s | %s | %.0f | %.0f | %.0f | %.0f |\n", n, r.fusedNs, r.meNs,
+                r.plainNs, ratio(r.plainNs, r.fusedNs).c_str(), ratio(r.plainNs, r.meNs).c_str(), r.fusedBytes,
                 r.meBytes, r.plainBytes, r.mePeakBytes);
-  }
   std::fflush(stdout);
 }
 
@@ -317,6 +389,7 @@ int main(int argc, char** argv) {
           benchmark::RegisterBenchmark("BM_ModelEvaluatorStep", BM_ModelEvaluatorStep)
               ->Arg(n)
               ->Unit(benchmark::kMicrosecond);
+          benchmark::RegisterBenchmark("BM_StepperStep", BM_StepperStep)->Arg(n)->Unit(benchmark::kMicrosecond);
         }
       },
       printTable, [] { g_fixture.reset(); });

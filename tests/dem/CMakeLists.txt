@@ -16,4 +16,9 @@ gb_add_unit_test(NAME dem_striker_test SOURCES StrikerTest.cpp DEPENDS grainbrid
 gb_add_unit_test(NAME dem_heterogeneous_chain_test SOURCES HeterogeneousChainTest.cpp
   DEPENDS grainbridge::solvers grainbridge::dem MPI_RANKS 1 2
   LONG_CASES HeterogeneousChain.DistributionsHaveTheirClosedFormMomentsAndCdf)
+# The fused explicit step (issue 16, point 3): the registered Central Difference stepper and the
+# law-specific bond loop against the generic Thyra step and per-cell assembly, for every bond law,
+# a breaking and a frictional chain, a striker; the blow-up message of the fused check.
+gb_add_unit_test(NAME dem_fused_explicit_step_test SOURCES FusedExplicitStepTest.cpp
+  DEPENDS grainbridge::solvers grainbridge::dem MPI_RANKS 1 2)
 gb_set_test_environment()

@@ -5,6 +5,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/FirstNonFinite.hpp"
 
 namespace grainbridge {
 
@@ -55,6 +56,18 @@ void DofSplit::gatherFree(const Vector& all, Vector& free) const {
   auto a = all.getLocalViewHost(Tpetra::Access::ReadOnly);
   auto f = free.getLocalViewHost(Tpetra::Access::OverwriteAll);
   for (size_t j = 0; j < freeToAll_.size(); ++j) f(j, 0) = a(freeToAll_[j], 0);
+}
+
+LO DofSplit::gatherFreeFindingNonFinite(const Vector& all, Vector& free) const {
+  auto a = all.getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto f = free.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  FirstNonFinite bad;
+  for (size_t j = 0; j < freeToAll_.size(); ++j) {
+    const double v = a(freeToAll_[j], 0);
+    f(j, 0) = v;
+    bad.check(v, static_cast<LO>(j));
+  }
+  return bad.index();
 }
 
 void DofSplit::gatherPrescribed(const Vector& all, Vector& prescribed) const {

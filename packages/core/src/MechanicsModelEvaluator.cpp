@@ -17,6 +17,7 @@
 
 #include "grainbridge/core/Checkpoint.hpp"
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/FirstNonFinite.hpp"
 #include "grainbridge/core/ModelArguments.hpp"
 #include "grainbridge/core/TopologyTransfer.hpp"
 
@@ -31,13 +32,19 @@ RCP<const Thyra::VectorSpaceBase<double>> replicatedSpace(int n, const RCP<const
   return Thyra::createVectorSpace<double, LO, GO, Node>(map);
 }
 
-/// The message of the lowest rank that failed (empty if none did), known on every rank, so that
-/// all ranks stop together with the same explanation.
-std::string agreeOnFailure(const Comm& comm, const std::string& local) {
-  const int me = local.empty() ? comm.getSize() : comm.getRank();
-  int first = 0;
-  Teuchos::reduceAll<int, int>(comm, Teuchos::REDUCE_MIN, me, Teuchos::outArg(first));
-  if (first == comm.getSize()) return std::string();
+/// The message of the failure of lowest \p priority (ties: of the lowest rank) over all ranks
+/// (empty if none failed), known on every rank, so that all ranks stop together with the same
+/// explanation. One integer reduction when nothing failed (the broadcasts only on failure).
+/// Points are owned by contiguous blocks of ranks in rank order (ChainTopology), so the lowest
+/// rank's first bad dof is the first bad dof of the chain.
+std::string agreeOnFailure(const Comm& comm, const std::string& local, int priority = 0) {
+  const int size = comm.getSize();
+  const int none = std::numeric_limits<int>::max();
+  const int mine = local.empty() ? none : priority * size + comm.getRank();
+  int key = none;
+  Teuchos::reduceAll<int, int>(comm, Teuchos::REDUCE_MIN, mine, Teuchos::outArg(key));
+  if (key == none) return std::string();
+  const int first = key % size;
   int length = static_cast<int>(local.size());
   Teuchos::broadcast<int, int>(comm, first, Teuchos::outArg(length));
   std::string message(local);
@@ -299,13 +306,18 @@ void MechanicsModelEvaluator::allDofValues(const Thyra::VectorBase<double>* free
   }
 }
 
-void MechanicsModelEvaluator::assembleAllDofs(const Vector* free, double t, double lambda,
-                                              int derivative, Vector& all) const {
+LO MechanicsModelEvaluator::assembleAllDofs(const Vector* free, double t, double lambda,
+                                            int derivative, Vector& all) const {
   auto a = all.getLocalViewHost(Tpetra::Access::OverwriteAll);
   const auto& freeToAll = split_->freeToAll();
+  FirstNonFinite bad;
   if (free) {
     auto f = free->getLocalViewHost(Tpetra::Access::ReadOnly);
-    for (size_t j = 0; j < freeToAll.size(); ++j) a(freeToAll[j], 0) = f(j, 0);
+    for (size_t j = 0; j < freeToAll.size(); ++j) {
+      const double v = f(j, 0);
+      a(freeToAll[j], 0) = v;
+      bad.check(v, static_cast<LO>(j));
+    }
   } else {
     for (size_t j = 0; j < freeToAll.size(); ++j) a(freeToAll[j], 0) = 0.0;
   }
@@ -314,23 +326,47 @@ void MechanicsModelEvaluator::assembleAllDofs(const Vector* free, double t, doub
     a(i, 0) = lambda * (derivative == 0 ? g.value(t) : derivative == 1 ? g.rate(t)
                                                                        : g.acceleration(t));
   }
+  return bad.index();
 }
 
-void MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint, double* energy,
-                                               CrsMatrix* W, double beta, double massCoeff,
-                                               double t) const {
+std::string MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint, double* energy,
+                                                      CrsMatrix* W, double beta, double massCoeff,
+                                                      bool skipCells) const {
+  if (!W && fint && !energy) return sweepInternalForces(qAll, *fint, skipCells);
   // The only history test of an assembly: a stateless kernel runs the loops compiled without any
   // history code (no pointer arithmetic, no branch per cell) and calls evaluateCell() directly.
-  if (state_)
-    assembleCells<true>(qAll, fint, energy, W, beta, massCoeff, t);
-  else
-    assembleCells<false>(qAll, fint, energy, W, beta, massCoeff, t);
+  if (state_) return assembleCells<true>(qAll, fint, energy, W, beta, massCoeff, skipCells);
+  return assembleCells<false>(qAll, fint, energy, W, beta, massCoeff, skipCells);
+}
+
+std::string MechanicsModelEvaluator::sweepInternalForces(const Vector& qAll, Vector& fint, bool skipCells) const {
+  // Residual only (the explicit-dynamics hot path): the kernel writes every owned point's force
+  // once, in one pass over its cells, with its cell law chosen once per range of cells
+  // (CellKernel::internalForces). The two points of a cell are adjacent in the overlap map, so
+  // the cells' states are one contiguous array.
+  const ChainTopology& topo = *topology_;
+  Vector& qOv = *work_.overlap;
+  qOv.doImport(qAll, *topo.overlapImporter(), Tpetra::INSERT);  // collective: also when skipping
+  if (skipCells) return std::string();
+  auto q = qOv.getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto f = fint.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  const long long firstCell = topo.firstCell();
+  CellForceSweep sweep(q.data(), topo.firstOverlapPoint(), f.data(), topo.firstOwnedPoint(),
+                       topo.firstOwnedPoint() + topo.numOwnedPoints(), firstCell, firstCell + topo.numLocalCells(),
+                       state_ ? state_->committedData() : nullptr, state_ ? state_->trialData() : nullptr,
+                       state_ ? state_->size() : 0);
+  try {
+    kernel_->internalForces(sweep);
+  } catch (const RunError& err) {
+    return err.what();
+  }
+  return std::string();
 }
 
 template <bool kHistory>
-void MechanicsModelEvaluator::assembleCells(const Vector& qAll, Vector* fint, double* energy,
-                                            CrsMatrix* W, double beta, double massCoeff,
-                                            double t) const {
+std::string MechanicsModelEvaluator::assembleCells(const Vector& qAll, Vector* fint, double* energy,
+                                                   CrsMatrix* W, double beta, double massCoeff,
+                                                   bool skipCells) const {
   const ChainTopology& topo = *topology_;
   Vector& qOv = *work_.overlap;
   qOv.doImport(qAll, *topo.overlapImporter(), Tpetra::INSERT);
@@ -351,43 +387,15 @@ void MechanicsModelEvaluator::assembleCells(const Vector& qAll, Vector* fint, do
     const bool cellMass = W && massCoeff != 0.0 && kernel_->hasCellMass();
     decltype(W->getLocalMatrixHost()) Wlocal;
     if (W) Wlocal = W->getLocalMatrixHost();
-    const long long firstCell = topo.firstCell(), endCell = firstCell + topo.numLocalCells();
+    // A rank whose state is not finite evaluates no cell (it still takes part in the import and
+    // the reductions, which are collective).
+    const long long firstCell = topo.firstCell(), endCell = skipCells ? firstCell : firstCell + topo.numLocalCells();
     // History of the cells [firstCell, endCell), cell-major: cell c at (c - firstCell) * nh. Every
     // evaluation rewrites the trial history of every cell from its committed one.
     [[maybe_unused]] const std::size_t nh = kHistory ? static_cast<std::size_t>(state_->size()) : 0;
     [[maybe_unused]] const double* committed = kHistory ? state_->committedData() : nullptr;
     [[maybe_unused]] double* trial = kHistory ? state_->trialData() : nullptr;
-    if (!W && fint && !energy) {
-      // Residual only (the explicit-dynamics hot path): the two points of a cell are adjacent in
-      // the overlap map, so the cell's state is a contiguous slice; no gather, no Jacobian work.
-      const double* qp = q.data();
-      double* fp = f.data();
-      const long long firstOv = topo.firstOverlapPoint(), firstOwn = topo.firstOwnedPoint(),
-                      endOwn = firstOwn + topo.numOwnedPoints();
-      for (long long c = firstCell; c < endCell; ++c) {
-        try {
-          const double* qcell = qp + (c - firstOv) * kDofsPerPoint;
-          if constexpr (kHistory) {
-            const std::size_t h = static_cast<std::size_t>(c - firstCell) * nh;
-            kernel_->evaluateCellWithHistory(c, qcell, committed + h, trial + h, nullptr, grad, nullptr);
-          } else {
-            kernel_->evaluateCell(c, qcell, nullptr, grad, nullptr);
-          }
-        } catch (const RunError& err) {
-          failure = err.what();
-          break;
-        }
-        if (c >= firstOwn) {
-          double* fa = fp + (c - firstOwn) * kDofsPerPoint;
-          for (int i = 0; i < kDofsPerPoint; ++i) fa[i] += grad[i];
-        }
-        if (c + 1 < endOwn) {
-          double* fb = fp + (c + 1 - firstOwn) * kDofsPerPoint;
-          for (int i = 0; i < kDofsPerPoint; ++i) fb[i] += grad[kDofsPerPoint + i];
-        }
-      }
-    }
-    for (long long c = firstCell; c < endCell && (W || !fint || energy); ++c) {
+    for (long long c = firstCell; c < endCell; ++c) {
       for (int k = 0; k < kDofsPerPoint; ++k) {
         qc[k] = q(topo.overlapDof(c, k), 0);
         qc[kDofsPerPoint + k] = q(topo.overlapDof(c + 1, k), 0);
@@ -430,12 +438,6 @@ void MechanicsModelEvaluator::assembleCells(const Vector& qAll, Vector* fint, do
       }
     }
   }
-  failure = agreeOnFailure(*topo.comm(), failure);
-  if (!failure.empty()) {
-    std::ostringstream os;
-    os << moduleName_ << " at t = " << t << ": " << failure;
-    throw RunError(os.str());
-  }
   if (energy) Teuchos::reduceAll<int, double>(*topo.comm(), Teuchos::REDUCE_SUM, localEnergy, Teuchos::ptr(energy));
   if (W && massCoeff != 0.0) {
     for (size_t i = 0; i < pointMass_.size(); ++i) {
@@ -446,6 +448,7 @@ void MechanicsModelEvaluator::assembleCells(const Vector& qAll, Vector* fint, do
       sumIntoRow(W->getLocalMatrixHost(), *W->getColMap(), split_->splitLid(lid), 1, &g, &v);
     }
   }
+  return failure;
 }
 
 void MechanicsModelEvaluator::commitState() {
@@ -521,28 +524,29 @@ void MechanicsModelEvaluator::assembleExternal(double t, double lambda, Vector& 
   for (const auto& [lid, c] : loads_) f(lid, 0) += lambda * c->function->value(t);
 }
 
-long long MechanicsModelEvaluator::firstNonFinite(const Vector& v) {
-  auto a = v.getLocalViewHost(Tpetra::Access::ReadOnly);
-  for (size_t i = 0; i < a.extent(0); ++i)
-    if (!std::isfinite(a(i, 0))) return v.getMap()->getGlobalElement(static_cast<LO>(i));
-  return std::numeric_limits<long long>::max();
+std::string MechanicsModelEvaluator::nonFiniteMessage(const char* what, LO freeLid, double t) const {
+  const GO allDof = topology_->ownedDofMap()->getGlobalElement(split_->freeToAll()[static_cast<size_t>(freeLid)]);
+  std::ostringstream os;
+  os << moduleName_ << ": non-finite " << what << " at dof " << componentName(static_cast<int>(allDof % kDofsPerPoint))
+     << " of " << kernel_->pointWord() << " " << allDof / kDofsPerPoint << " (t = " << t << ")";
+  return os.str();
 }
 
-void MechanicsModelEvaluator::checkFinite(long long localBadAllDof, double t, const char* what) const {
-  long long firstBad = 0;
-  Teuchos::reduceAll<int, long long>(*topology_->comm(), Teuchos::REDUCE_MIN, localBadAllDof,
-                                     Teuchos::outArg(firstBad));
-  if (firstBad != std::numeric_limits<long long>::max()) {
-    std::ostringstream os;
-    os << moduleName_ << ": non-finite " << what << " at dof " << componentName(firstBad % kDofsPerPoint)
-       << " of " << kernel_->pointWord() << " " << firstBad / kDofsPerPoint << " (t = " << t << ")";
-    throw RunError(os.str());
-  }
+void MechanicsModelEvaluator::throwIfAnyFailed(const std::string& local, Failure kind) const {
+  const std::string first = agreeOnFailure(*topology_->comm(), local, static_cast<int>(kind));
+  if (first.empty()) return;
+  throw RunError(first);
+}
+
+std::string MechanicsModelEvaluator::cellFailure(const std::string& cellMessage, double t) const {
+  if (cellMessage.empty()) return cellMessage;
+  std::ostringstream os;
+  os << moduleName_ << " at t = " << t << ": " << cellMessage;
+  return os.str();
 }
 
 void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
                                             const MEB::OutArgs<double>& out) const {
-  const ChainTopology& topo = *topology_;
   const double t = in.get_t();
   const double lambda = nonnull(in.get_p(0)) ? Thyra::get_ele(*in.get_p(0), 0) : 1.0;
 
@@ -553,13 +557,14 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
                              moduleName_ << ": evalModel needs x");
   const RCP<const Vector> x = tpetraOf(*in.get_x());
 
-  // The state: free dofs from x, prescribed dofs lambda g(t); a non-finite one stops the run
-  // naming its dof before any physics sees it.
-  const long long badFree = firstNonFinite(*x);
-  checkFinite(badFree == std::numeric_limits<long long>::max() ? badFree : allDofOfFree(badFree), t,
-              "displacement");
+  // The state: free dofs from x, prescribed dofs lambda g(t), x checked in the same pass. A rank
+  // with a non-finite entry evaluates no cell (no physics sees it); every failure of this
+  // evaluation (that state, a cell, a non-finite residual, in this order of precedence) is agreed
+  // on in one reduction at the end, and the run stops naming the first one.
   Vector& qAll = *work_.q;
-  assembleAllDofs(x.get(), t, lambda, 0, qAll);
+  const LO badX = assembleAllDofs(x.get(), t, lambda, 0, qAll);
+  std::string failure = badX == FirstNonFinite::kNone ? std::string() : nonFiniteMessage("displacement", badX, t);
+  Failure kind = Failure::Displacement;
 
   const bool needForces = nonnull(fOut) || nonnull(g1);
   Vector& r = *work_.force;
@@ -570,10 +575,16 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
     // Values change in place on the fill-complete matrix (static graph, see sumIntoRow).
     Kokkos::deep_copy(W->getLocalMatrixHost().values, 0.0);
   }
-  if (needForces || nonnull(g0) || nonnull(W))
-    assembleInternal(qAll, needForces ? &r : nullptr, nonnull(g0) ? &potential : nullptr, W.get(),
-                     in.get_beta(), in.get_W_x_dot_dot_coeff(), t);
-
+  if (needForces || nonnull(g0) || nonnull(W)) {
+    const std::string cells = cellFailure(
+        assembleInternal(qAll, needForces ? &r : nullptr, nonnull(g0) ? &potential : nullptr, W.get(),
+                         in.get_beta(), in.get_W_x_dot_dot_coeff(), !failure.empty()),
+        t);
+    if (failure.empty() && !cells.empty()) {
+      failure = cells;
+      kind = Failure::Cell;
+    }
+  }
   if (needForces) {
     // r = M a + f_int - f_ext (seed eq. 2 / 20), accumulated in place in r.
     RCP<const Vector> xdd = nonnull(in.get_x_dot_dot()) ? tpetraOf(*in.get_x_dot_dot()) : Teuchos::null;
@@ -583,20 +594,15 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
       for (const auto& [lid, c] : loads_) rv(lid, 0) -= lambda * c->function->value(t);
     }
     if (nonnull(fOut)) {
-      const RCP<Vector> f = Extract::getTpetraVector(fOut);
-      split_->gatherFree(r, *f);
-      const long long bad = firstNonFinite(*f);
-      checkFinite(bad == std::numeric_limits<long long>::max() ? bad : allDofOfFree(bad), t, "residual");
-    }
-    if (nonnull(g1)) {
-      double local[kDofsPerPoint] = {0, 0, 0}, global[kDofsPerPoint];
-      auto rv = r.getLocalViewHost(Tpetra::Access::ReadOnly);
-      for (size_t i = 0; i < prescribedBy_.size(); ++i)
-        if (prescribedBy_[i]) local[i % kDofsPerPoint] += rv(i, 0);
-      Teuchos::reduceAll<int, double>(*topo.comm(), Teuchos::REDUCE_SUM, kDofsPerPoint, local, global);
-      for (int k = 0; k < kDofsPerPoint; ++k) Thyra::set_ele(k, global[k], g1.ptr());
+      const LO bad = split_->gatherFreeFindingNonFinite(r, *Extract::getTpetraVector(fOut));
+      if (failure.empty() && bad != FirstNonFinite::kNone) {
+        failure = nonFiniteMessage("residual", bad, t);
+        kind = Failure::Residual;
+      }
     }
   }
+  throwIfAnyFailed(failure, kind);
+  if (nonnull(g1)) writeReactions(r, *g1);
   if (nonnull(g0)) {
     Vector& vAll = *work_.q;  // the state is no longer needed
     Vector& mv = *work_.force;
@@ -606,6 +612,15 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
     Thyra::set_ele(0, 0.5 * vAll.dot(mv), g0.ptr());
     Thyra::set_ele(1, potential, g0.ptr());
   }
+}
+
+void MechanicsModelEvaluator::writeReactions(const Vector& r, Thyra::VectorBase<double>& g1) const {
+  double local[kDofsPerPoint] = {0, 0, 0}, global[kDofsPerPoint];
+  auto rv = r.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t i = 0; i < prescribedBy_.size(); ++i)
+    if (prescribedBy_[i]) local[i % kDofsPerPoint] += rv(i, 0);
+  Teuchos::reduceAll<int, double>(*topology_->comm(), Teuchos::REDUCE_SUM, kDofsPerPoint, local, global);
+  for (int k = 0; k < kDofsPerPoint; ++k) Thyra::set_ele(k, global[k], Teuchos::ptrFromRef(g1));
 }
 
 std::string MechanicsModelEvaluator::describeDof(GO allDofGid) const {
@@ -663,7 +678,10 @@ ChainFields MechanicsModelEvaluator::evaluateFields(const Thyra::VectorBase<doub
   assembleAllDofs(tpetraOf(x).get(), t, lambda, 0, *fields.q);
   assembleAllDofs(xDot ? tpetraOf(*xDot).get() : nullptr, t, lambda, 1, *fields.v);
   assembleAllDofs(xDotDot ? tpetraOf(*xDotDot).get() : nullptr, t, lambda, 2, *fields.a);
-  assembleInternal(*fields.q, fields.internal.get(), &fields.energies.potential, nullptr, 0.0, 0.0, t);
+  throwIfAnyFailed(
+      cellFailure(assembleInternal(*fields.q, fields.internal.get(), &fields.energies.potential, nullptr, 0.0, 0.0),
+                  t),
+      Failure::Cell);
   assembleExternal(t, lambda, *fields.external);
   applyMass(*fields.a, *fields.inertia);
   Vector mv(allMap);

@@ -5,6 +5,7 @@
 
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/dem/BondLawRegistry.hpp"
+#include "grainbridge/dem/BondSweep.hpp"
 
 namespace grainbridge::dem {
 
@@ -71,6 +72,15 @@ bool HertzMindlinBond::evaluate(double dn, double dt, double dw, Response& r) co
   r.hessian[8] = kb;
   return true;
 }
+
+bool HertzMindlinBond::evaluateGradient(double dn, double dt, double dw, double gradient[3]) const {
+  Response r;
+  if (!HertzMindlinBond::evaluate(dn, dt, dw, r)) return false;
+  for (int i = 0; i < 3; ++i) gradient[i] = r.gradient[i];
+  return true;
+}
+
+void HertzMindlinBond::sweep(BondSweep& sweep) const { sweep.run(*this); }
 
 void registerHertzMindlinBond(BondLawRegistry& registry) {
   registry.add(

@@ -4,6 +4,7 @@
 
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/dem/BondLawRegistry.hpp"
+#include "grainbridge/dem/BondSweep.hpp"
 
 namespace grainbridge::dem {
 
@@ -17,6 +18,8 @@ bool LinearBond::evaluate(double dn, double dt, double dw, Response& r) const {
   }
   return true;
 }
+
+void LinearBond::sweep(BondSweep& sweep) const { sweep.run(*this); }
 
 void registerLinearBond(BondLawRegistry& registry) {
   registry.add(

@@ -1,45 +1,47 @@
 #include "grainbridge/dem/ParticleChainKernel.hpp"
 
+#include <algorithm>
 #include <sstream>
+#include <typeinfo>
+#include <vector>
 
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/dem/BondKinematics.hpp"
+#include "grainbridge/dem/BondSweep.hpp"
 
 namespace grainbridge::dem {
 
+void throwSeparatedBond(const ParticleChain& chain, long long cell, double dn) {
+  std::ostringstream os;
+  os << "bond " << cell << " between particles " << cell << " and " << cell + 1
+     << " has separated (normal opening dn = " << dn << " m exceeds the glued overlap); "
+     << (chain.failure() ? "its strength was not reached first (Bond -> Tensile Strength)"
+                         : "bond failure is not modelled (Bond -> Breakable)");
+  throw RunError(os.str());
+}
+
 namespace {
 
-BondKinematics kinematicsOf(const ParticleChain& chain, long long cell) {
-  BondKinematics k{};
-  chain.leverArms(cell, k.la, k.lb);
-  return k;
-}
-
-/// Evaluates the bond law of \p cell at \p d (everything, or only the gradient when neither the
-/// energy nor the Hessian is wanted); RunError naming the bond for a separated Hertz bond.
-void evaluateLaw(const ParticleChain& chain, long long cell, const double d[3], bool full,
-                 BondLaw::Response& r) {
-  const BondLaw& law = chain.bond(cell);
-  const bool ok = full ? law.evaluate(d[0], d[1], d[2], r) : law.evaluateGradient(d[0], d[1], d[2], r.gradient);
-  if (!ok) {
-    std::ostringstream os;
-    os << "bond " << cell << " between particles " << cell << " and " << cell + 1
-       << " has separated (normal opening dn = " << d[0] << " m exceeds the glued overlap); "
-       << (chain.failure() ? "its strength was not reached first (Bond -> Tensile Strength)"
-                           : "bond failure is not modelled (Bond -> Breakable)");
-    throw RunError(os.str());
+/// Runs of consecutive bonds [first, end) whose laws have one dynamic type; shared: one object.
+std::vector<ParticleChainKernel::LawRun> lawRuns(const ParticleChain& chain) {
+  std::vector<ParticleChainKernel::LawRun> runs;
+  for (long long b = 0; b + 1 < chain.numParticles(); ++b) {
+    const BondLaw& law = chain.bond(b);
+    if (!runs.empty() && typeid(law) == typeid(chain.bond(runs.back().first))) {
+      runs.back().end = b + 1;
+      runs.back().shared = runs.back().shared && &law == &chain.bond(runs.back().first);
+      continue;
+    }
+    runs.push_back({b, b + 1, true});
   }
-}
-
-/// The cell's outputs from the bond response \p r: f = B^T g, K = B^T H B.
-void writeOutputs(const BondKinematics& kin, const BondLaw::Response& r, double* energy, double* gradient,
-                  double* hessian) {
-  if (energy) *energy = r.energy;
-  if (gradient) kin.forces(r.gradient, gradient);
-  if (hessian) kin.stiffness(r.hessian, hessian);
+  return runs;
 }
 
 }  // namespace
+
+ParticleChainKernel::ParticleChainKernel(std::shared_ptr<const ParticleChain> chain,
+                                         std::shared_ptr<const Striker> striker)
+    : chain_(std::move(chain)), striker_(std::move(striker)), runs_(lawRuns(*chain_)) {}
 
 void ParticleChainKernel::evaluateContact(const double* q, double* energy, double* gradient,
                                           double* hessian) const {
@@ -52,7 +54,7 @@ void ParticleChainKernel::evaluateContact(const double* q, double* energy, doubl
   r.energy = c.response.energy;
   r.gradient[0] = c.response.gradient[0];
   r.hessian[0] = c.response.hessian[0];
-  writeOutputs(BondKinematics{0.0, 0.0}, r, energy, gradient, hessian);
+  writeBondOutputs(BondKinematics{0.0, 0.0}, r, energy, gradient, hessian);
 }
 
 void ParticleChainKernel::evaluateCell(long long cell, const double* q, double* energy,
@@ -68,12 +70,33 @@ void ParticleChainKernel::evaluateCell(long long cell, const double* q, double* 
     evaluateCellWithHistory(cell, q, h0, trial, energy, gradient, hessian);
     return;
   }
-  const BondKinematics kin = kinematicsOf(*chain_, cell);
+  const BondKinematics kin = bondKinematics(*chain_, cell);
   double d[3];
   kin.displacements(q, d);
   BondLaw::Response r;
-  evaluateLaw(*chain_, cell, d, energy || hessian, r);
-  writeOutputs(kin, r, energy, gradient, hessian);
+  evaluateBondLaw(chain_->bond(cell), *chain_, cell, d, energy || hessian, r);
+  writeBondOutputs(kin, r, energy, gradient, hessian);
+}
+
+void ParticleChainKernel::internalForces(CellForceSweep& sweep) const {
+  // The bonds, run by run: one virtual call per run of one law type (BondLaw::sweep), which
+  // runs the bond loop compiled for that type. Then the striker's contact, the last cell.
+  const long long first = sweep.firstCell(), end = sweep.endCell();
+  const long long bondsEnd = std::min(end, chain_->numParticles() - 1);
+  for (const LawRun& run : runs_) {
+    const long long a = std::max(first, run.first), b = std::min(bondsEnd, run.end);
+    if (a >= b) continue;
+    BondSweep bonds(*chain_, sweep, a, b, run.shared);
+    chain_->bond(a).sweep(bonds);
+  }
+  if (end > std::max(first, bondsEnd))
+    sweep.cells(std::max(first, bondsEnd), end,
+                [this](long long, const double* q, const double* committed, double* trial, double* g) {
+                  if (trial)  // elastic, its history stays as committed
+                    for (int i = 0; i < kHistorySize; ++i) trial[i] = committed[i];
+                  evaluateContact(q, nullptr, g, nullptr);
+                });
+  sweep.finish();
 }
 
 std::vector<std::string> ParticleChainKernel::historyNames() const {
@@ -94,38 +117,12 @@ void ParticleChainKernel::initialHistory(long long cell, double* h) const {
 void ParticleChainKernel::evaluateCellWithHistory(long long cell, const double* q, const double* committed,
                                                   double* trial, double* energy, double* gradient,
                                                   double* hessian) const {
-  for (int i = 0; i < kHistorySize; ++i) trial[i] = committed[i];
   if (isContact(cell)) {  // elastic, no history of its own
+    for (int i = 0; i < kHistorySize; ++i) trial[i] = committed[i];
     evaluateContact(q, energy, gradient, hessian);
     return;
   }
-  const BondFailureModel& failure = *chain_->failure();
-  const BondKinematics kin = kinematicsOf(*chain_, cell);
-  double d[3];
-  kin.displacements(q, d);
-  const FrictionalContact& contact = failure.contact(cell);
-  FrictionalContact::Result c;
-  if (committed[kState] == kIntact) {
-    BondLaw::Response r;
-    evaluateLaw(*chain_, cell, d, energy || hessian, r);
-    const int mode = failure.failureMode(cell, r.gradient);
-    if (mode == kIntact) {
-      writeOutputs(kin, r, energy, gradient, hessian);
-      return;
-    }
-    // Breaks at this state: the bond's stored energy less the contact's (whose tangential spring
-    // starts unloaded, slip = dt) is released.
-    if (!(energy || hessian)) evaluateLaw(*chain_, cell, d, true, r);
-    trial[kState] = mode;
-    contact.evaluate(d[0], d[1], d[1], c);
-    trial[kSlip] = c.slip;
-    trial[kBreakEnergy] = r.energy - c.response.energy;
-  } else {
-    contact.evaluate(d[0], d[1], committed[kSlip], c);
-    trial[kSlip] = c.slip;
-    trial[kFrictionWork] = committed[kFrictionWork] + c.frictionWork;
-  }
-  writeOutputs(kin, c.response, energy, gradient, hessian);
+  breakableBondResponse(chain_->bond(cell), *chain_, cell, q, committed, trial, energy, gradient, hessian);
 }
 
 void ParticleChainKernel::pointMass(long long point, double* m) const {

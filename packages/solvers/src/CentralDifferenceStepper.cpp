@@ -7,9 +7,13 @@
 #include <sstream>
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Thyra_TpetraVector.hpp>
 #include <Thyra_VectorStdOps.hpp>
+#include <Tpetra_Vector.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/FirstNonFinite.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/solvers/CriticalTimeStep.hpp"
 #include "grainbridge/solvers/MassMatrixInverse.hpp"
@@ -19,6 +23,15 @@
 namespace grainbridge::solvers {
 
 namespace {
+
+using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>;
+using TpetraThyraVector = Thyra::TpetraVector<double, LO, GO, Node>;
+
+/// The Tpetra vector behind \p v, or null if \p v is not a Thyra wrapper of one.
+Teuchos::RCP<Vector> tpetraBehind(const Teuchos::RCP<Thyra::VectorBase<double>>& v) {
+  if (Teuchos::rcp_dynamic_cast<TpetraThyraVector>(v).is_null()) return Teuchos::null;
+  return Extract::getTpetraVector(v);
+}
 
 using StepMethodValidator = Teuchos::StringToIntegralParameterEntryValidator<CriticalStepMethod>;
 
@@ -51,6 +64,15 @@ Teuchos::RCP<const Teuchos::ParameterList> validParameters() {
 /// (Hughes 1987, sec. 9.1). A diagonal M is inverted entry by entry; any other (a consistent FE
 /// mass, the coupled B^T M B with ghosts inside elements) is factored once and solved every step.
 /// Stable for dt <= dt_crit = 2 / omega_max (CriticalTimeStep).
+///
+/// *Fused step.* With a diagonal M and Tpetra vectors (every module of grainbridge), a step is two
+/// passes over the local entries around the evaluation instead of five Thyra operations:
+/// kick-drift v += dt/2 a, x += dt v in one, and a = -M^-1 r, v += dt/2 a in the other, which also
+/// finds the first non-finite entry of x' and x'' (RateCheck: the solver agrees on it in one
+/// reduction, no scan of its own). The evaluation is made with x'' unset, which the model reads as
+/// zero (every model of grainbridge does), so that it adds no inertia. The arithmetic is that of
+/// the Thyra path operation by operation, so both give the same states (to the sign of a zero).
+/// Anything else (a factored mass, vectors of another kind) takes the Thyra path.
 class CentralDifferenceStepper : public Stepper {
  public:
   explicit CentralDifferenceStepper(const Teuchos::ParameterList& p)
@@ -82,6 +104,10 @@ class CentralDifferenceStepper : public Stepper {
     zero_ = Thyra::createMember(model_->get_x_space());
     Thyra::assign(zero_.ptr(), 0.0);
     in_.set_x_dot_dot(zero_);
+    fused_ = massInverse_->isDiagonal() && nonnull(tpetraBehind(state.x)) && nonnull(tpetraBehind(state.v)) &&
+             nonnull(tpetraBehind(state.a)) && nonnull(tpetraBehind(r_)) &&
+             nonnull(Teuchos::rcp_dynamic_cast<const TpetraThyraVector>(massInverse_->inverseDiagonal()));
+    if (fused_) in_.set_x_dot_dot(Teuchos::null);
     // a_0 = -M^-1 f(x_0)
     model_->evalModel(in_, out_);
     accelerationFromResidual(*state.a);
@@ -114,6 +140,7 @@ class CentralDifferenceStepper : public Stepper {
   }
 
   StepResult takeStep(SolutionState& state, double dt, double tNext) override {
+    if (fused_) return fusedStep(state, dt, tNext);
     Thyra::Vp_StV(state.v.ptr(), 0.5 * dt, *state.a);
     Thyra::Vp_StV(state.x.ptr(), dt, *state.v);
     in_.set_x(state.x);
@@ -132,6 +159,53 @@ class CentralDifferenceStepper : public Stepper {
     Thyra::scale(-1.0, Teuchos::ptrFromRef(a));
   }
 
+  /// The fused step (see the class): two passes over the local entries, the rates checked in the
+  /// second.
+  StepResult fusedStep(SolutionState& state, double dt, double tNext) {
+    const double h = 0.5 * dt;
+    {
+      auto x = tpetraBehind(state.x)->getLocalViewHost(Tpetra::Access::ReadWrite);
+      auto v = tpetraBehind(state.v)->getLocalViewHost(Tpetra::Access::ReadWrite);
+      auto a = tpetraBehind(state.a)->getLocalViewHost(Tpetra::Access::ReadOnly);
+      const std::size_t n = x.extent(0);
+      double* xp = x.data();
+      double* vp = v.data();
+      const double* ap = a.data();
+      for (std::size_t i = 0; i < n; ++i) {
+        vp[i] += h * ap[i];
+        xp[i] += dt * vp[i];
+      }
+    }
+    in_.set_x(state.x);
+    in_.set_x_dot(state.v);
+    in_.set_t(tNext);
+    model_->evalModel(in_, out_);
+    StepResult result;
+    result.rates.made = true;
+    FirstNonFinite badV, badA;
+    {
+      const auto minv = Extract::getConstTpetraVector(massInverse_->inverseDiagonal())->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto r = Extract::getConstTpetraVector(r_.getConst())->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto v = tpetraBehind(state.v)->getLocalViewHost(Tpetra::Access::ReadWrite);
+      auto a = tpetraBehind(state.a)->getLocalViewHost(Tpetra::Access::OverwriteAll);
+      const std::size_t n = v.extent(0);
+      const double* mp = minv.data();
+      const double* rp = r.data();
+      double* vp = v.data();
+      double* ap = a.data();
+      for (std::size_t i = 0; i < n; ++i) {
+        const double ai = -(mp[i] * rp[i]);
+        ap[i] = ai;
+        vp[i] += h * ai;
+        badA.check(ai, static_cast<LO>(i));
+        badV.check(vp[i], static_cast<LO>(i));
+      }
+    }
+    result.rates.velocity = badV.index();
+    result.rates.acceleration = badA.index();
+    return result;
+  }
+
   double fraction_;
   CriticalStepMethod method_;
   bool check_, allowUnstable_;
@@ -143,6 +217,7 @@ class CentralDifferenceStepper : public Stepper {
   std::unique_ptr<MassMatrixInverse> massInverse_;
   CriticalStepEstimate crit_;
   bool estimated_ = false;
+  bool fused_ = false;  ///< diagonal mass, Tpetra vectors: the fused step
 };
 
 }  // namespace

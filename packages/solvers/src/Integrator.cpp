@@ -14,6 +14,11 @@ namespace grainbridge::solvers {
 Integrator::Integrator(std::unique_ptr<Stepper> stepper, TimeStepControl control, Observe observe)
     : stepper_(std::move(stepper)), control_(std::move(control)), observe_(std::move(observe)) {}
 
+Integrator::Integrator(std::unique_ptr<Stepper> stepper, TimeStepControl control,
+                       std::function<void(const SolutionState&)> observe)
+    : Integrator(std::move(stepper), std::move(control),
+                 [observe = std::move(observe)](const SolutionState& s, const RateCheck&) { observe(s); }) {}
+
 void Integrator::integrate(const StepperContext& context, SolutionState& state, SolverStatistics& stats) {
   StepperContext current = context;  // its model changes with the layout
   layoutChanges_ = 0;
@@ -39,7 +44,7 @@ void Integrator::integrate(const StepperContext& context, SolutionState& state, 
     first = resumeFrom(*resume_, dt, n, state, stats) + 1;
     resume_.reset();
   } else {
-    observe_(state);
+    observe_(state, RateCheck{});
   }
 
   for (long long k = first; k <= n; ++k) {
@@ -49,7 +54,7 @@ void Integrator::integrate(const StepperContext& context, SolutionState& state, 
     stats.steps = k;
     stats.finalTime = state.t;
     stats.maxNewtonIterations = std::max(stats.maxNewtonIterations, stats.newtonIterations - newtonBefore);
-    observe_(state);
+    observe_(state, lastCheck_);
     if (changeLayout_ && k < n) changeTo(changeLayout_(state), current, state, dt);
   }
 }
@@ -109,6 +114,8 @@ void Integrator::advance(SolutionState& state, double dt, double tNext, int dept
   SolutionState start;
   if (mayRetry) start = state.clone();
   const StepResult result = stepper_->takeStep(state, dt, tNext);
+  // The last step taken ends on the state observed next (a retried step: its last half).
+  lastCheck_ = result.rates;
   stats.newtonIterations += result.newtonIterations;
   stats.partitionedIterations += result.partitionedIterations;
   stats.maxPartitionedIterations = std::max<long long>(stats.maxPartitionedIterations, result.partitionedIterations);

@@ -70,9 +70,9 @@ void PiroStyleSolver::returnFinalState(const MEB::OutArgs<double>& out,
 }
 
 void PiroStyleSolver::observe(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
-                              const Thyra::VectorBase<double>& a, double t) const {
+                              const Thyra::VectorBase<double>& a, double t, const RateCheck* check) const {
   try {
-    checkedObserve(x, v, a, t);
+    checkedObserve(x, v, a, t, check);
   } catch (...) {
     // The step whose state cannot be observed is not complete: the last good one is the previous.
     if (stats_.steps > 0) --stats_.steps;
@@ -90,29 +90,37 @@ void PiroStyleSolver::observe(const Thyra::VectorBase<double>& x, const Thyra::V
   }
 }
 
+namespace {
+/// Local index of the first non-finite entry of \p v, or -1.
+int firstNonFinite(const Vector& v) {
+  auto view = v.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t i = 0; i < view.extent(0); ++i)
+    if (!std::isfinite(view(i, 0))) return static_cast<int>(i);
+  return -1;
+}
+}  // namespace
+
 void PiroStyleSolver::checkedObserve(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
-                                     const Thyra::VectorBase<double>& a, double t) const {
+                                     const Thyra::VectorBase<double>& a, double t, const RateCheck* check) const {
   // No non-finite state reaches an observer (so none is written): the model checks the
-  // displacements it is evaluated at; the rates are checked here.
-  const std::pair<const char*, const Thyra::VectorBase<double>*> rates[] = {{"velocity", &v},
-                                                                           {"acceleration", &a}};
-  for (const auto& [name, vec] : rates) {
-    const auto tv = Extract::getConstTpetraVector(Teuchos::rcpFromRef(*vec));
-    auto view = tv->getLocalViewHost(Tpetra::Access::ReadOnly);
-    long long bad = std::numeric_limits<long long>::max();
-    for (size_t i = 0; i < view.extent(0) && bad == std::numeric_limits<long long>::max(); ++i)
-      if (!std::isfinite(view(i, 0))) bad = tv->getMap()->getGlobalElement(static_cast<LO>(i));
-    long long first = bad;
-    Teuchos::reduceAll<int, long long>(*tv->getMap()->getComm(), Teuchos::REDUCE_MIN, bad,
-                                       Teuchos::outArg(first));
-    if (first != std::numeric_limits<long long>::max()) {
-      std::ostringstream os;
-      const std::string where = describeUnknown(*tv->getMap()->getComm(),
-                                                dynamic_cast<const UnknownDescription*>(model_.get()), first,
-                                                bad == first);
-      os << stats_.origin << ": non-finite " << name << " at " << where << " (t = " << t << ")";
-      throw RunError(os.str());
-    }
+  // displacements it is evaluated at; the rates are checked here, from the stepper's scan when it
+  // made one in its own pass, and agreed on in one reduction: [first bad velocity, first bad
+  // acceleration] global ids, the minimum over the ranks of each.
+  const auto tv = Extract::getConstTpetraVector(Teuchos::rcpFromRef(v));
+  const auto ta = Extract::getConstTpetraVector(Teuchos::rcpFromRef(a));
+  const int localBad[2] = {check ? check->velocity : firstNonFinite(*tv), check ? check->acceleration : firstNonFinite(*ta)};
+  const Map& map = *tv->getMap();
+  const long long none = std::numeric_limits<long long>::max();
+  long long bad[2], first[2];
+  for (int k = 0; k < 2; ++k) bad[k] = localBad[k] < 0 ? none : static_cast<long long>(map.getGlobalElement(localBad[k]));
+  Teuchos::reduceAll<int, long long>(*map.getComm(), Teuchos::REDUCE_MIN, 2, bad, first);
+  const int k = first[0] != none ? 0 : first[1] != none ? 1 : -1;
+  if (k >= 0) {
+    std::ostringstream os;
+    const std::string where = describeUnknown(*map.getComm(), dynamic_cast<const UnknownDescription*>(model_.get()),
+                                              first[k], bad[k] == first[k]);
+    os << stats_.origin << ": non-finite " << (k == 0 ? "velocity" : "acceleration") << " at " << where << " (t = " << t << ")";
+    throw RunError(os.str());
   }
   if (nonnull(observer_)) observer_->observeSolution(x, v, a, t);
 }

@@ -40,8 +40,8 @@ TransientSolver::TransientSolver(const std::string& solverType, Teuchos::Paramet
   context_.newton = newtonParams;
   context_.name = solverType;
   context_.partitioned = std::move(partitioned);
-  integrator_ = std::make_unique<Integrator>(std::move(stepper), std::move(control), [this](const SolutionState& s) {
-    observe(*s.x, *s.v, *s.a, s.t);
+  integrator_ = std::make_unique<Integrator>(std::move(stepper), std::move(control), [this](const SolutionState& s, const RateCheck& check) {
+    observe(*s.x, *s.v, *s.a, s.t, check.made ? &check : nullptr);
   });
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "grainbridge/core/CellForceSweep.hpp"
 #include "grainbridge/core/Types.hpp"
 
 namespace grainbridge {
@@ -46,6 +47,15 @@ class CellKernel {
   /// (initialHistory()), the trial history discarded; the assembler does not call it then.
   virtual void evaluateCell(long long cell, const double* q, double* energy, double* gradient,
                             double* hessian) const = 0;
+
+  /// \brief The internal forces of the owned points of \p sweep, cells [sweep.firstCell(),
+  /// sweep.endCell()) in one pass (the residual-only path of explicit dynamics: no energy, no
+  /// Hessian), with the trial history of those cells written as evaluateCellWithHistory() would.
+  /// A RunError of a cell (named as evaluateCell() names it) stops the sweep there.
+  /// The default calls evaluateCell() / evaluateCellWithHistory() per cell (one virtual call per
+  /// cell); a kernel whose cells follow a law known once per range of cells (the DE chain's bond
+  /// law) overrides it with a loop in which the law is inlined.
+  virtual void internalForces(CellForceSweep& sweep) const;
 
   /// \name History variables (default: none)
   //@{

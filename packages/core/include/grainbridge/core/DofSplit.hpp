@@ -49,6 +49,9 @@ class DofSplit {
   void scatter(const Vector& free, const Vector& prescribed, Vector& all) const;
   /// free = all restricted to free dofs.
   void gatherFree(const Vector& all, Vector& free) const;
+  /// gatherFree, and the local free index of the first non-finite entry of free (or
+  /// FirstNonFinite::kNone), found in the same pass.
+  LO gatherFreeFindingNonFinite(const Vector& all, Vector& free) const;
   /// prescribed = all restricted to prescribed dofs.
   void gatherPrescribed(const Vector& all, Vector& prescribed) const;
 

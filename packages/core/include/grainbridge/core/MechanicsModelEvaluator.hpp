@@ -165,29 +165,43 @@ class MechanicsModelEvaluator : public PhysicsModule {
   void evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<double>& inArgs,
                      const Thyra::ModelEvaluatorBase::OutArgs<double>& outArgs) const override;
 
-  /// all = [free; lambda g^(derivative)(t)] on the owned all-dof map.
-  void assembleAllDofs(const Vector* free, double t, double lambda, int derivative,
-                       Vector& all) const;
+  /// all = [free; lambda g^(derivative)(t)] on the owned all-dof map; returns the local index of
+  /// the first non-finite entry of \p free (FirstNonFinite::kNone if none), found in the copy.
+  LO assembleAllDofs(const Vector* free, double t, double lambda, int derivative, Vector& all) const;
   /// f_int on owned dofs (and the energy of owned cells); optionally adds beta*K + coeff*M
-  /// into the free-dof matrix W.
-  void assembleInternal(const Vector& qAll, Vector* fint, double* energy, CrsMatrix* W,
-                        double beta, double massCoeff, double t) const;
+  /// into the free-dof matrix W. Returns this rank's cell failure (a RunError's text, empty if
+  /// none); the caller agrees on it over the ranks (throwIfAnyFailed), so that an evaluation
+  /// makes one reduction for all its checks. With \p skipCells (this rank's state is not finite)
+  /// no cell is evaluated, but the collective parts (import, energy sum) still take place.
+  std::string assembleInternal(const Vector& qAll, Vector* fint, double* energy, CrsMatrix* W,
+                               double beta, double massCoeff, bool skipCells = false) const;
+  /// The residual-only assembly: CellKernel::internalForces over this rank's cells.
+  std::string sweepInternalForces(const Vector& qAll, Vector& fint, bool skipCells) const;
   /// assembleInternal with (kHistory) or without the cell history: the test of whether the kernel
   /// has history is made once per assembly, not once per cell.
   template <bool kHistory>
-  void assembleCells(const Vector& qAll, Vector* fint, double* energy, CrsMatrix* W, double beta,
-                     double massCoeff, double t) const;
+  std::string assembleCells(const Vector& qAll, Vector* fint, double* energy, CrsMatrix* W, double beta,
+                            double massCoeff, bool skipCells) const;
   /// Sums the dissipation variables and counts the failed cells of the trial history over the
   /// owned cells of all ranks (nothing without history).
   void addHistoryTotals(ChainEnergies& energies) const;
   /// inertia = M a on owned dofs.
   void applyMass(const Vector& aAll, Vector& inertia) const;
   void assembleExternal(double t, double lambda, Vector& fext) const;
-  /// Global id of the first non-finite entry of \p v on this rank, or LLONG_MAX.
-  static long long firstNonFinite(const Vector& v);
-  /// Stops the run (RunError on every rank, naming the dof) if any rank found a non-finite
-  /// entry; \p localBadAllDof is this rank's first bad all-dof global id or LLONG_MAX.
-  void checkFinite(long long localBadAllDof, double t, const char* what) const;
+  /// What can stop an evaluation, in order of precedence (a non-finite state first: the cell
+  /// failures and residual it causes are consequences).
+  enum class Failure : int { Displacement = 0, Cell = 1, Residual = 2 };
+  /// "<module>: non-finite <what> at dof <component> of <point> <index> (t = <t>)" for the owned
+  /// free dof of local index \p freeLid.
+  std::string nonFiniteMessage(const char* what, LO freeLid, double t) const;
+  /// "<module> at t = <t>: <cellMessage>", or empty for an empty \p cellMessage.
+  std::string cellFailure(const std::string& cellMessage, double t) const;
+  /// Stops the run (RunError on every rank) if any rank failed: the failure of \p kind highest in
+  /// precedence, of the lowest rank among those (its first bad dof is the chain's first). One
+  /// integer reduction when nothing failed.
+  void throwIfAnyFailed(const std::string& localFailure, Failure kind) const;
+  /// g1 = the reactions, summed over the prescribed dofs of all ranks, from the all-dof residual.
+  void writeReactions(const Vector& r, Thyra::VectorBase<double>& g1) const;
   /// All-dof global id of a locally owned free dof.
   GO allDofOfFree(GO freeGid) const;
   /// r += M a with a = [x''; lambda g''(t)].

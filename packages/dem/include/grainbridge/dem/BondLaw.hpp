@@ -6,6 +6,8 @@
 
 namespace grainbridge::dem {
 
+class BondSweep;
+
 /// \brief Stored energy of one bond as a function of its relative displacements.
 ///
 /// The relative kinematics of particles alpha (left) and beta (right) are
@@ -43,6 +45,12 @@ class BondLaw {
   /// Is \p other the same law with the same constants (so that bonds may share one object)?
   virtual bool sameConstants(const BondLaw& other) const = 0;
   virtual std::string name() const = 0;
+  /// Evaluates a run of bonds whose laws all have this law's dynamic type (explicit dynamics'
+  /// residual, ParticleChainKernel::internalForces): one virtual call per run. The default runs
+  /// the generic loop (one virtual call per bond); a law makes it a loop compiled for its type,
+  /// with its evaluation inlined, by overriding it in its own file as `sweep.run(*this);`
+  /// (LinearBond, HertzMindlinBond).
+  virtual void sweep(BondSweep& sweep) const;
 };
 
 }  // namespace grainbridge::dem

@@ -33,6 +33,10 @@ class HertzMindlinBond final : public BondLaw {
   static double effectiveRadius(double Ra, double Rb) { return Ra * Rb / (Ra + Rb); }
 
   bool evaluate(double dn, double dt, double dw, Response& r) const override;
+  /// The gradient of evaluate(), computed by it (the same numbers), called directly.
+  bool evaluateGradient(double dn, double dt, double dw, double gradient[3]) const override;
+  /// The bond loop compiled for HertzMindlinBond (evaluate() inlined).
+  void sweep(BondSweep& sweep) const override;
   void referenceStiffness(double k[3]) const override;
   std::string name() const override { return "Hertz-Mindlin"; }
   bool sameConstants(const BondLaw& other) const override {

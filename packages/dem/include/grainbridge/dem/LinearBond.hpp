@@ -26,6 +26,8 @@ class LinearBond final : public BondLaw {
     for (int i = 0; i < 3; ++i) k[i] = k_[i];
   }
   std::string name() const override { return "Linear"; }
+  /// The bond loop compiled for LinearBond (its springs inlined).
+  void sweep(BondSweep& sweep) const override;
   double sectionRadius() const override { return sectionRadius_; }
   bool sameConstants(const BondLaw& other) const override {
     const auto* o = dynamic_cast<const LinearBond*>(&other);

@@ -3,6 +3,7 @@
 /// \brief The DE chain's physics for the assembler: bond energies through the bond kinematics.
 
 #include <memory>
+#include <vector>
 
 #include "grainbridge/core/CellKernel.hpp"
 #include "grainbridge/dem/ParticleChain.hpp"
@@ -31,8 +32,7 @@ namespace grainbridge::dem {
 class ParticleChainKernel final : public CellKernel {
  public:
   explicit ParticleChainKernel(std::shared_ptr<const ParticleChain> chain,
-                               std::shared_ptr<const Striker> striker = nullptr)
-      : chain_(std::move(chain)), striker_(std::move(striker)) {}
+                               std::shared_ptr<const Striker> striker = nullptr);
 
   std::string pointWord() const override { return "particle"; }
   std::string cellWord() const override { return "bond"; }
@@ -41,7 +41,17 @@ class ParticleChainKernel final : public CellKernel {
   }
   void evaluateCell(long long cell, const double* q, double* energy, double* gradient,
                     double* hessian) const override;
+  /// The residual of explicit dynamics: the bonds run by run of one law type, each run by the
+  /// loop its law compiles for its type (BondLaw::sweep, BondSweep: no virtual call per bond),
+  /// then the striker's contact; the same numbers as evaluateCell() / evaluateCellWithHistory().
+  void internalForces(CellForceSweep& sweep) const override;
   void pointMass(long long point, double* m) const override;
+  /// Consecutive bonds [first, end) whose laws have one dynamic type (found once per chain);
+  /// \p shared: they are one law object.
+  struct LawRun {
+    long long first, end;
+    bool shared;
+  };
   const ParticleChain& chain() const { return *chain_; }
   /// The striker, null if the scene has none.
   const Striker* striker() const { return striker_.get(); }
@@ -73,6 +83,7 @@ class ParticleChainKernel final : public CellKernel {
 
   std::shared_ptr<const ParticleChain> chain_;
   std::shared_ptr<const Striker> striker_;
+  std::vector<LawRun> runs_;
 };
 
 }  // namespace grainbridge::dem

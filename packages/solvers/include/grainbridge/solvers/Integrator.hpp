@@ -36,12 +36,17 @@ struct LayoutChange {
 /// solver around the integrator decides what an observation is (PiroStyleSolver::observe).
 class Integrator {
  public:
-  using Observe = std::function<void(const SolutionState&)>;
+  /// Observes a state; the RateCheck is the stepper's check of its rates (made = false at the
+  /// initial state, after a resume or a retried step).
+  using Observe = std::function<void(const SolutionState&, const RateCheck&)>;
   /// Called after every accepted (and observed) step; returns a LayoutChange to continue on
   /// another model, nothing to go on as before.
   using ChangeLayout = std::function<std::optional<LayoutChange>(const SolutionState&)>;
 
   Integrator(std::unique_ptr<Stepper> stepper, TimeStepControl control, Observe observe);
+  /// An observer that needs no rates check (tests, tools).
+  Integrator(std::unique_ptr<Stepper> stepper, TimeStepControl control,
+             std::function<void(const SolutionState&)> observe);
 
   /// Integrates from \p state (x_0, x'_0 set; x''_0 is computed) to Final Time; \p state ends
   /// at the final step. RunError if a step fails after its retries.
@@ -77,6 +82,7 @@ class Integrator {
   std::unique_ptr<Stepper> stepper_;
   TimeStepControl control_;
   Observe observe_;
+  RateCheck lastCheck_;  ///< the rates check of the last step taken
   ChangeLayout changeLayout_;
   int layoutChanges_ = 0;
   std::optional<ResumePoint> resume_;

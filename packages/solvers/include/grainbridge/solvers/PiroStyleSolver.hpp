@@ -8,6 +8,7 @@
 
 #include "grainbridge/solvers/SolverStatistics.hpp"
 #include "grainbridge/solvers/StepCheckpoint.hpp"
+#include "grainbridge/solvers/Stepper.hpp"
 
 namespace grainbridge::solvers {
 
@@ -52,11 +53,13 @@ class PiroStyleSolver : public Thyra::ResponseOnlyModelEvaluatorBase<double> {
   void returnFinalState(const Thyra::ModelEvaluatorBase::OutArgs<double>& out,
                         const Thyra::VectorBase<double>& x) const;
   /// Passes a state to the observer after checking that x' and x'' are finite (RunError naming
-  /// the first non-finite free dof otherwise); a state that fails, here or in the observer,
+  /// the first non-finite free dof otherwise: of x' if any, else of x''; one reduction for both),
+  /// with the scan of \p check when the stepper made it in its own pass, else with a scan of
+  /// both vectors; a state that fails, here or in the observer,
   /// takes its step back out of statistics().steps. Then, collectively, Interrupted if any rank
   /// received SIGINT / SIGTERM (StopRequest): the run stops after this step on every rank.
   void observe(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
-               const Thyra::VectorBase<double>& a, double t) const;
+               const Thyra::VectorBase<double>& a, double t, const RateCheck* check = nullptr) const;
   /// Records a converged Newton solve of step \p step at time \p t in the statistics.
   void recordNewtonStep(long long step, double t, const class NewtonLog& log) const;
 
@@ -67,7 +70,7 @@ class PiroStyleSolver : public Thyra::ResponseOnlyModelEvaluatorBase<double> {
 
  private:
   void checkedObserve(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
-                      const Thyra::VectorBase<double>& a, double t) const;
+                      const Thyra::VectorBase<double>& a, double t, const RateCheck* check) const;
 
  private:
   Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override;

@@ -37,6 +37,16 @@ struct StepperContext {
   std::shared_ptr<const Teuchos::ParameterList> partitioned;
 };
 
+/// \brief A stepper's own check that the rates x' and x'' it computed are finite, made in the
+/// pass that computed them (the fused explicit step): the solver then makes no scan of its own,
+/// only the reduction that agrees on the first bad dof (PiroStyleSolver::observe).
+struct RateCheck {
+  bool made = false;  ///< false: the solver scans x' and x'' itself
+  /// Local index (in the free map) of the first non-finite entry of x' and of x'' on this rank,
+  /// or -1 (FirstNonFinite::kNone).
+  int velocity = -1, acceleration = -1;
+};
+
 /// \brief The outcome of one step.
 struct StepResult {
   bool converged = true;              ///< false: the integrator restores the state and retries
@@ -45,6 +55,7 @@ struct StepResult {
   int partitionedIterations = 0;      ///< outer iterations of a partitioned step solve
   std::string failure;                ///< why a step did not converge, when the stepper knows more
   std::string diagnosis;              ///< a failed Newton step: round-off or the solver as the limit
+  RateCheck rates;                    ///< the stepper's check of the new x', x'' (if it made one)
 };
 
 /// \brief A one-step method for the second-order model of a StepperContext.
