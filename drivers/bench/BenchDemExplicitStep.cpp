@@ -59,6 +59,18 @@ using namespace grainbridge::bench;
 constexpr int kCheckSteps = 10;
 constexpr double kCheckTolerance = 1.0e-12;
 
+/// Sets the free dofs of \p v to initialVelocity().
+void setInitialVelocity(const ParticleChainModel& model, long long n, ThyraVector& v) {
+  const auto& split = model.dofSplit();
+  auto vt = Extract::getTpetraVector(Teuchos::rcpFromRef(v));
+  auto view = vt->getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (long long p = 0; p < n; ++p)
+    for (int k = 0; k < grainbridge::kDofsPerPoint; ++k) {
+      const LO lid = model.topology().ownedDof(p, k);
+      if (!split.isPrescribed(lid)) view(split.splitLid(lid), 0) = initialVelocity(p, k);
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Path 1: through the Thyra::ModelEvaluator
 
@@ -85,18 +97,6 @@ struct ModelEvaluatorPath {
 
   void step() { stepper->step(); }
 };
-
-/// Sets the free dofs of \p v to initialVelocity().
-void setInitialVelocity(const ParticleChainModel& model, long long n, ThyraVector& v) {
-  const auto& split = model.dofSplit();
-  auto vt = Extract::getTpetraVector(Teuchos::rcpFromRef(v));
-  auto view = vt->getLocalViewHost(Tpetra::Access::OverwriteAll);
-  for (long long p = 0; p < n; ++p)
-    for (int k = 0; k < grainbridge::kDofsPerPoint; ++k) {
-      const LO lid = model.topology().ownedDof(p, k);
-      if (!split.isPrescribed(lid)) view(split.splitLid(lid), 0) = initialVelocity(p, k);
-    }
-}
 
 // ---------------------------------------------------------------------------------------------
 // Path 1b: the same model stepped by the registered Central Difference stepper

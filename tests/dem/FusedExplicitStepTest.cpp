@@ -257,9 +257,10 @@ TEST(FusedExplicitStep, EqualsTheGenericThyraStepForEveryBondLaw) {
     // The two paths make the same operations in the same order; 1e-14 leaves room for a compiler
     // that contracts a multiply-add differently in the inlined and the virtual law.
     EXPECT_LE(worst, 1e-14);
-    const std::vector<double> h = history(*fused);
     const ChainFields f = fused->evaluateFields(*fast.state.x, fast.state.v.get(), fast.state.a.get(), fast.state.t);
-    if (sc.breaks) EXPECT_GT(f.energies.failedCells, 0) << "the chain must break for the comparison to cover it";
+    if (sc.breaks) {
+      EXPECT_GT(f.energies.failedCells, 0) << "the chain must break for the comparison to cover it";
+    }
     if (sc.slides) {
       ASSERT_FALSE(f.energies.dissipated.empty());
       EXPECT_GT(f.energies.dissipated[0], 0.0) << "the contacts must slide (friction work) for the comparison to cover it";

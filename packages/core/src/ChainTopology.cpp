@@ -45,6 +45,15 @@ ChainTopology::ChainTopology(long long numPoints, const RCP<const Comm>& comm)
   ownedDofMap_ = dofMapOfPoints(firstOwned_, numOwned_, comm);
   overlapDofMap_ = dofMapOfPoints(firstOverlap_, numOverlap_, comm);
   importer_ = rcp(new Import(ownedDofMap_, overlapDofMap_));
+  {
+    std::vector<GO> ghosts;
+    for (long long p = firstOverlap_; p < firstOverlap_ + numOverlap_; ++p)
+      if (!ownsPoint(p))
+        for (int k = 0; k < kDofsPerPoint; ++k) ghosts.push_back(static_cast<GO>(p * kDofsPerPoint + k));
+    const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+    ghostDofMap_ = rcp(new Map(invalid, Teuchos::ArrayView<const GO>(ghosts.data(), ghosts.size()), 0, comm));
+    ghostImporter_ = rcp(new Import(ownedDofMap_, ghostDofMap_));
+  }
   rootDofMap_ = dofMapOfPoints(0, comm->getRank() == 0 ? numPoints : 0, comm);
   rootImporter_ = rcp(new Import(ownedDofMap_, rootDofMap_));
 }

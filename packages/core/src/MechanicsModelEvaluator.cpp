@@ -130,6 +130,11 @@ MechanicsModelEvaluator::MechanicsModelEvaluator(const RCP<const ChainTopology>&
   work_.q = rcp(new Vector(topo.ownedDofMap()));
   work_.force = rcp(new Vector(topo.ownedDofMap()));
   work_.overlap = rcp(new Vector(topo.overlapDofMap()));
+  work_.overlapOwned = work_.overlap->offsetViewNonConst(topo.ownedDofMap(), topo.ownedOffsetInOverlap());
+  work_.ghosts = rcp(new Vector(topo.ghostDofMap()));
+  for (size_t i = 0; i < topo.ghostDofMap()->getNodeNumElements(); ++i)
+    work_.ghostToOverlap.push_back(
+        topo.overlapDofMap()->getLocalElement(topo.ghostDofMap()->getGlobalElement(static_cast<LO>(i))));
   for (auto* c : prescribedBy_) hasPrescribedDofs_ = hasPrescribedDofs_ || c != nullptr;
 
   pointMass_.assign(static_cast<size_t>(nOwned), 0.0);
@@ -344,10 +349,17 @@ std::string MechanicsModelEvaluator::sweepInternalForces(const Vector& qAll, Vec
   // once, in one pass over its cells, with its cell law chosen once per range of cells
   // (CellKernel::internalForces). The two points of a cell are adjacent in the overlap map, so
   // the cells' states are one contiguous array.
+  // Only the ghosts come from the neighbours: the owned values are in the overlap vector already.
   const ChainTopology& topo = *topology_;
   Vector& qOv = *work_.overlap;
-  qOv.doImport(qAll, *topo.overlapImporter(), Tpetra::INSERT);  // collective: also when skipping
+  if (&qAll != work_.overlapOwned.get()) Tpetra::deep_copy(*work_.overlapOwned, qAll);
+  work_.ghosts->doImport(*work_.overlapOwned, *topo.ghostImporter(), Tpetra::INSERT);  // collective
   if (skipCells) return std::string();
+  {
+    auto g = work_.ghosts->getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto ov = qOv.getLocalViewHost(Tpetra::Access::ReadWrite);
+    for (size_t i = 0; i < work_.ghostToOverlap.size(); ++i) ov(work_.ghostToOverlap[i], 0) = g(i, 0);
+  }
   auto q = qOv.getLocalViewHost(Tpetra::Access::ReadOnly);
   auto f = fint.getLocalViewHost(Tpetra::Access::OverwriteAll);
   const long long firstCell = topo.firstCell();
@@ -561,7 +573,9 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
   // with a non-finite entry evaluates no cell (no physics sees it); every failure of this
   // evaluation (that state, a cell, a non-finite residual, in this order of precedence) is agreed
   // on in one reduction at the end, and the run stops naming the first one.
-  Vector& qAll = *work_.q;
+  // The residual alone (explicit dynamics): the state goes straight into the overlap vector the
+  // cells read (sweepInternalForces).
+  Vector& qAll = nonnull(fOut) && is_null(WOut) && is_null(g0) ? *work_.overlapOwned : *work_.q;
   const LO badX = assembleAllDofs(x.get(), t, lambda, 0, qAll);
   std::string failure = badX == FirstNonFinite::kNone ? std::string() : nonFiniteMessage("displacement", badX, t);
   Failure kind = Failure::Displacement;

@@ -49,6 +49,13 @@ class ChainTopology {
   const RCP<const Map>& overlapDofMap() const { return overlapDofMap_; }
   /// Import from the owned to the overlap dof map.
   const RCP<const Import>& overlapImporter() const { return importer_; }
+  /// The dofs of the overlap points this rank does not own (the neighbour ranks' points next to
+  /// its block: at most two), and the import from the owned dof map to them: all a rank needs
+  /// from the others when its owned values are written into the overlap vector in place.
+  const RCP<const Map>& ghostDofMap() const { return ghostDofMap_; }
+  const RCP<const Import>& ghostImporter() const { return ghostImporter_; }
+  /// Local index in the overlap dof map of the first owned dof (the owned dofs follow in order).
+  LO ownedOffsetInOverlap() const { return static_cast<LO>((firstOwned_ - firstOverlap_) * kDofsPerPoint); }
   /// A map holding every dof on rank 0 (for gathering output).
   const RCP<const Map>& rootDofMap() const { return rootDofMap_; }
   const RCP<const Import>& rootImporter() const { return rootImporter_; }
@@ -57,8 +64,8 @@ class ChainTopology {
   long long numPoints_, firstOwned_, numOwned_, firstOverlap_, numOverlap_, firstCell_,
       numLocalCells_;
   RCP<const Comm> comm_;
-  RCP<const Map> ownedDofMap_, overlapDofMap_, rootDofMap_;
-  RCP<const Import> importer_, rootImporter_;
+  RCP<const Map> ownedDofMap_, overlapDofMap_, rootDofMap_, ghostDofMap_;
+  RCP<const Import> importer_, rootImporter_, ghostImporter_;
 };
 
 }  // namespace grainbridge

@@ -175,7 +175,8 @@ class MechanicsModelEvaluator : public PhysicsModule {
   /// no cell is evaluated, but the collective parts (import, energy sum) still take place.
   std::string assembleInternal(const Vector& qAll, Vector* fint, double* energy, CrsMatrix* W,
                                double beta, double massCoeff, bool skipCells = false) const;
-  /// The residual-only assembly: CellKernel::internalForces over this rank's cells.
+  /// The residual-only assembly: CellKernel::internalForces over this rank's cells. The state is
+  /// read from work_.overlapOwned (\p qAll is copied there unless it is that vector).
   std::string sweepInternalForces(const Vector& qAll, Vector& fint, bool skipCells) const;
   /// assembleInternal with (kHistory) or without the cell history: the test of whether the kernel
   /// has history is made once per assembly, not once per cell.
@@ -226,6 +227,11 @@ class MechanicsModelEvaluator : public PhysicsModule {
   struct Work {
     RCP<Vector> q, force;  ///< owned all-dof map
     RCP<Vector> overlap;   ///< overlap all-dof map
+    /// The owned dofs of overlap, in its storage (a view): the residual-only evaluation writes the
+    /// state there and imports only the ghosts (ChainTopology::ghostImporter).
+    RCP<Vector> overlapOwned;
+    RCP<Vector> ghosts;               ///< ChainTopology::ghostDofMap
+    std::vector<LO> ghostToOverlap;   ///< overlap local index of each ghost dof
   };
   Work work_;
   std::vector<std::string> g0Names_, g1Names_;
