@@ -600,19 +600,10 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
     }
   }
   if (needForces) {
-    // r = M a + f_int - f_ext (seed eq. 2 / 20), accumulated in place in r.
-    RCP<const Vector> xdd = nonnull(in.get_x_dot_dot()) ? tpetraOf(*in.get_x_dot_dot()) : Teuchos::null;
-    addInertia(xdd.get(), t, lambda, r);
-    {
-      auto rv = r.getLocalViewHost(Tpetra::Access::ReadWrite);
-      for (const auto& [lid, c] : loads_) rv(lid, 0) -= lambda * c->function->value(t);
-    }
-    if (nonnull(fOut)) {
-      const LO bad = split_->gatherFreeFindingNonFinite(r, *Extract::getTpetraVector(fOut));
-      if (failure.empty() && bad != FirstNonFinite::kNone) {
-        failure = nonFiniteMessage("residual", bad, t);
-        kind = Failure::Residual;
-      }
+    const LO bad = finishResidual(in, t, lambda, r, fOut.get());
+    if (failure.empty() && bad != FirstNonFinite::kNone) {
+      failure = nonFiniteMessage("residual", bad, t);
+      kind = Failure::Residual;
     }
   }
   throwIfAnyFailed(failure, kind);
@@ -626,6 +617,19 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
     Thyra::set_ele(0, 0.5 * vAll.dot(mv), g0.ptr());
     Thyra::set_ele(1, potential, g0.ptr());
   }
+}
+
+LO MechanicsModelEvaluator::finishResidual(const MEB::InArgs<double>& in, double t, double lambda, Vector& r,
+                                           Thyra::VectorBase<double>* f) const {
+  // r = M a + f_int - f_ext (seed eq. 2 / 20), accumulated in place in r.
+  RCP<const Vector> xdd = nonnull(in.get_x_dot_dot()) ? tpetraOf(*in.get_x_dot_dot()) : Teuchos::null;
+  addInertia(xdd.get(), t, lambda, r);
+  {
+    auto rv = r.getLocalViewHost(Tpetra::Access::ReadWrite);
+    for (const auto& [lid, c] : loads_) rv(lid, 0) -= lambda * c->function->value(t);
+  }
+  if (!f) return FirstNonFinite::kNone;
+  return split_->gatherFreeFindingNonFinite(r, *Extract::getTpetraVector(Teuchos::rcpFromRef(*f)));
 }
 
 void MechanicsModelEvaluator::writeReactions(const Vector& r, Thyra::VectorBase<double>& g1) const {

@@ -201,6 +201,10 @@ class MechanicsModelEvaluator : public PhysicsModule {
   /// precedence, of the lowest rank among those (its first bad dof is the chain's first). One
   /// integer reduction when nothing failed.
   void throwIfAnyFailed(const std::string& localFailure, Failure kind) const;
+  /// r += M x'' - f_ext (x'' of \p in, null: zero; seed eq. 2 / 20) and, with \p f, f = the free
+  /// rows of r; returns the local index of f's first non-finite entry (FirstNonFinite::kNone).
+  LO finishResidual(const Thyra::ModelEvaluatorBase::InArgs<double>& in, double t, double lambda, Vector& r,
+                    Thyra::VectorBase<double>* f) const;
   /// g1 = the reactions, summed over the prescribed dofs of all ranks, from the all-dof residual.
   void writeReactions(const Vector& r, Thyra::VectorBase<double>& g1) const;
   /// All-dof global id of a locally owned free dof.
