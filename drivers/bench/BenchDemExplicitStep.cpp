@@ -324,26 +324,29 @@ void BM_PlainLoopStep(benchmark::State& state) {
   setCommonCounters(state, n, fx.plainBytesPerParticle);
 }
 
-void BM_ModelEvaluatorStep(benchmark::State& state) {
+/// Times one model-evaluator path (member \p path of the fixture) into row member \p ns, with
+/// its bytes per particle (fixture member \p bytes) and its speed relative to the plain loop
+/// (counter \p ratioName).
+template <class Path>
+void timeModelPath(benchmark::State& state, std::unique_ptr<Path> Fixture::*path, double Row::*ns,
+                   double Fixture::*bytes, const char* ratioName) {
   const long long n = state.range(0);
   Fixture& fx = fixture(n);
-  const double ns = timedLoop(state, *fx.me);
   Row& row = g_rows[n];
-  row.meNs = ns;
-  setCommonCounters(state, n, fx.meBytesPerParticle);
+  row.*ns = timedLoop(state, *(fx.*path));
+  setCommonCounters(state, n, fx.*bytes);
+  if (row.plainNs > 0) state.counters[ratioName] = row.plainNs / row.*ns;
+}
+
+void BM_ModelEvaluatorStep(benchmark::State& state) {
+  timeModelPath(state, &Fixture::me, &Row::meNs, &Fixture::meBytesPerParticle, "plain_over_ME");
+  const Fixture& fx = fixture(state.range(0));
   if (fx.mePeakBuildBytesPerParticle > 0)
     state.counters["peak_build_bytes_per_particle"] = fx.mePeakBuildBytesPerParticle;
-  if (row.plainNs > 0) state.counters["plain_over_ME"] = row.plainNs / ns;
 }
 
 void BM_StepperStep(benchmark::State& state) {
-  const long long n = state.range(0);
-  Fixture& fx = fixture(n);
-  const double ns = timedLoop(state, *fx.fused);
-  Row& row = g_rows[n];
-  row.fusedNs = ns;
-  setCommonCounters(state, n, fx.fusedBytesPerParticle);
-  if (row.plainNs > 0) state.counters["plain_over_stepper"] = row.plainNs / ns;
+  timeModelPath(state, &Fixture::fused, &Row::fusedNs, &Fixture::fusedBytesPerParticle, "plain_over_stepper");
 }
 
 /// Half the critical step of central differences (grainbridge::solvers::criticalTimeStep) of a

@@ -165,11 +165,17 @@ Teuchos::ParameterList clamped(Teuchos::ParameterList de) {
   return de;
 }
 
+/// A clamped chain of \p n breakable Hertz bonds.
+Teuchos::ParameterList breakableHertz(int n) {
+  auto de = clamped(test::chainList(n, "Hertz-Mindlin", R));
+  de.sublist("Bond").set("Breakable", true);
+  return de;
+}
+
 /// A breakable Hertz chain pulled at its right end fast enough to break bonds.
 Teuchos::ParameterList pulledBreakable() {
-  auto de = clamped(test::chainList(16, "Hertz-Mindlin", R));
+  auto de = breakableHertz(16);
   Teuchos::ParameterList& bond = de.sublist("Bond");
-  bond.set("Breakable", true);
   bond.set("Tensile Strength", 2.0e6);
   bond.set("Shear Strength", 2.0e7);
   test::prescribe(de, "pull", {15}, {"x"}, 2.0e-3);  // ramp: 2 mm/s
@@ -179,9 +185,8 @@ Teuchos::ParameterList pulledBreakable() {
 /// Spheres in frictional contact (every pair unbonded), pressed together by an end force, with a
 /// transverse velocity field that makes the contacts slide.
 Teuchos::ParameterList slidingContacts() {
-  auto de = clamped(test::chainList(12, "Hertz-Mindlin", R));
+  auto de = breakableHertz(12);
   Teuchos::ParameterList& bond = de.sublist("Bond");
-  bond.set("Breakable", true);
   bond.set("Friction Coefficient", 0.2);
   Teuchos::Array<int> all;
   for (int b = 0; b < 11; ++b) all.push_back(b);
