@@ -158,6 +158,9 @@ struct Scenario {
   double velocity;  ///< amplitude of the initial velocity field, m/s
   int steps;
   bool breaks = false, slides = false;
+  /// The step, or 0: 0.4 of the critical step at the initial state (unbonded spheres at rest have
+  /// no stiffness, so no critical step: they get one well below that of their loaded contacts).
+  double dt = 0.0;
 };
 
 Teuchos::ParameterList clamped(Teuchos::ParameterList de) {
@@ -211,7 +214,7 @@ std::vector<Scenario> scenarios() {
        },
        1e-3, 300},
       {"breaking Hertz-Mindlin", pulledBreakable, 0.0, 1500, true},
-      {"sliding frictional contacts", slidingContacts, 5e-2, 1500, false, true},
+      {"sliding frictional contacts", slidingContacts, 5e-2, 2000, false, true, 2.0e-8},
       {"struck Hertz-Mindlin",
        [] {
          auto de = clamped(test::chainList(10, "Hertz-Mindlin", R));
@@ -238,9 +241,10 @@ TEST(FusedExplicitStep, EqualsTheGenericThyraStepForEveryBondLaw) {
     const auto nominal = reference->getNominalValues();
     const solvers::MassMatrixInverse mass(*reference, nominal, Teuchos::null);
     // Below the critical step of the reference state (a striker's contact stiffens; its bound).
-    const double dt = 0.4 * solvers::estimateCriticalTimeStep(*reference, nominal, mass,
-                                                              solvers::CriticalStepMethod::Automatic)
-                                .timeStep;
+    const double dt = sc.dt > 0.0 ? sc.dt
+                                   : 0.4 * solvers::estimateCriticalTimeStep(*reference, nominal, mass,
+                                                                             solvers::CriticalStepMethod::Automatic)
+                                               .timeStep;
     ReferenceStepper ref(reference);
     FusedStepper fast(fused, dt);
     double worst = 0.0;

@@ -29,6 +29,7 @@ DofSplit::DofSplit(const RCP<const Map>& allMap, const RCP<const Map>& overlapMa
     (prescribed[i] ? prescribedToAll_ : freeToAll_).push_back(static_cast<LO>(i));
   }
 
+
   // Free global id of every overlap dof: owners fill an owned vector, the importer spreads it.
   // Global ids are below 2^53, so a double holds them exactly.
   Vector owned(allMap), overlap(overlapMap);
@@ -61,13 +62,17 @@ void DofSplit::gatherFree(const Vector& all, Vector& free) const {
 LO DofSplit::gatherFreeFindingNonFinite(const Vector& all, Vector& free) const {
   auto a = all.getLocalViewHost(Tpetra::Access::ReadOnly);
   auto f = free.getLocalViewHost(Tpetra::Access::OverwriteAll);
-  FirstNonFinite bad;
-  for (size_t j = 0; j < freeToAll_.size(); ++j) {
-    const double v = a(freeToAll_[j], 0);
-    f(j, 0) = v;
-    bad.check(v, static_cast<LO>(j));
+  const double* ap = a.data();
+  double* fp = f.data();
+  const LO* index = freeToAll_.data();
+  const std::size_t n = freeToAll_.size();
+  std::uint64_t bad = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double v = ap[index[j]];
+    fp[j] = v;
+    bad |= FirstNonFinite::flag(v);
   }
-  return bad.index();
+  return bad ? FirstNonFinite::firstIn(fp, n) : FirstNonFinite::kNone;
 }
 
 void DofSplit::gatherPrescribed(const Vector& all, Vector& prescribed) const {

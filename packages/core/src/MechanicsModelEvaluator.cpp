@@ -315,14 +315,20 @@ LO MechanicsModelEvaluator::assembleAllDofs(const Vector* free, double t, double
                                             int derivative, Vector& all) const {
   auto a = all.getLocalViewHost(Tpetra::Access::OverwriteAll);
   const auto& freeToAll = split_->freeToAll();
-  FirstNonFinite bad;
+  LO bad = FirstNonFinite::kNone;
   if (free) {
     auto f = free->getLocalViewHost(Tpetra::Access::ReadOnly);
-    for (size_t j = 0; j < freeToAll.size(); ++j) {
-      const double v = f(j, 0);
-      a(freeToAll[j], 0) = v;
-      bad.check(v, static_cast<LO>(j));
+    const double* fp = f.data();
+    double* ap = a.data();
+    const LO* index = freeToAll.data();
+    const std::size_t n = freeToAll.size();
+    std::uint64_t flags = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double v = fp[j];
+      ap[index[j]] = v;
+      flags |= FirstNonFinite::flag(v);
     }
+    if (flags) bad = FirstNonFinite::firstIn(fp, n);
   } else {
     for (size_t j = 0; j < freeToAll.size(); ++j) a(freeToAll[j], 0) = 0.0;
   }
@@ -331,7 +337,7 @@ LO MechanicsModelEvaluator::assembleAllDofs(const Vector* free, double t, double
     a(i, 0) = lambda * (derivative == 0 ? g.value(t) : derivative == 1 ? g.rate(t)
                                                                        : g.acceleration(t));
   }
-  return bad.index();
+  return bad;
 }
 
 std::string MechanicsModelEvaluator::assembleInternal(const Vector& qAll, Vector* fint, double* energy,

@@ -182,7 +182,6 @@ class CentralDifferenceStepper : public Stepper {
     model_->evalModel(in_, out_);
     StepResult result;
     result.rates.made = true;
-    FirstNonFinite badV, badA;
     {
       const auto minv = Extract::getConstTpetraVector(massInverse_->inverseDiagonal())->getLocalViewHost(Tpetra::Access::ReadOnly);
       auto r = Extract::getConstTpetraVector(r_.getConst())->getLocalViewHost(Tpetra::Access::ReadOnly);
@@ -193,16 +192,17 @@ class CentralDifferenceStepper : public Stepper {
       const double* rp = r.data();
       double* vp = v.data();
       double* ap = a.data();
+      std::uint64_t bad = 0;
       for (std::size_t i = 0; i < n; ++i) {
         const double ai = -(mp[i] * rp[i]);
+        const double vi = vp[i] + h * ai;
         ap[i] = ai;
-        vp[i] += h * ai;
-        badA.check(ai, static_cast<LO>(i));
-        badV.check(vp[i], static_cast<LO>(i));
+        vp[i] = vi;
+        bad |= FirstNonFinite::flag(ai) | FirstNonFinite::flag(vi);
       }
+      result.rates.velocity = bad ? FirstNonFinite::firstIn(vp, n) : FirstNonFinite::kNone;
+      result.rates.acceleration = bad ? FirstNonFinite::firstIn(ap, n) : FirstNonFinite::kNone;
     }
-    result.rates.velocity = badV.index();
-    result.rates.acceleration = badA.index();
     return result;
   }
 

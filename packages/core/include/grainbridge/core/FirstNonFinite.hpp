@@ -1,31 +1,42 @@
 #pragma once
 /// \file FirstNonFinite.hpp
-/// \brief The first non-finite value met in a pass that touches the data anyway.
+/// \brief Finding a non-finite value in a pass that touches the data anyway.
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
 
 #include "grainbridge/core/Types.hpp"
 
 namespace grainbridge {
 
-/// \brief Records the index of the first non-finite value handed to check(), in the loop that
-/// reads or writes the values anyway (the copy of a state, the gather of a residual, an
-/// explicit kick), so that finding a blow-up costs no separate scan over memory.
+/// \brief The check for non-finite values folded into a loop that reads or writes them anyway
+/// (the copy of a state, the gather of a residual, an explicit kick), so that finding a blow-up
+/// costs no separate pass over memory: the loop ORs flag(v) of its values, and only if the result
+/// is set does firstIn() scan again for where (a run that stops anyway).
 ///
-/// v - v is 0 for every finite v and NaN for +-inf or NaN: one subtraction and one comparison per
-/// value, a branch that is never taken in a healthy run. The project is built without
-/// -ffast-math, which would fold it away.
+/// flag() is branch-free integer arithmetic on the bits of v (+-inf and NaN are the values whose
+/// 11 exponent bits are all set; adding one unit of the exponent's lowest bit to |v|'s bits then
+/// carries into the top bit), so the loop around it stays vectorizable even on x86-64's baseline
+/// SSE2, which a comparison and branch per value (or a floating-point sum, a serial chain without
+/// -ffast-math) would prevent.
 class FirstNonFinite {
  public:
   static constexpr LO kNone = -1;
 
-  void check(double v, LO i) {
-    if (!(v - v == 0.0) && first_ == kNone) first_ = i;
+  /// 1 for +-inf or NaN, 0 for every finite value.
+  static std::uint64_t flag(double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    return ((bits & 0x7fffffffffffffffULL) + 0x0010000000000000ULL) >> 63;
   }
-  bool found() const { return first_ != kNone; }
-  /// The first index checked with a non-finite value, or kNone.
-  LO index() const { return first_; }
 
- private:
-  LO first_ = kNone;
+  /// The first index i < n with data[i] non-finite, or kNone.
+  static LO firstIn(const double* data, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (flag(data[i])) return static_cast<LO>(i);
+    return kNone;
+  }
 };
 
 }  // namespace grainbridge
