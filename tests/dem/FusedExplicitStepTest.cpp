@@ -215,9 +215,9 @@ std::vector<Scenario> scenarios() {
        1e-3, 300},
       {"breaking Hertz-Mindlin", pulledBreakable, 0.0, 1500, true},
       {"sliding frictional contacts", slidingContacts, 5e-2, 2000, false, true, 2.0e-8},
-      {"struck Hertz-Mindlin",
+      {"Linear struck by a striker",  // springs: the impact may pull a bond open
        [] {
-         auto de = clamped(test::chainList(10, "Hertz-Mindlin", R));
+         auto de = clamped(test::chainList(10, "Linear", R));
          Teuchos::ParameterList& s = de.sublist("Striker");
          s.set("Radius", 1.0e-3);
          s.set("Mass", 4.0e-6);
