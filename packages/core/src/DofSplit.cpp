@@ -66,12 +66,8 @@ LO DofSplit::gatherFreeFindingNonFinite(const Vector& all, Vector& free) const {
   double* fp = f.data();
   const LO* index = freeToAll_.data();
   const std::size_t n = freeToAll_.size();
-  std::uint64_t bad = 0;
-  for (std::size_t j = 0; j < n; ++j) {
-    const double v = ap[index[j]];
-    fp[j] = v;
-    bad |= FirstNonFinite::flag(v);
-  }
+  const std::uint64_t bad = FirstNonFinite::copyFlagging(
+      n, [&](std::size_t j) { return ap[index[j]]; }, [&](std::size_t j, double v) { fp[j] = v; });
   return bad ? FirstNonFinite::firstIn(fp, n) : FirstNonFinite::kNone;
 }
 

@@ -322,12 +322,8 @@ LO MechanicsModelEvaluator::assembleAllDofs(const Vector* free, double t, double
     double* ap = a.data();
     const LO* index = freeToAll.data();
     const std::size_t n = freeToAll.size();
-    std::uint64_t flags = 0;
-    for (std::size_t j = 0; j < n; ++j) {
-      const double v = fp[j];
-      ap[index[j]] = v;
-      flags |= FirstNonFinite::flag(v);
-    }
+    const std::uint64_t flags = FirstNonFinite::copyFlagging(
+        n, [&](std::size_t j) { return fp[j]; }, [&](std::size_t j, double v) { ap[index[j]] = v; });
     if (flags) bad = FirstNonFinite::firstIn(fp, n);
   } else {
     for (size_t j = 0; j < freeToAll.size(); ++j) a(freeToAll[j], 0) = 0.0;

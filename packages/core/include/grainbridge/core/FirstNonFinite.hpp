@@ -31,6 +31,19 @@ class FirstNonFinite {
     return ((bits & 0x7fffffffffffffffULL) + 0x0010000000000000ULL) >> 63;
   }
 
+  /// For j < n, stores value(j) with store(j, v) (a copy between two numberings); returns the OR
+  /// of the values' flags (non-zero: one was non-finite).
+  template <class Value, class Store>
+  static std::uint64_t copyFlagging(std::size_t n, Value value, Store store) {
+    std::uint64_t flags = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double v = value(j);
+      store(j, v);
+      flags |= flag(v);
+    }
+    return flags;
+  }
+
   /// The first index i < n with data[i] non-finite, or kNone.
   static LO firstIn(const double* data, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i)
