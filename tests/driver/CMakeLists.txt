@@ -31,7 +31,7 @@ foreach(case "dem_axial_compression;1e-12" "dem_transverse_shear;1e-9" "dem_axia
              "coupled_axial_interface;1e-12" "dem_chain_breaks_at_weakest_bond;1e-12"
              "coupled_axial_pulse_handshake_damping;1e-12"
              "dem_striker_hits_chain;1e-12" "dem_heterogeneous_chain_breaks;1e-12"
-             "coupled_axial_pulse_multirate;1e-12")
+             "coupled_axial_pulse_multirate;1e-12" "coupled_axial_tension_pulse_breaks;1e-12")
   list(GET case 0 name)
   list(GET case 1 force_tol)
   add_test(NAME ranks_agree_${name}
@@ -131,6 +131,15 @@ function(gb_driver_check name script np timeout input workdir case)
     ENVIRONMENT "${GB_MPI_TEST_ENVIRONMENT}" SKIP_RETURN_CODE 77)
 endfunction()
 
+# An output interval changes which steps are written, not what is written (issue 16, point 2):
+# the coupled observer evaluates only the written steps, and its tables at Interval 7 are those
+# of the run at Interval 1 (every step evaluated), the breaking bond's tables included.
+add_test(NAME driver_output_interval_coupled
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_output_interval.py $<TARGET_FILE:grainbridge> 1
+          $<TARGET_FILE:grainbridge> 7 ${PROJECT_SOURCE_DIR}/input/coupled_axial_tension_pulse_breaks.xml
+          ${GB_OUT}/output_interval_coupled)
+set_tests_properties(driver_output_interval_coupled PROPERTIES LABELS "regression" TIMEOUT 300)
+
 # Output failures are collective: a bad output directory (below a regular file, or a regular
 # file) is bad input, exit 2 naming it, nothing written; a file that cannot be written during
 # the run (energy.csv, summary.json, vtk/) stops it, exit 3 naming the file; on 1 and 2 ranks,
@@ -171,7 +180,8 @@ foreach(case "sigkill;1;dem_axial_pulse" "sigkill;2;dem_axial_pulse" "sigkill;1;
              "sigkill;1;coupled_axial_pulse_handshake_damping"
              "sigterm;2;dem_striker_hits_chain" "sigkill;1;dem_heterogeneous_chain_breaks"
              "ranks;2;dem_heterogeneous_chain_breaks"
-             "sigkill;1;coupled_axial_pulse_multirate" "ranks;2;coupled_axial_pulse_multirate")
+             "sigkill;1;coupled_axial_pulse_multirate" "ranks;2;coupled_axial_pulse_multirate"
+             "sigkill;1;coupled_axial_tension_pulse_breaks")
   list(GET case 0 name)
   list(GET case 1 np)
   list(GET case 2 scene)

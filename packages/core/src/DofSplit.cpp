@@ -5,6 +5,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/FirstNonFinite.hpp"
 
 namespace grainbridge {
 
@@ -27,6 +28,7 @@ DofSplit::DofSplit(const RCP<const Map>& allMap, const RCP<const Map>& overlapMa
     splitLid_[i] = prescribed[i] ? iPresc++ : iFree++;
     (prescribed[i] ? prescribedToAll_ : freeToAll_).push_back(static_cast<LO>(i));
   }
+
 
   // Free global id of every overlap dof: owners fill an owned vector, the importer spreads it.
   // Global ids are below 2^53, so a double holds them exactly.
@@ -55,6 +57,18 @@ void DofSplit::gatherFree(const Vector& all, Vector& free) const {
   auto a = all.getLocalViewHost(Tpetra::Access::ReadOnly);
   auto f = free.getLocalViewHost(Tpetra::Access::OverwriteAll);
   for (size_t j = 0; j < freeToAll_.size(); ++j) f(j, 0) = a(freeToAll_[j], 0);
+}
+
+LO DofSplit::gatherFreeFindingNonFinite(const Vector& all, Vector& free) const {
+  auto a = all.getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto f = free.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  const double* ap = a.data();
+  double* fp = f.data();
+  const LO* index = freeToAll_.data();
+  const std::size_t n = freeToAll_.size();
+  const std::uint64_t bad = FirstNonFinite::copyFlagging(
+      n, [&](std::size_t j) { return ap[index[j]]; }, [&](std::size_t j, double v) { fp[j] = v; });
+  return bad ? FirstNonFinite::firstIn(fp, n) : FirstNonFinite::kNone;
 }
 
 void DofSplit::gatherPrescribed(const Vector& all, Vector& prescribed) const {

@@ -36,10 +36,25 @@ RCP<const Vector> environmentForce(const ChainFields& f, Held held) {
 CoupledOutputObserver::CoupledOutputObserver(Teuchos::RCP<const coupling::CoupledModelEvaluator> model,
                                              const std::string& directory, int interval, bool vtk)
     : model_(std::move(model)),
-      interval_(std::max(1, interval)),
+      schedule_(interval),
       directory_(directory),
       particles_(model_->particleModule(), directory, model_->particleRoles(), vtk),
-      nodes_(model_->continuumModule(), directory, model_->nodeRoles(), vtk) {}
+      nodes_(model_->continuumModule(), directory, model_->nodeRoles(), vtk),
+      particleWork_(model_->particleModule()),
+      nodeWork_(model_->continuumModule()),
+      qParticles_(model_->particleModule().dofSplit().freeMap()),
+      qNodes_(model_->continuumModule().dofSplit().freeMap()) {
+  // The handshake damping's work needs its force G(v) at every step (EnergyBalance::update()).
+  if (model_->handshakeDamping()) schedule_.setEvaluateEveryStep(true);
+  for (const PhysicsModule* m : {&model_->particleModule(), &model_->continuumModule()})
+    if (m->hasHistory() && m->kernel().failureVariable() >= 0)
+      failures_.push_back(std::make_unique<CellFailureTable>(*m, directory));
+}
+
+bool CoupledOutputObserver::cellsDissipate() const {
+  return !model_->particleModule().kernel().dissipationVariables().empty() ||
+         !model_->continuumModule().kernel().dissipationVariables().empty();
+}
 
 CoupledOutputObserver::Step CoupledOutputObserver::evaluate(const Thyra::VectorBase<double>& x,
                                                             const Thyra::VectorBase<double>& xDot,
@@ -52,10 +67,13 @@ CoupledOutputObserver::Step CoupledOutputObserver::evaluate(const Thyra::VectorB
   };
   s.particles = fields(model_->particleModule(), de);
   s.nodes = fields(model_->continuumModule(), fe);
+  s.freeParticles = de.q;
+  s.freeNodes = fe.q;
   s.constraint = model_->constraintEnergy(x, t, 1.0);
   s.kinetic = s.particles.energies.kinetic + s.nodes.energies.kinetic;
   s.potential = s.particles.energies.potential + s.nodes.energies.potential + s.constraint;
   s.interfaceDissipation = model_->integratorDissipation();
+  s.cellDissipation = s.particles.energies.totalDissipated() + s.nodes.energies.totalDissipated();
   // The handshake damping's force on the particles (FineScaleDamping), integrated like the loads.
   if (model_->handshakeDamping()) {
     auto g = rcp(new Vector(de.v->getMap()));
@@ -70,19 +88,69 @@ std::vector<RCP<const Vector>> CoupledOutputObserver::environmentForces(const St
           environmentForce(s.nodes, [&](LO i) { return model_->nodeDofHeld(i); })};
 }
 
+bool CoupledOutputObserver::heldDofMoves(double t0, double t1) const {
+  return particleWork_.prescribedMotion(t0, t1) || nodeWork_.prescribedMotion(t0, t1);
+}
+
 void CoupledOutputObserver::observeState(const Thyra::VectorBase<double>& x,
                                             const Thyra::VectorBase<double>& xDot,
                                             const Thyra::VectorBase<double>& xDotDot, double t) {
+  if (!schedule_.mustEvaluate(step_ + 1, t, lastTime(), [&](double t0, double t1) { return heldDofMoves(t0, t1); })) {
+    // A step nobody writes: W_ext of each module from its loads and held values alone, at the
+    // modules' displacements (no field evaluation), and the state kept (OutputSchedule).
+    model_->moduleDisplacements(x, t, qParticles_, qNodes_);
+    particleWork_.trial(qParticles_, t, nullptr);
+    nodeWork_.trial(qNodes_, t, nullptr);
+    particleWork_.accept();
+    nodeWork_.accept();
+    ++step_;
+    schedule_.skipped(x, xDot, xDotDot, t);
+    for (const auto& table : failures_) table->observe(step_, t);
+    return;
+  }
   const Step s = evaluate(x, xDot, xDotDot, t);
   // As in ChainOutputObserver: a refused state is not a step.
-  balance_.update({s.particles.q, s.nodes.q}, environmentForces(s), s.kinetic + s.potential, [&] {
-                    return largestWorkDof({{&model_->particleModule(), s.particles.q.get(), s.particles.internal.get()},
-                                           {&model_->continuumModule(), s.nodes.q.get(), s.nodes.internal.get()}});
-                  },
-                  s.interfaceDissipation, s.damping);
+  if (model_->handshakeDamping()) {
+    // Every step is evaluated: W_ext and W_damp by EnergyBalance's trapezoid over the full vectors.
+    balance_.update({s.particles.q, s.nodes.q}, environmentForces(s), s.kinetic + s.potential, where(s),
+                    s.interfaceDissipation + s.cellDissipation, s.damping);
+  } else {
+    const double work = particleWork_.total(particleWork_.trial(*s.freeParticles, t, &s.particles)) +
+                        nodeWork_.total(nodeWork_.trial(*s.freeNodes, t, &s.nodes));
+    recordBalance(s, work);
+    particleWork_.accept();
+    nodeWork_.accept();
+  }
   ++step_;
   last_ = s;
-  if (step_ % interval_ == 0) write(s, t);
+  schedule_.evaluated();
+  for (const auto& table : failures_) table->observe(step_, t);
+  if (schedule_.writes(step_)) write(s, t);
+}
+
+std::function<std::string()> CoupledOutputObserver::where(const Step& s) const {
+  return [this, &s] {
+    return largestWorkDof({{&model_->particleModule(), s.particles.q.get(), s.particles.internal.get()},
+                           {&model_->continuumModule(), s.nodes.q.get(), s.nodes.internal.get()}});
+  };
+}
+
+void CoupledOutputObserver::recordBalance(const Step& s, double externalWork) {
+  balance_.record(externalWork, s.kinetic + s.potential, where(s), s.interfaceDissipation + s.cellDissipation);
+}
+
+void CoupledOutputObserver::evaluateLast(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                                         const Thyra::VectorBase<double>& xDotDot, double t) {
+  const Step s = evaluate(x, xDot, xDotDot, t);
+  recordBalance(s, particleWork_.total(particleWork_.localSum()) + nodeWork_.total(nodeWork_.localSum()));
+  last_ = s;
+  schedule_.evaluated();
+}
+
+void CoupledOutputObserver::prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                                        const Thyra::VectorBase<double>& xDotDot, double t) {
+  if (schedule_.lastEvaluated() || step_ < 0) return;
+  evaluateLast(x, xDot, xDotDot, t);
 }
 
 double CoupledOutputObserver::overlapEnergy(const PhysicsModule& module, const std::vector<double>& cellWeights,
@@ -106,6 +174,27 @@ double CoupledOutputObserver::overlapEnergy(const PhysicsModule& module, const s
   return energy;  // meaningful on rank 0, which writes it
 }
 
+std::vector<std::string> CoupledOutputObserver::cellColumns() const {
+  const PhysicsModule* modules[] = {&model_->particleModule(), &model_->continuumModule()};
+  const char* suffixes[] = {"_de", "_fe"};
+  std::vector<std::string> names[2];
+  for (int m = 0; m < 2; ++m) {
+    const CellKernel& k = modules[m]->kernel();
+    const auto all = k.historyNames();
+    for (int i : k.dissipationVariables()) names[m].push_back(all[static_cast<size_t>(i)]);
+  }
+  // The kernels' own names (those of a single module's energy.csv), unless both modules use one.
+  bool clash = false;
+  for (const auto& a : names[0])
+    for (const auto& b : names[1]) clash = clash || a == b;
+  std::vector<std::string> columns;
+  for (int m = 0; m < 2; ++m)
+    for (const auto& n : names[m]) columns.push_back(clash ? n + suffixes[m] : n);
+  for (const PhysicsModule* m : modules)
+    if (m->kernel().failureVariable() >= 0) columns.push_back("failed_" + m->kernel().cellWord() + 's');
+  return columns;
+}
+
 void CoupledOutputObserver::write(const Step& s, double t) {
   lastWritten_ = step_;
   particles_.write(step_, t, *s.particles.q, *s.particles.internal);
@@ -118,15 +207,22 @@ void CoupledOutputObserver::write(const Step& s, double t) {
     if (!energy_.isOpen()) {
       energy_ = OutputFile(directory_ + "/energy.csv");
       row << "step,time,kinetic,potential,external_work,total,kinetic_de,potential_de,"
-             "kinetic_fe,potential_fe,overlap_de,overlap_fe,constraint,damping_work,interface_dissipation\n";
+             "kinetic_fe,potential_fe,overlap_de,overlap_fe,constraint,damping_work,interface_dissipation";
+      for (const std::string& name : cellColumns()) row << ',' << name;
+      row << '\n';
     }
     row << std::setprecision(17);
     const double W = balance_.externalWork(), D = balance_.dampingWork();
     row << step_ << ',' << t << ',' << s.kinetic << ',' << s.potential << ',' << W << ','
-        << s.kinetic + s.potential + D + s.interfaceDissipation - W << ',' << s.particles.energies.kinetic << ','
-        << s.particles.energies.potential << ',' << s.nodes.energies.kinetic << ','
-        << s.nodes.energies.potential << ',' << overlapDE << ',' << overlapFE << ',' << s.constraint << ',' << D << ','
-        << s.interfaceDissipation << '\n';
+        << s.kinetic + s.potential + D + s.interfaceDissipation + s.cellDissipation - W << ','
+        << s.particles.energies.kinetic << ',' << s.particles.energies.potential << ',' << s.nodes.energies.kinetic
+        << ',' << s.nodes.energies.potential << ',' << overlapDE << ',' << overlapFE << ',' << s.constraint << ','
+        << D << ',' << s.interfaceDissipation;
+    for (const ChainFields* f : {&s.particles, &s.nodes})
+      for (double d : f->energies.dissipated) row << ',' << d;
+    for (const auto& [module, f] : {std::pair{&model_->particleModule(), &s.particles}, {&model_->continuumModule(), &s.nodes}})
+      if (module->kernel().failureVariable() >= 0) row << ',' << f->energies.failedCells;
+    row << '\n';
     energy_.write(row.str());
   });
 }
@@ -134,6 +230,8 @@ void CoupledOutputObserver::write(const Step& s, double t) {
 void CoupledOutputObserver::saveCheckpoint(Checkpoint& checkpoint) const {
   checkpoint.setIntegers("output.steps", {step_, lastWritten_});
   balance_.save(checkpoint, "output.energy");
+  particleWork_.save(checkpoint, "output.energy.external_work.particles");
+  nodeWork_.save(checkpoint, "output.energy.external_work.nodes");
   particles_.save(checkpoint, "output." + model_->particleModule().points().setName);
   nodes_.save(checkpoint, "output." + model_->continuumModule().points().setName);
 }
@@ -145,10 +243,17 @@ void CoupledOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Ve
   if (steps.size() != 2) throw InputError("checkpoint " + checkpoint.source() + ": record output.steps is not 2 integers");
   Step s = evaluate(x, xDot, xDotDot, t);
   balance_.resume(checkpoint, "output.energy", {s.particles.q, s.nodes.q}, environmentForces(s), s.damping);
+  // W_ext per module and rank (a checkpoint without these records, written before they existed,
+  // gives the particles' part the whole W_ext it saved).
+  particleWork_.resume(checkpoint, "output.energy.external_work.particles", *s.freeParticles, t, s.particles,
+                       balance_.externalWork());
+  nodeWork_.resume(checkpoint, "output.energy.external_work.nodes", *s.freeNodes, t, s.nodes, 0.0);
   step_ = steps[0];
   lastWritten_ = steps[1];
   last_ = s;
+  schedule_.evaluated();
   setLastTime(t);
+  for (const auto& table : failures_) table->resume(step_);
   particles_.resume(checkpoint, "output." + model_->particleModule().points().setName, lastWritten_);
   nodes_.resume(checkpoint, "output." + model_->continuumModule().points().setName, lastWritten_);
   const long long written = lastWritten_;
@@ -158,9 +263,14 @@ void CoupledOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Ve
 }
 
 void CoupledOutputObserver::finish(const std::string& stopMessage) {
-  if (step_ >= 0 && lastWritten_ != step_) write(last_, lastTime());
+  if (step_ >= 0 && lastWritten_ != step_) {
+    if (!schedule_.lastEvaluated() && schedule_.holds())
+      evaluateLast(schedule_.heldX(), schedule_.heldXDot(), schedule_.heldXDotDot(), schedule_.heldTime());
+    if (schedule_.lastEvaluated()) write(last_, lastTime());
+  }
   particles_.finish(stopMessage);
   nodes_.finish(stopMessage);
+  for (const auto& table : failures_) table->finish();
   onRankZero(*model_->particleModule().topology().comm(), [&] { energy_.close(); });
 }
 

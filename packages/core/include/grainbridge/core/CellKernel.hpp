@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "grainbridge/core/CellForceSweep.hpp"
 #include "grainbridge/core/Types.hpp"
 
 namespace grainbridge {
@@ -47,6 +48,15 @@ class CellKernel {
   virtual void evaluateCell(long long cell, const double* q, double* energy, double* gradient,
                             double* hessian) const = 0;
 
+  /// \brief The internal forces of the owned points of \p sweep, cells [sweep.firstCell(),
+  /// sweep.endCell()) in one pass (the residual-only path of explicit dynamics: no energy, no
+  /// Hessian), with the trial history of those cells written as evaluateCellWithHistory() would.
+  /// A RunError of a cell (named as evaluateCell() names it) stops the sweep there.
+  /// The default calls evaluateCell() / evaluateCellWithHistory() per cell (one virtual call per
+  /// cell); a kernel whose cells follow a law known once per range of cells (the DE chain's bond
+  /// law) overrides it with a loop in which the law is inlined.
+  virtual void internalForces(CellForceSweep& sweep) const;
+
   /// \name History variables (default: none)
   //@{
   /// Number of history doubles per cell; 0 (the default) means a stateless law.
@@ -78,9 +88,9 @@ class CellKernel {
   virtual int failureVariable() const { return -1; }
   /// The word for failure mode \p code (> 0) of failureVariable(), e.g. "tension".
   virtual std::string failureModeName(int /*code*/) const { return "failed"; }
-  /// Indices of the history variables that accumulate energy dissipated by a cell (friction
-  /// work, energy released by a break), each with the name historyNames() gives it. They only
-  /// grow, and the energy balance adds their sum over the cells to T + U. Default: none.
+  /// Indices of the history variables that accumulate energy dissipated by a cell (friction work,
+  /// break energy; named by historyNames()); they only grow, the balance adds their sum to T + U.
+  /// Accumulators: no response may depend on them (WeightedCellKernel weighs them). Default: none.
   virtual std::vector<int> dissipationVariables() const { return {}; }
   //@}
 

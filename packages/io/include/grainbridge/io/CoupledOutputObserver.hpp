@@ -2,14 +2,19 @@
 /// \file CoupledOutputObserver.hpp
 /// \brief Writes both point tables and the energy balance of a coupled run.
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
+#include "grainbridge/io/CellFailureTable.hpp"
 #include "grainbridge/io/EnergyBalance.hpp"
+#include "grainbridge/io/ExternalWork.hpp"
 #include "grainbridge/io/ModuleOutput.hpp"
 #include "grainbridge/io/OutputFile.hpp"
+#include "grainbridge/io/OutputSchedule.hpp"
 #include "grainbridge/io/ResumableOutput.hpp"
 #include "grainbridge/io/SecondOrderObserver.hpp"
 
@@ -25,11 +30,21 @@ namespace grainbridge::io {
 ///    kinetic_de,potential_de,kinetic_fe,potential_fe (weighted), overlap_de,overlap_fe (the
 ///    weighted potential of the bonds and elements whose weight lies strictly between 0 and 1)
 ///    and constraint (the penalty energy), then damping_work (the energy the handshake damping has
-///    removed, FineScaleDamping; 0 without it), which total includes: total = T + U + W_damp - W_ext;
+///    removed, FineScaleDamping; 0 without it) and interface_dissipation (a multi-time-step
+///    stepper's), then, for a module whose cells dissipate (breakable DE bonds), one column per
+///    dissipation variable (friction_work, break_energy: the weighted shares, WeightedCellKernel)
+///    and failed_<cells> (failed_bonds) for one whose cells fail; total includes every dissipated
+///    energy: total = T + U + W_damp + D_interface + D - W_ext;
+///  - with a module whose cells fail, every step's newly failed cells to CellFailureTable
+///    (bond_failures.csv);
 ///  - with \p vtk, the same steps as VTK files (VtkPointSetWriter): particles.pvd, nodes.pvd and
 ///    vtk/particles_NNNNNN.vtu, vtk/nodes_NNNNNN.vtu.
 /// The external work counts the loads and the reactions of the dofs held by Displacement
-/// conditions; the forces between the models are internal. A file that rank 0 cannot write throws
+/// conditions; the forces between the models are internal. As in ChainOutputObserver, the fields
+/// and energies are evaluated only at the steps OutputSchedule names (written, last, a held dof
+/// moving), W_ext of each module accumulated at every step by ExternalWork from the modules'
+/// displacements alone; with the handshake damping every step is evaluated (its work needs the
+/// damping force at every step). A file that rank 0 cannot write throws
 /// RunError naming it on every rank (onRankZero()), so the run stops on all ranks together.
 class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput {
  public:
@@ -40,6 +55,14 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
   /// stopMessage is empty for a completed run, else why it stopped (see PointSetWriter::finish()).
   void finish(const std::string& stopMessage = {});
 
+  /// The time of the run's last step (the solver's Final Time), evaluated as it is observed;
+  /// see ChainOutputObserver::setFinalTime().
+  void setFinalTime(double t) { schedule_.setFinalTime(t); }
+  /// Evaluates every step (a run expected to blow up); always so with the handshake damping.
+  void setEvaluateEveryStep(bool every) { schedule_.setEvaluateEveryStep(every || model_->handshakeDamping()); }
+
+  void prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                   const Thyra::VectorBase<double>& xDotDot, double t) override;
   void saveCheckpoint(Checkpoint& checkpoint) const override;
   void resume(const Checkpoint& checkpoint, const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
               const Thyra::VectorBase<double>& xDotDot, double t) override;
@@ -49,6 +72,13 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
   double potentialEnergy() const { return last_.potential; }
   double externalWork() const { return balance_.externalWork(); }
   double dampingWork() const { return balance_.dampingWork(); }
+  /// Energy dissipated by the modules' cells (friction, breaks) at the last step, and whether any
+  /// module's cells dissipate at all.
+  double cellDissipation() const { return last_.cellDissipation; }
+  bool cellsDissipate() const;
+  /// The energies of each module at the last step (their failedCells count broken DE bonds).
+  const ChainEnergies& particleEnergies() const { return last_.particles.energies; }
+  const ChainEnergies& nodeEnergies() const { return last_.nodes.energies; }
   double maxRelativeEnergyError() const { return balance_.maxRelativeError(); }
 
  private:
@@ -59,27 +89,45 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
     double kinetic = 0, potential = 0, constraint = 0;
     /// Energy the time integrator removed (a multi-time-step stepper's interface dissipation).
     double interfaceDissipation = 0;
+    /// Energy the modules' cells dissipated (ChainEnergies::totalDissipated() of both).
+    double cellDissipation = 0;
     std::vector<RCP<const Vector>> damping;  ///< handshake damping force per module (empty: none)
+    RCP<const Vector> freeParticles, freeNodes;  ///< the modules' displacements on their free-dof maps
   };
+  /// Does a held dof of either module move between \p t0 and \p t1?
+  bool heldDofMoves(double t0, double t1) const;
+  /// Where the largest work of \p s is (for the message of a non-finite balance).
+  std::function<std::string()> where(const Step& s) const;
+  /// The balance at an evaluated state whose W_ext is \p externalWork (RunError if non-finite).
+  void recordBalance(const Step& s, double externalWork);
+  /// Collective: evaluates the last observed state, not evaluated when observed, into last_ and
+  /// the balance (its W_ext is already accumulated).
+  void evaluateLast(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                    const Thyra::VectorBase<double>& xDotDot, double t);
   /// The fields and energies of both modules at a state.
   Step evaluate(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                 const Thyra::VectorBase<double>& xDotDot, double t) const;
   /// The environment force of each module (loads, and reactions of held dofs).
   std::vector<RCP<const Vector>> environmentForces(const Step& s) const;
   void write(const Step& s, double t);
+  /// The names of the energy.csv columns after interface_dissipation (cells that dissipate or fail).
+  std::vector<std::string> cellColumns() const;
   /// Weighted potential of the cells of a module whose weight (\p cellWeights, the layout's)
   /// is strictly between 0 and 1.
   static double overlapEnergy(const PhysicsModule& module, const std::vector<double>& cellWeights,
                               const Vector& q);
 
   Teuchos::RCP<const coupling::CoupledModelEvaluator> model_;
-  int interval_;
+  OutputSchedule schedule_;
   std::string directory_;
   ModuleOutput particles_, nodes_;
   OutputFile energy_;
   EnergyBalance balance_;
+  ExternalWork particleWork_, nodeWork_;  ///< W_ext of each module (not with the handshake damping)
+  Vector qParticles_, qNodes_;            ///< the modules' displacements at a step not evaluated
   long long step_ = -1, lastWritten_ = -1;
   Step last_;
+  std::vector<std::unique_ptr<CellFailureTable>> failures_;  ///< one per module whose cells can fail
 };
 
 }  // namespace grainbridge::io
