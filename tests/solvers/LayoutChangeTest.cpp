@@ -42,10 +42,8 @@ namespace {
 constexpr int kParticles = 41;
 
 /// x, x', x'' of a final state, gathered on every rank.
-struct Final {
-  std::vector<double> x, v, a;
+struct Final : test::FinalState {
   int changes = 0;
-  std::vector<double> q;  ///< displacement of every dof (free and prescribed), any layout
 };
 
 /// A Linear-bond chain of 41 particles, particle 0 clamped, a half-sine force pulse (x and y) on
@@ -93,11 +91,7 @@ Final run(const RCP<MechanicsModelEvaluator>& model, int steps, double dt, int c
     });
   }
   const solvers::SolutionState state = test::integrateFromNominal(integrator, model, "layout change test", steps);
-  EXPECT_TRUE(state.x->space()->isCompatible(*current->get_x_space()));
-  Vector q(current->dofSplit().allMap());
-  current->allDofValues(state.x.get(), state.t, 1.0, 0, q);
-  return {test::gatherAll(*state.x), test::gatherAll(*state.v), test::gatherAll(*state.a),
-          integrator.layoutChanges(), test::gatherAll(q)};
+  return {test::finalState(state, *current), integrator.layoutChanges()};
 }
 
 using test::criticalStep;
@@ -186,23 +180,7 @@ namespace {
 /// yield in tension, unload about their plastic openings, yield in compression), and node p
 /// clamped too if \p clampP.
 BoundaryConditionSet plasticConditions(bool clampP, int p) {
-  Teuchos::ParameterList list("Boundary Conditions");
-  const auto clamp = [&](const std::string& name, int node) {
-    Teuchos::ParameterList& c = list.sublist(name);
-    c.set("Type", "Displacement");
-    c.set("Nodes", Teuchos::Array<int>(1, node));
-    c.set("Components", Teuchos::Array<std::string>(std::vector<std::string>{"x", "y", "rotation"}));
-  };
-  clamp("clamp", 0);
-  if (clampP) clamp("clamp p", p);
-  Teuchos::ParameterList& f = list.sublist("pull");
-  f.set("Type", "Force");
-  f.set("Nodes", Teuchos::Array<int>(1, 60));
-  f.set("Components", Teuchos::Array<std::string>(1, "x"));
-  f.sublist("Function").set("Type", "Sine");
-  f.sublist("Function").set("Value", 3.0);
-  f.sublist("Function").set("Frequency", 1.0);
-  return BoundaryConditionSet::create(list, 61, "Nodes");
+  return test::plasticChainConditions(61, clampP ? std::vector<int>{0, p} : std::vector<int>{0}, 60);
 }
 
 RCP<MechanicsModelEvaluator> plasticModel(bool clampP, int p) {
@@ -257,8 +235,8 @@ TEST(LayoutChange, HistoryVariablesSurviveTheChange) {
     solvers::SolutionState state = solvers::SolutionState::nominal(*model);
     solvers::SolverStatistics stats;
     integrator.integrate(context, state, stats);
-    return Final{test::gatherAll(*state.x), test::gatherAll(*state.v), test::gatherAll(*state.a),
-                 integrator.layoutChanges(), {}};
+    return Final{{test::gatherAll(*state.x), test::gatherAll(*state.v), test::gatherAll(*state.a), {}},
+                 integrator.layoutChanges()};
   };
   const Final a = runOn(l1, true);
   const auto historyA = cellHistory(*current, false);

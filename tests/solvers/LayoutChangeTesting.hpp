@@ -7,17 +7,22 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+#include <Teuchos_Array.hpp>
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_ParameterList.hpp>
 
+#include "grainbridge/core/BoundaryConditions.hpp"
 #include "grainbridge/core/ChainTopology.hpp"
 #include "grainbridge/core/MechanicsModelEvaluator.hpp"
 #include "grainbridge/solvers/CriticalTimeStep.hpp"
 #include "grainbridge/solvers/Integrator.hpp"
 #include "grainbridge/solvers/MassMatrixInverse.hpp"
 #include "grainbridge/solvers/StepperRegistry.hpp"
+#include "SolverTesting.hpp"
 
 namespace grainbridge::test {
 
@@ -54,6 +59,41 @@ inline std::vector<double> cellHistory(const MechanicsModelEvaluator& model, boo
   Teuchos::reduceAll<int, double>(*topo.comm(), Teuchos::REDUCE_SUM, static_cast<int>(local.size()),
                                   local.data(), all.data());
   return all;
+}
+
+/// Conditions of the plastic test chain (PlasticSpringKernel) of \p nodes nodes: every node of
+/// \p clamped held in x, y and rotation, a force 3 sin(2 pi t) (amplitude 3 f_y, period 1 s) along
+/// x on node \p pulled.
+inline BoundaryConditionSet plasticChainConditions(long long nodes, const std::vector<int>& clamped, int pulled) {
+  Teuchos::ParameterList list("Boundary Conditions");
+  for (int node : clamped) {
+    Teuchos::ParameterList& c = list.sublist("clamp " + std::to_string(node));
+    c.set("Type", "Displacement");
+    c.set("Nodes", Teuchos::Array<int>(1, node));
+    c.set("Components", Teuchos::Array<std::string>(std::vector<std::string>{"x", "y", "rotation"}));
+  }
+  Teuchos::ParameterList& f = list.sublist("pull");
+  f.set("Type", "Force");
+  f.set("Nodes", Teuchos::Array<int>(1, pulled));
+  f.set("Components", Teuchos::Array<std::string>(1, "x"));
+  f.sublist("Function").set("Type", "Sine");
+  f.sublist("Function").set("Value", 3.0);
+  f.sublist("Function").set("Frequency", 1.0);
+  return BoundaryConditionSet::create(list, nodes, "Nodes");
+}
+
+/// The end of a run, gathered on every rank: x, x', x'' (free dofs) and q (every dof, free and
+/// prescribed, so that runs with different layouts compare).
+struct FinalState {
+  std::vector<double> x, v, a, q;
+};
+
+/// \p state, the last state of a run whose model is now \p model (the layout after any change).
+inline FinalState finalState(const solvers::SolutionState& state, const MechanicsModelEvaluator& model) {
+  EXPECT_TRUE(state.x->space()->isCompatible(*model.get_x_space()));
+  Vector q(model.dofSplit().allMap());
+  model.allDofValues(state.x.get(), state.t, 1.0, 0, q);
+  return {gatherAll(*state.x), gatherAll(*state.v), gatherAll(*state.a), gatherAll(q)};
 }
 
 /// max |u - w| / max |w| over the common length (max |u - w| if w is zero there).

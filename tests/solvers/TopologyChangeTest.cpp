@@ -50,9 +50,7 @@ using Model = RCP<MechanicsModelEvaluator>;
 int ranks() { return Tpetra::getDefaultComm()->getSize(); }
 
 /// A final state gathered on every rank.
-struct Final {
-  std::vector<double> x, v, a;  ///< free dofs
-  std::vector<double> q;        ///< displacement of every dof (free and prescribed)
+struct Final : test::FinalState {
   std::vector<double> history;  ///< committed history of every cell (empty without history)
   int changes = 0;
 };
@@ -99,11 +97,7 @@ Final run(const Model& model, int steps, double dt, const std::optional<Change>&
     });
   }
   const solvers::SolutionState state = test::integrateFromNominal(integrator, model, "topology change test", steps);
-  EXPECT_TRUE(state.x->space()->isCompatible(*current->get_x_space()));
-  Vector q(current->dofSplit().allMap());
-  current->allDofValues(state.x.get(), state.t, 1.0, 0, q);
-  return {test::gatherAll(*state.x), test::gatherAll(*state.v), test::gatherAll(*state.a), test::gatherAll(q),
-          history(*current), integrator.layoutChanges()};
+  return {test::finalState(state, *current), history(*current), integrator.layoutChanges()};
 }
 
 /// The largest of the relative differences of x, x' and x'' (equal lengths expected).
@@ -231,21 +225,7 @@ namespace {
 // Plastic test chain (PlasticSpringKernel: k = 100, f_y = 1, mass 2), node 0 clamped, a force
 // 3 sin(2 pi t) (3 f_y, period 1 s = 20 steps of 0.05 s) on node 34: the springs next to it yield.
 
-BoundaryConditionSet plasticConditions(long long n) {
-  Teuchos::ParameterList list("Boundary Conditions");
-  Teuchos::ParameterList& c = list.sublist("clamp");
-  c.set("Type", "Displacement");
-  c.set("Nodes", Teuchos::Array<int>(1, 0));
-  c.set("Components", Teuchos::Array<std::string>(std::vector<std::string>{"x", "y", "rotation"}));
-  Teuchos::ParameterList& f = list.sublist("pull");
-  f.set("Type", "Force");
-  f.set("Nodes", Teuchos::Array<int>(1, 34));
-  f.set("Components", Teuchos::Array<std::string>(1, "x"));
-  f.sublist("Function").set("Type", "Sine");
-  f.sublist("Function").set("Value", 3.0);
-  f.sublist("Function").set("Frequency", 1.0);
-  return BoundaryConditionSet::create(list, n, "Nodes");
-}
+BoundaryConditionSet plasticConditions(long long n) { return test::plasticChainConditions(n, {0}, 34); }
 
 Model plasticModel(long long n) {
   return rcp(new MechanicsModelEvaluator(rcp(new ChainTopology(n, Tpetra::getDefaultComm())),
