@@ -11,6 +11,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/FirstNonFinite.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/core/StopRequest.hpp"
 #include "grainbridge/core/Types.hpp"
@@ -91,12 +92,10 @@ void PiroStyleSolver::observe(const Thyra::VectorBase<double>& x, const Thyra::V
 }
 
 namespace {
-/// Local index of the first non-finite entry of \p v, or -1.
-int firstNonFinite(const Vector& v) {
+/// Local index of the first non-finite entry of \p v, or FirstNonFinite::kNone.
+LO firstNonFinite(const Vector& v) {
   auto view = v.getLocalViewHost(Tpetra::Access::ReadOnly);
-  for (size_t i = 0; i < view.extent(0); ++i)
-    if (!std::isfinite(view(i, 0))) return static_cast<int>(i);
-  return -1;
+  return FirstNonFinite::firstIn(view.data(), view.extent(0));
 }
 }  // namespace
 
@@ -108,7 +107,7 @@ void PiroStyleSolver::checkedObserve(const Thyra::VectorBase<double>& x, const T
   // acceleration] global ids, the minimum over the ranks of each.
   const auto tv = Extract::getConstTpetraVector(Teuchos::rcpFromRef(v));
   const auto ta = Extract::getConstTpetraVector(Teuchos::rcpFromRef(a));
-  const int localBad[2] = {check ? check->velocity : firstNonFinite(*tv), check ? check->acceleration : firstNonFinite(*ta)};
+  const LO localBad[2] = {check ? check->velocity : firstNonFinite(*tv), check ? check->acceleration : firstNonFinite(*ta)};
   const Map& map = *tv->getMap();
   const long long none = std::numeric_limits<long long>::max();
   long long bad[2], first[2];
