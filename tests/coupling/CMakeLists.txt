@@ -19,6 +19,9 @@ gb_add_unit_test(NAME coupling_partitioned_test SOURCES PartitionedCouplingTest.
   DEPENDS grainbridge::coupling grainbridge::solvers MPI_RANKS 1 2
   LONG_CASES PartitionedCoupling.TransverseSceneAgreesWithTheMonolithicSolutionToItsReproducibility)
 target_compile_definitions(coupling_partitioned_test PRIVATE GB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Label extended (CI leaves it out, tests/driver/CMakeLists.txt): the 2-rank run of the long case;
+# CI runs it on 1 rank and the other cases on 2.
+set_property(TEST coupling_partitioned_test_long_np2 APPEND PROPERTY LABELS extended)
 gb_add_unit_test(NAME coupling_dispersion_test SOURCES DispersionTest.cpp
   DEPENDS grainbridge::coupling grainbridge::solvers MPI_RANKS 1 2)
 gb_add_unit_test(NAME coupling_module_registry_test SOURCES ModuleRegistryTest.cpp

@@ -38,7 +38,7 @@ foreach(case "dem_axial_compression;1e-12" "dem_transverse_shear;1e-9" "dem_axia
     COMMAND ${Python3_EXECUTABLE} ${GB_RUN_SCENE} $<TARGET_FILE:grainbridge>
             ${PROJECT_SOURCE_DIR}/input/${name}.xml ${GB_OUT}/ranks_${name} --ranks-agree
             ${MPIEXEC_EXECUTABLE} ${force_tol})
-  set_tests_properties(ranks_agree_${name} PROPERTIES PROCESSORS 2 LABELS "regression;mpi"
+  set_tests_properties(ranks_agree_${name} PROPERTIES PROCESSORS 2 LABELS "regression;mpi;agreement"
     ENVIRONMENT "${GB_MPI_TEST_ENVIRONMENT}")
 endforeach()
 
@@ -59,7 +59,7 @@ foreach(case "dem_axial_compression;1e-12;1e-12" "fe_cantilever_tip_load;1e-11;1
     COMMAND ${Python3_EXECUTABLE} ${GB_RUN_SCENE} $<TARGET_FILE:grainbridge>
             ${PROJECT_SOURCE_DIR}/input/${name}.xml ${GB_OUT}/ranks4_${name} --ranks-agree
             ${MPIEXEC_EXECUTABLE} ${force_tol} ${tol} 2,3,4)
-  set_tests_properties(ranks_agree_1_to_4_${name} PROPERTIES PROCESSORS 2 LABELS "regression;mpi"
+  set_tests_properties(ranks_agree_1_to_4_${name} PROPERTIES PROCESSORS 2 LABELS "regression;mpi;agreement"
     ENVIRONMENT "${GB_MPI_TEST_ENVIRONMENT}")
 endforeach()
 
@@ -377,6 +377,16 @@ set_property(TEST waves_quick study_quick extreme_scene_coupled_critical_step_co
              scene_coupled_transverse_bridging_scale_partitioned_np4
              scene_coupled_axial_pulse_bridging_scale_partitioned_np3
              APPEND PROPERTY LABELS long)
+# Label extended: long checks that CI leaves out (`./tools/dev test` runs -LE extended; the whole
+# long suite is GRAINBRIDGE_CTEST_ARGS="-L long" ./tools/dev test). Each repeats, on more ranks,
+# a check CI runs: the 58,780-step breaking chain's restarts on 2 ranks (its restart on 1 rank and
+# the heterogeneous chain's 2-rank restarts run in CI) and the partitioned transverse scene on 4
+# ranks (3 ranks in CI), each oversubscribing the 2 cores of CI beside ctest's second job.
+# docs/performance.md, "Test suite and CI".
+set_property(TEST driver_restart_sigterm_dem_chain_breaks_at_weakest_bond_np2
+             driver_restart_ranks_dem_chain_breaks_at_weakest_bond_np2
+             scene_coupled_transverse_bridging_scale_partitioned_np4
+             APPEND PROPERTY LABELS extended)
 
 # Issue 17, point 6: seeded fuzzing of the shipped scenes (fuzz_scenes.py; docs/verification.md,
 # "Fuzzing"): seed 1, 20 cases, 8 s per run before SIGTERM; the outcome of each case is checked,

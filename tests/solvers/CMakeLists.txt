@@ -4,6 +4,9 @@ gb_add_unit_test(NAME solvers_test SOURCES SolverTest.cpp
   DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2
   LONG_CASES CentralDifferenceSolver.StaysBoundedOver100000StepsAt099OfTheCriticalStep
              CentralDifferenceSolver.ConservesItsDiscreteEnergyOver10000Steps)
+# Label extended (CI leaves them out, tests/driver/CMakeLists.txt): the 2-rank runs of the long
+# cases; CI runs them on 1 rank and the other cases on 2.
+set_property(TEST solvers_test_long_np2 APPEND PROPERTY LABELS extended)
 gb_add_unit_test(NAME solvers_partitioned_test SOURCES PartitionedSolverTest.cpp
   DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2
   LONG_CASES PartitionedSolver.JacobiWithConstantRelaxationReachesTheMonolithicSolution)
@@ -13,6 +16,7 @@ gb_add_unit_test(NAME solvers_generalized_alpha_spectrum_test SOURCES Generalize
   DEPENDS grainbridge::solvers)
 gb_add_unit_test(NAME solvers_stepper_order_test SOURCES StepperOrderTest.cpp
   DEPENDS grainbridge::solvers MPI_RANKS 1 2 LONG_CASES StepperOrder.EveryStepperHasItsTheoreticalOrder)
+set_property(TEST solvers_stepper_order_test_long_np2 APPEND PROPERTY LABELS extended)
 # Newton -> Print Iterations prints on rank 0 of the model's communicator (each rank its own
 # one-rank model on 2 ranks); a hang would be a failure too.
 gb_add_unit_test(NAME solvers_newton_print_ranks_test SOURCES NewtonPrintRanksTest.cpp
@@ -32,5 +36,8 @@ gb_add_unit_test(NAME solvers_topology_change_test SOURCES TopologyChangeTest.cp
 target_include_directories(solvers_topology_change_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dem
   ${PROJECT_SOURCE_DIR}/tests/state)
 gb_add_unit_test(NAME solvers_amesos2_distributed_test SOURCES Amesos2DistributedTest.cpp
+  DEPENDS grainbridge::solvers MPI_RANKS 1 2)
+# A lumped mass without W (issue 16, point 5) against the assembled W = M of the same model.
+gb_add_unit_test(NAME solvers_mass_matrix_inverse_test SOURCES MassMatrixInverseTest.cpp
   DEPENDS grainbridge::solvers MPI_RANKS 1 2)
 gb_set_test_environment()

@@ -155,30 +155,6 @@ MechanicsModelEvaluator::MechanicsModelEvaluator(const RCP<const ChainTopology>&
     state_->initialize([this](long long c, double* h) { kernel_->initialHistory(c, h); });
   }
 
-  // Graph of W on the free dofs: every dof couples to the free dofs of its own point and of the
-  // points it shares a cell with (at most 3 points of a chain), built row by row without
-  // intermediate sets (they would dominate the memory peak of large chains).
-  auto graph = rcp(new CrsGraph(split_->freeMap(), 3 * kDofsPerPoint));
-  {
-    std::vector<GO> cols;
-    const long long firstOwn = topo.firstOwnedPoint();
-    for (long long p = firstOwn; p < firstOwn + topo.numOwnedPoints(); ++p) {
-      cols.clear();
-      for (long long pc = std::max(0LL, p - 1); pc <= std::min(topo.numPoints() - 1, p + 1); ++pc)
-        for (int j = 0; j < kDofsPerPoint; ++j) {
-          const GO col = split_->freeGidOfOverlapDof(topo.overlapDof(pc, j));
-          if (col >= 0) cols.push_back(col);
-        }
-      for (int i = 0; i < kDofsPerPoint; ++i) {
-        const LO rl = topo.ownedDof(p, i);
-        if (split_->isPrescribed(rl)) continue;
-        graph->insertGlobalIndices(split_->freeMap()->getGlobalElement(split_->splitLid(rl)),
-                                   Teuchos::ArrayView<const GO>(cols.data(), cols.size()));
-      }
-    }
-  }
-  graph->fillComplete(split_->freeMap(), split_->freeMap());
-  graph_ = graph;
 
   MEB::InArgs<double> nominal = createInArgs();
   setRestNominalValues(nominal, xSpace_, pSpace_);
@@ -214,12 +190,49 @@ MEB::OutArgs<double> MechanicsModelEvaluator::createOutArgsImpl() const {
   return secondOrderOutArgs(moduleName_, 2);
 }
 
+const RCP<const CrsGraph>& MechanicsModelEvaluator::jacobianGraph() const {
+  if (nonnull(graph_)) return graph_;
+  const ChainTopology& topo = *topology_;
+  // Graph of W on the free dofs: every dof couples to the free dofs of its own point and of the
+  // points it shares a cell with (at most 3 points of a chain), built row by row without
+  // intermediate sets (they would dominate the memory peak of large chains).
+  auto graph = rcp(new CrsGraph(split_->freeMap(), 3 * kDofsPerPoint));
+  {
+    std::vector<GO> cols;
+    const long long firstOwn = topo.firstOwnedPoint();
+    for (long long p = firstOwn; p < firstOwn + topo.numOwnedPoints(); ++p) {
+      cols.clear();
+      for (long long pc = std::max(0LL, p - 1); pc <= std::min(topo.numPoints() - 1, p + 1); ++pc)
+        for (int j = 0; j < kDofsPerPoint; ++j) {
+          const GO col = split_->freeGidOfOverlapDof(topo.overlapDof(pc, j));
+          if (col >= 0) cols.push_back(col);
+        }
+      for (int i = 0; i < kDofsPerPoint; ++i) {
+        const LO rl = topo.ownedDof(p, i);
+        if (split_->isPrescribed(rl)) continue;
+        graph->insertGlobalIndices(split_->freeMap()->getGlobalElement(split_->splitLid(rl)),
+                                   Teuchos::ArrayView<const GO>(cols.data(), cols.size()));
+      }
+    }
+  }
+  graph->fillComplete(split_->freeMap(), split_->freeMap());
+  graph_ = graph;
+  return graph_;
+}
+
 RCP<Thyra::LinearOpBase<double>> MechanicsModelEvaluator::create_W_op() const {
-  auto W = rcp(new CrsMatrix(graph_));
+  auto W = rcp(new CrsMatrix(jacobianGraph()));
   W->setAllToScalar(0.0);
   W->fillComplete();
   return Thyra::createLinearOp<double, LO, GO, Node>(
       Teuchos::rcp_implicit_cast<Tpetra::Operator<double, LO, GO, Node>>(W), xSpace_, xSpace_);
+}
+
+void MechanicsModelEvaluator::lumpedMass(Thyra::VectorBase<double>& m) const {
+  auto mv = Extract::getTpetraVector(Teuchos::rcpFromRef(m));
+  auto out = mv->getLocalViewHost(Tpetra::Access::OverwriteAll);
+  const std::vector<LO>& freeToAll = split_->freeToAll();
+  for (size_t i = 0; i < freeToAll.size(); ++i) out(i, 0) = pointMass_[static_cast<size_t>(freeToAll[i])];
 }
 
 void MechanicsModelEvaluator::setNominalState(const RCP<const Thyra::VectorBase<double>>& x,

@@ -12,6 +12,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/LumpedMass.hpp"
 #include "grainbridge/core/Types.hpp"
 #include "grainbridge/core/UnknownDescription.hpp"
 #include "grainbridge/solvers/PiroStyleSolver.hpp"
@@ -42,27 +43,20 @@ bool isDiagonalMatrix(const CrsMatrix& M) {
   return all == 1;
 }
 
-/// The smallest global id of a row of \p M without a positive diagonal entry (a free unknown
-/// without inertia: the Lagrange multipliers of Arlequin, a particle of zero density), or -1 if
-/// there is none; the same answer on every rank.
-GO firstRowWithoutInertia(const CrsMatrix& M) {
-  const auto& rowMap = *M.getRowMap();
-  const auto& colMap = *M.getColMap();
+/// The smallest global id of an entry of the mass diagonal \p m that is not positive (a free
+/// unknown without inertia: the Lagrange multipliers of Arlequin, a particle of zero density),
+/// or -1 if there is none; the same answer on every rank.
+GO firstWithoutInertia(const Vector& m) {
+  const auto& map = *m.getMap();
+  const auto v = m.getLocalViewHost(Tpetra::Access::ReadOnly);
   GO first = std::numeric_limits<GO>::max();
-  for (LO r = 0; r < static_cast<LO>(rowMap.getNodeNumElements()); ++r) {
-    typename CrsMatrix::local_inds_host_view_type cols;
-    typename CrsMatrix::values_host_view_type vals;
-    M.getLocalRowView(r, cols, vals);
-    double diag = 0.0;
-    for (size_t k = 0; k < cols.extent(0); ++k)
-      if (colMap.getGlobalElement(cols(k)) == rowMap.getGlobalElement(r)) diag += vals(k);
-    if (!(diag > 0.0)) {
-      first = rowMap.getGlobalElement(r);
+  for (size_t i = 0; i < v.extent(0); ++i)
+    if (!(v(i, 0) > 0.0)) {
+      first = map.getGlobalElement(static_cast<LO>(i));
       break;
     }
-  }
   GO all = first;
-  Teuchos::reduceAll<int, GO>(*rowMap.getComm(), Teuchos::REDUCE_MIN, first, Teuchos::outArg(all));
+  Teuchos::reduceAll<int, GO>(*map.getComm(), Teuchos::REDUCE_MIN, first, Teuchos::outArg(all));
   return all == std::numeric_limits<GO>::max() ? -1 : all;
 }
 
@@ -80,31 +74,46 @@ std::string lastLine(const std::string& text) {
 MassMatrixInverse::MassMatrixInverse(
     const Thyra::ModelEvaluator<double>& model, const Thyra::ModelEvaluatorBase::InArgs<double>& point,
     const Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>>& lowsFactory) {
-  auto Mop = evaluateW(model, point, 0.0, 0.0, 1.0);  // W = M
-
-  auto tpetraOp = Extract::getConstTpetraOperator(Mop);
-  auto M = Teuchos::rcp_dynamic_cast<const CrsMatrix>(tpetraOp);
   // A free unknown without inertia has no equation of motion for an explicit step (a mass
   // matrix must be positive definite): a property of the scene, refused before the first step.
-  if (nonnull(M)) {
-    const GO bad = firstRowWithoutInertia(*M);
-    if (bad >= 0) {
-      const auto* names = dynamic_cast<const UnknownDescription*>(&model);
-      const bool owned = M->getRowMap()->isNodeGlobalElement(bad);
-      throw InputError("the mass matrix has no positive diagonal entry for " +
-                       describeUnknown(*M->getComm(), names, bad, owned) +
-                       ": an explicit stepper cannot integrate an unknown without inertia (Lagrange "
-                       "multipliers have none: use an implicit stepper such as Newmark, or Enforcement = Penalty)");
-    }
-  }
-  if (nonnull(M) && isDiagonalMatrix(*M)) {
-    auto d = rcp(new Vector(M->getRowMap()));
-    M->getLocalDiagCopy(*d);
-    auto dinv = rcp(new Vector(M->getRowMap()));
+  const auto refuseWithoutInertia = [&model](const Vector& diagonal) {
+    const GO bad = firstWithoutInertia(diagonal);
+    if (bad < 0) return;
+    const auto* names = dynamic_cast<const UnknownDescription*>(&model);
+    const bool owned = diagonal.getMap()->isNodeGlobalElement(bad);
+    throw InputError("the mass matrix has no positive diagonal entry for " +
+                     describeUnknown(*diagonal.getMap()->getComm(), names, bad, owned) +
+                     ": an explicit stepper cannot integrate an unknown without inertia (Lagrange "
+                     "multipliers have none: use an implicit stepper such as Newmark, or Enforcement = Penalty)");
+  };
+  const auto keepDiagonal = [this, &model](const RCP<Vector>& d) {
+    auto dinv = rcp(new Vector(d->getMap()));
     dinv->reciprocal(*d);
     diagonal_ = Thyra::createVector<double, LO, GO, Node>(d, model.get_x_space());
     inverseDiagonal_ = Thyra::createVector<double, LO, GO, Node>(dinv, model.get_x_space());
+  };
+
+  // A lumped mass is its diagonal: no W graph or mass matrix is built (LumpedMass).
+  const auto* lumped = dynamic_cast<const LumpedMass*>(&model);
+  if (lumped && lumped->hasLumpedMass()) {
+    auto m = Thyra::createMember(model.get_x_space());
+    lumped->lumpedMass(*m);
+    auto d = Extract::getTpetraVector(m);
+    refuseWithoutInertia(*d);
+    keepDiagonal(d);
     return;
+  }
+
+  auto Mop = evaluateW(model, point, 0.0, 0.0, 1.0);  // W = M
+  auto M = Teuchos::rcp_dynamic_cast<const CrsMatrix>(Extract::getConstTpetraOperator(Mop));
+  if (nonnull(M)) {
+    auto d = rcp(new Vector(M->getRowMap()));
+    M->getLocalDiagCopy(*d);
+    refuseWithoutInertia(*d);
+    if (isDiagonalMatrix(*M)) {
+      keepDiagonal(d);
+      return;
+    }
   }
   TEUCHOS_TEST_FOR_EXCEPTION(is_null(lowsFactory), std::logic_error,
                              "MassMatrixInverse: a non-diagonal mass needs a linear solver");

@@ -16,6 +16,7 @@
 #include "grainbridge/core/ChainTopology.hpp"
 #include "grainbridge/core/DofSplit.hpp"
 #include "grainbridge/core/HistoryDependentModel.hpp"
+#include "grainbridge/core/LumpedMass.hpp"
 #include "grainbridge/core/PhysicsModule.hpp"
 #include "grainbridge/core/PointDescription.hpp"
 #include "grainbridge/core/TopologyChange.hpp"
@@ -48,7 +49,7 @@ namespace grainbridge {
 /// It is the PhysicsModule of every module assembled from a CellKernel: positions and masses
 /// come from the kernel, the dof maps from the ChainTopology, the point names from the
 /// PointDescription the module gives.
-class MechanicsModelEvaluator : public PhysicsModule {
+class MechanicsModelEvaluator : public PhysicsModule, public LumpedMass {
  public:
   /// \param points what the outputs call the points and how they draw them; by default the
   /// kernel's point word in the plural, components x, y, rotation, vertices.
@@ -67,6 +68,9 @@ class MechanicsModelEvaluator : public PhysicsModule {
   Teuchos::ArrayView<const std::string> get_g_names(int j) const override;
   Thyra::ModelEvaluatorBase::InArgs<double> getNominalValues() const override { return nominal_; }
   Thyra::ModelEvaluatorBase::InArgs<double> createInArgs() const override;
+  /// A matrix on the graph of W: every free dof couples to the free dofs of the points it
+  /// shares a cell with. The graph is built by the first call (collective, as every
+  /// create_W_op is), so that a run that never forms W (explicit, lumped mass) holds none.
   RCP<Thyra::LinearOpBase<double>> create_W_op() const override;
   void reportFinalPoint(const Thyra::ModelEvaluatorBase::InArgs<double>&, bool) override {}
   //@}
@@ -142,6 +146,14 @@ class MechanicsModelEvaluator : public PhysicsModule {
   std::string describeDof(GO allDofGid) const override;
   //@}
 
+  /// \name LumpedMass
+  //@{
+  /// True unless the kernel has a consistent cell mass (CellKernel::hasCellMass()).
+  bool hasLumpedMass() const override { return !kernel_->hasCellMass(); }
+  /// The kernel's pointMass() of every owned free dof.
+  void lumpedMass(Thyra::VectorBase<double>& m) const override;
+  //@}
+
   /// \name History variables (HistoryDependentModel)
   //@{
   /// The trial history of the last evaluation becomes the committed one (no-op without history).
@@ -186,6 +198,8 @@ class MechanicsModelEvaluator : public PhysicsModule {
   /// Sums the dissipation variables and counts the failed cells of the trial history over the
   /// owned cells of all ranks (nothing without history).
   void addHistoryTotals(ChainEnergies& energies) const;
+  /// graph_, built on the first call. Collective.
+  const RCP<const CrsGraph>& jacobianGraph() const;
   /// inertia = M a on owned dofs.
   void applyMass(const Vector& aAll, Vector& inertia) const;
   void assembleExternal(double t, double lambda, Vector& fext) const;
@@ -219,7 +233,8 @@ class MechanicsModelEvaluator : public PhysicsModule {
   PointDescription points_;
   RCP<const DofSplit> split_;
   RCP<const Thyra::VectorSpaceBase<double>> xSpace_, pSpace_, g0Space_, g1Space_;
-  RCP<const CrsGraph> graph_;
+  /// The graph of W, built by the first create_W_op() (jacobianGraph()).
+  mutable RCP<const CrsGraph> graph_;
   Thyra::ModelEvaluatorBase::InArgs<double> nominal_;
   /// Per owned all-dof: the Displacement condition prescribing it (null if free).
   std::vector<const DofCondition*> prescribedBy_;
