@@ -21,6 +21,8 @@ gb_add_unit_test(NAME io_energy_plot_test SOURCES EnergyPlotTest.cpp DEPENDS gra
 target_compile_definitions(io_energy_plot_test PRIVATE GB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # OutputFile and summary.json strings (issue 17): checked writes (/dev/full), links, atomic replace, UTF-8.
 gb_add_unit_test(NAME io_output_file_test SOURCES OutputFileTest.cpp DEPENDS grainbridge::io)
+# The tables' rows in writes of whole rows (issue 16, point 5).
+gb_add_unit_test(NAME io_point_table_writer_test SOURCES PointTableWriterTest.cpp DEPENDS grainbridge::io)
 gb_set_test_environment()
 # The chain observer evaluates the model only at written steps (issue 16, point 2); the balance
 # at them is the every-step one.

@@ -716,10 +716,10 @@ ChainFields MechanicsModelEvaluator::evaluateFields(const Thyra::VectorBase<doub
                   t),
       Failure::Cell);
   assembleExternal(t, lambda, *fields.external);
+  // T = 1/2 v.M v with M v in the inertia vector before it takes M a (one vector less).
+  applyMass(*fields.v, *fields.inertia);
+  fields.energies.kinetic = 0.5 * fields.v->dot(*fields.inertia);
   applyMass(*fields.a, *fields.inertia);
-  Vector mv(allMap);
-  applyMass(*fields.v, mv);
-  fields.energies.kinetic = 0.5 * fields.v->dot(mv);
   addHistoryTotals(fields.energies);
   return fields;
 }

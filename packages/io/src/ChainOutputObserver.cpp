@@ -53,10 +53,18 @@ void ChainOutputObserver::observeState(const Thyra::VectorBase<double>& x,
   recordBalance(f, work_.total(local));
   work_.accept();
   ++step_;
-  last_ = f;
   schedule_.evaluated();
   if (failures_) failures_->observe(step_, t);
   if (schedule_.writes(step_)) write(f, t);
+  keepLast(std::move(f));
+}
+
+void ChainOutputObserver::keepLast(ChainFields f) {
+  // A written state's vectors are not needed again (finish() writes only a state that was not
+  // written): its energies are kept, its vectors freed, so that the next evaluation does not hold
+  // two states' fields (at 1e6 particles 144 MB).
+  if (lastWritten_ == step_) f.q = f.v = f.a = f.internal = f.external = f.inertia = Teuchos::null;
+  last_ = std::move(f);
 }
 
 void ChainOutputObserver::recordBalance(const ChainFields& f, double externalWork) {
@@ -124,7 +132,7 @@ void ChainOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Vect
                f, balance_.externalWork());
   step_ = steps[0];
   lastWritten_ = steps[1];
-  last_ = f;
+  keepLast(std::move(f));
   schedule_.evaluated();
   setLastTime(t);
   points_.resume(checkpoint, "output." + model_->points().setName, lastWritten_);

@@ -13,11 +13,14 @@ namespace grainbridge::io {
 namespace {
 
 /// The values of a vector gathered on rank 0 (empty elsewhere).
-std::vector<double> rootValues(const ChainTopology& topology, const Vector& v) {
+/// Every point's values of \p v on rank 0 (empty on the others): on one rank \p v's own entries,
+/// else a gathered vector's, which the returned ArrayRCP keeps alive; no copy into a
+/// std::vector (at 1e6 points the copies of a written step's q and f were 48 MB).
+Teuchos::ArrayRCP<const double> rootValues(const ChainTopology& topology, const Vector& v) {
+  if (topology.comm()->getSize() == 1) return v.getData(0);
   auto root = gatherToRoot(topology, v);
   if (topology.comm()->getRank() != 0) return {};
-  auto data = root->getData(0);
-  return std::vector<double>(data.begin(), data.end());
+  return root->getData(0);
 }
 
 }  // namespace
@@ -55,7 +58,7 @@ void ModuleOutput::write(long long step, double t, const Vector& displacement, c
   const auto q = rootValues(topology_, displacement);
   const auto f = rootValues(topology_, force);
   onRankZero(*topology_.comm(), [&] {
-    for (const auto& w : writers_) w->write(step, t, q, f);
+    for (const auto& w : writers_) w->write(step, t, q(), f());
   });
 }
 

@@ -29,8 +29,8 @@ void appendInteger(std::string& s, long long v) {
 
 }  // namespace
 
-void PointTableWriter::write(long long step, double t, const std::vector<double>& q,
-                             const std::vector<double>& f) {
+void PointTableWriter::write(long long step, double t, Teuchos::ArrayView<const double> q,
+                             Teuchos::ArrayView<const double> f) {
   std::string rows;
   if (!file_.isOpen()) {
     file_ = OutputFile(directory_ + "/" + layout_.fileName);
@@ -44,8 +44,17 @@ void PointTableWriter::write(long long step, double t, const std::vector<double>
   stepTime += ',';
   appendReal(stepTime, t);
   stepTime += ',';
-  rows.reserve(rows.size() + static_cast<size_t>(points_.numPoints()) * (stepTime.size() + 8 * 25 + 16));
+  // Whole rows go to the file in writes of about kChunk bytes: a buffer for the whole step (200 or
+  // more bytes per point) was the largest transient of a 1e6-particle explicit run
+  // (docs/performance.md, "The peer: LAMMPS"). A restart cuts the table after the checkpoint's
+  // step, so a step whose later writes a kill prevented is cut as a torn row is.
+  constexpr size_t kChunk = size_t{1} << 20;
+  rows.reserve(kChunk + stepTime.size() + 8 * 25 + 64);
   for (long long p = 0; p < points_.numPoints(); ++p) {
+    if (rows.size() >= kChunk) {
+      file_.write(rows);
+      rows.clear();
+    }
     const auto i = static_cast<size_t>(p);
     rows += stepTime;
     appendInteger(rows, p);

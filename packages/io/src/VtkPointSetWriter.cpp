@@ -17,12 +17,12 @@ namespace {
 
 /// A point-data array of \p components per point, from kDofsPerPoint-strided values: the x and
 /// y components of \p values (3 components: z = 0) or its rotation component (1 component).
-void writeDofArray(std::ostream& os, const char* name, const std::vector<double>& values,
+void writeDofArray(std::ostream& os, const char* name, Teuchos::ArrayView<const double> values,
                    long long points, bool vector) {
   os << "        <DataArray type=\"Float64\" Name=\"" << name << "\" NumberOfComponents=\""
      << (vector ? 3 : 1) << "\" format=\"ascii\">\n";
   for (long long p = 0; p < points; ++p) {
-    const double* v = &values[static_cast<size_t>(p * kDofsPerPoint)];
+    const double* v = values.getRawPtr() + p * kDofsPerPoint;
     os << "          ";
     if (vector)
       os << v[0] << ' ' << v[1] << " 0\n";
@@ -66,8 +66,8 @@ void VtkPointSetWriter::prepareDirectory() const {
   }
 }
 
-void VtkPointSetWriter::write(long long step, double time, const std::vector<double>& q,
-                              const std::vector<double>& f) {
+void VtkPointSetWriter::write(long long step, double time, Teuchos::ArrayView<const double> q,
+                              Teuchos::ArrayView<const double> f) {
   if (!started_) {
     prepareDirectory();
     started_ = true;

@@ -97,7 +97,9 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   std::unique_ptr<CellFailureTable> failures_;  ///< null unless the cells can fail
   std::vector<std::unique_ptr<BodyTable>> bodies_;  ///< one per PointDescription::Body
   long long step_ = -1, lastWritten_ = -1;
-  ChainFields last_;  ///< the fields of the last evaluated state
+  /// last_ = \p f, without its vectors if it is the last written state.
+  void keepLast(ChainFields f);
+  ChainFields last_;  ///< the fields of the last evaluated state (energies only once it is written)
 };
 
 }  // namespace grainbridge::io

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <Teuchos_ArrayView.hpp>
+
 namespace grainbridge {
 class Checkpoint;
 }
@@ -21,9 +23,10 @@ class PointSetWriter {
   virtual ~PointSetWriter() = default;
 
   /// One step: \p displacement and \p force hold kDofsPerPoint values per point, point after
-  /// point (x, y, rotation). Throws RunError if the files cannot be written.
-  virtual void write(long long step, double time, const std::vector<double>& displacement,
-                     const std::vector<double>& force) = 0;
+  /// point (x, y, rotation); views of ModuleOutput's gathered vectors, not copies (a std::vector
+  /// converts). Throws RunError if the files cannot be written.
+  virtual void write(long long step, double time, Teuchos::ArrayView<const double> displacement,
+                     Teuchos::ArrayView<const double> force) = 0;
 
   /// The run is over (completed if \p stopMessage is empty, else stopped for that reason):
   /// flush and close what the format needs closing.

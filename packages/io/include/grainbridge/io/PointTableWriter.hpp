@@ -22,14 +22,15 @@ struct PointTableLayout {
 /// (17 significant digits).
 ///
 /// The file is opened on the first write, so that a run refused before its first step leaves
-/// none. The rows of a step go to the file in one write (OutputFile), so a killed run leaves
-/// whole rows.
+/// none. The rows of a step go to the file in writes of whole rows, about 1 MiB each
+/// (OutputFile), so a killed run leaves whole rows (but for the torn row of a kill during a
+/// write, which a restart cuts off with the steps after its checkpoint).
 class PointTableWriter final : public PointSetWriter {
  public:
   PointTableWriter(std::string directory, PointTableLayout layout, PointSet points);
 
-  void write(long long step, double time, const std::vector<double>& displacement,
-             const std::vector<double>& force) override;
+  void write(long long step, double time, Teuchos::ArrayView<const double> displacement,
+             Teuchos::ArrayView<const double> force) override;
   /// Flushes the table (it is the same for a stopped run: the steps up to the last good state).
   void finish(const std::string& stopMessage) override;
   /// Reopens the table, cut after the rows of \p lastWritten (OutputFile::resume()).

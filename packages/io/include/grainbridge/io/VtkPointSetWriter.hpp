@@ -31,8 +31,8 @@ class VtkPointSetWriter final : public PointSetWriter {
  public:
   VtkPointSetWriter(std::string directory, PointSet points);
 
-  void write(long long step, double time, const std::vector<double>& displacement,
-             const std::vector<double>& force) override;
+  void write(long long step, double time, Teuchos::ArrayView<const double> displacement,
+             Teuchos::ArrayView<const double> force) override;
   /// Writes `<name>.pvd` if any step was written.
   void finish(const std::string& stopMessage) override;
   /// The series so far: records NAME.times and NAME.steps.
