@@ -12,6 +12,7 @@
 #include <Thyra_VectorStdOps.hpp>
 #include <Tpetra_Core.hpp>
 
+#include "LinearSpringCell.hpp"
 #include "ModelTesting.hpp"
 #include "grainbridge/core/BoundaryConditions.hpp"
 #include "grainbridge/core/CellKernel.hpp"
@@ -33,23 +34,7 @@ class GradedMassKernel final : public CellKernel {
   std::string cellWord() const override { return "spring"; }
   double pointPosition(long long point) const override { return static_cast<double>(point); }
   void evaluateCell(long long, const double* q, double* energy, double* gradient, double* hessian) const override {
-    double e = 0.0;
-    for (int j = 0; j < kDofsPerPoint; ++j) {
-      const double d = q[kDofsPerPoint + j] - q[j];
-      e += 0.5 * d * d;
-      if (gradient) {
-        gradient[j] = -d;
-        gradient[kDofsPerPoint + j] = d;
-      }
-    }
-    if (energy) *energy = e;
-    if (hessian) {
-      for (int i = 0; i < kCellDofs * kCellDofs; ++i) hessian[i] = 0.0;
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b)
-          for (int j = 0; j < kDofsPerPoint; ++j)
-            hessian[(a * kDofsPerPoint + j) * kCellDofs + b * kDofsPerPoint + j] = a == b ? 1.0 : -1.0;
-    }
+    test::linearSpringCell(1.0, q, energy, gradient, hessian);
   }
   void pointMass(long long point, double* m) const override {
     m[0] = m[1] = 1.0 + 0.1 * static_cast<double>(point);

@@ -11,6 +11,7 @@
 #include <Tpetra_Core.hpp>
 
 #include "ChainFixtures.hpp"
+#include "LinearSpringCell.hpp"
 #include "ModelTesting.hpp"
 #include "grainbridge/core/BoundaryConditions.hpp"
 #include "grainbridge/core/ChainTopology.hpp"
@@ -31,23 +32,7 @@ class CountingElasticKernel final : public CellKernel {
   double pointPosition(long long point) const override { return static_cast<double>(point); }
   void evaluateCell(long long /*cell*/, const double* q, double* energy, double* gradient,
                     double* hessian) const override {
-    double e = 0.0;
-    for (int j = 0; j < kDofsPerPoint; ++j) {
-      const double d = q[kDofsPerPoint + j] - q[j];
-      e += 0.5 * k * d * d;
-      if (gradient) {
-        gradient[j] = -k * d;
-        gradient[kDofsPerPoint + j] = k * d;
-      }
-    }
-    if (energy) *energy = e;
-    if (hessian) {
-      for (int i = 0; i < kCellDofs * kCellDofs; ++i) hessian[i] = 0.0;
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b)
-          for (int j = 0; j < kDofsPerPoint; ++j)
-            hessian[(a * kDofsPerPoint + j) * kCellDofs + b * kDofsPerPoint + j] = a == b ? k : -k;
-    }
+    test::linearSpringCell(k, q, energy, gradient, hessian);
   }
   void evaluateCellWithHistory(long long cell, const double* q, const double*, double*, double* energy,
                                double* gradient, double* hessian) const override {
