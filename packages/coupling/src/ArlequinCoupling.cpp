@@ -32,15 +32,18 @@ Teuchos::RCP<const Teuchos::ParameterList> ArlequinCoupling::getValidParameters(
 }
 
 ArlequinCoupling::ArlequinCoupling(Teuchos::ParameterList& coupling)
-    : partition_(EnergyPartition::Ramp::Constant, 0.0, 1.0) {
+    : side_(ContinuumSide::read(coupling)), partition_(EnergyPartition::Ramp::Constant, 0.0, 1.0) {
   Teuchos::ParameterList& list = coupling.sublist("Arlequin");
   validateAndSetDefaults(list, *getValidParameters());
   start_ = list.get<double>("Overlap Start");
   end_ = list.get<double>("Overlap End");
-  if (!(end_ > start_)) {
+  // In s = sign x (ContinuumSide) the overlap runs from s(start) up to s(end).
+  if (!(side_.s(end_) > side_.s(start_))) {
     std::ostringstream os;
-    os << parameterPath(list, "Overlap End") << " = " << end_ << " must be greater than "
-       << parameterPath(list, "Overlap Start") << " = " << start_;
+    os << parameterPath(list, "Overlap End") << " = " << end_ << " must be "
+       << (side_.sign() > 0 ? "greater" : "less") << " than " << parameterPath(list, "Overlap Start") << " = "
+       << start_;
+    if (side_.sign() < 0) os << " (Coupling->Continuum Side = Left: the overlap runs right to left)";
     throw InputError(os.str());
   }
   enforcement_ = list.get<std::string>("Enforcement") == "Penalty"
@@ -53,26 +56,32 @@ ArlequinCoupling::ArlequinCoupling(Teuchos::ParameterList& coupling)
 CouplingLayout ArlequinCoupling::layout(const CoupledGeometry& g) const {
   const double tol = 1e-9 * std::abs(end_ - start_);
   std::ostringstream os;
-  if (g.nodeX.size() < 2 || std::abs(g.nodeX.front() - start_) > tol) {
-    os << "Coupling -> Arlequin -> Overlap Start = " << start_
-       << " m must be where the mesh starts (node 0 at x = "
-       << (g.nodeX.empty() ? 0.0 : g.nodeX.front()) << " m)";
+  // The mesh's and the chain's ends in s = sign x: where the mesh starts toward the particles,
+  // where it ends toward the continuum, and the chain's end toward the continuum.
+  const bool right = side_.sign() > 0;
+  const size_t nn = g.nodeX.size(), np = g.particleX.size();
+  const double meshStart = nn == 0 ? 0.0 : right ? g.nodeX.front() : g.nodeX.back();
+  const double meshEnd = nn == 0 ? 0.0 : right ? g.nodeX.back() : g.nodeX.front();
+  const size_t chainEnd = right ? np - 1 : 0;
+  if (nn < 2 || std::abs(meshStart - start_) > tol) {
+    os << "Coupling -> Arlequin -> Overlap Start = " << start_ << " m must be where the mesh "
+       << (right ? "starts (node 0" : "ends (node " + std::to_string(nn == 0 ? 0 : nn - 1)) << " at x = "
+       << meshStart << " m)";
     throw InputError(os.str());
   }
-  if (g.particleX.back() > end_ + tol) {
-    os << "Coupling -> Arlequin -> Overlap End = " << end_ << " m: particle "
-       << g.particleX.size() - 1 << " at x = " << g.particleX.back()
-       << " m lies beyond the overlap, in the pure continuum";
+  if (side_.s(g.particleX[chainEnd]) > side_.s(end_) + tol) {
+    os << "Coupling -> Arlequin -> Overlap End = " << end_ << " m: particle " << chainEnd << " at x = "
+       << g.particleX[chainEnd] << " m lies beyond the overlap, in the pure continuum";
     throw InputError(os.str());
   }
-  if (g.nodeX.back() < end_ - tol) {
-    os << "Coupling -> Arlequin -> Overlap End = " << end_ << " m lies beyond the mesh (last node at x = "
-       << g.nodeX.back() << " m)";
+  if (side_.s(meshEnd) < side_.s(end_) - tol) {
+    os << "Coupling -> Arlequin -> Overlap End = " << end_ << " m lies beyond the mesh (" << (right ? "last" : "first")
+       << " node at x = " << meshEnd << " m)";
     throw InputError(os.str());
   }
   std::vector<long long> overlap;
-  for (size_t p = 0; p < g.particleX.size(); ++p)
-    if (g.particleX[p] >= start_ - tol) overlap.push_back(static_cast<long long>(p));
+  for (size_t p = 0; p < np; ++p)
+    if (side_.s(g.particleX[p]) >= side_.s(start_) - tol) overlap.push_back(static_cast<long long>(p));
   if (overlap.empty()) throw InputError("Coupling -> Arlequin: no particle lies in the overlap");
 
   CouplingLayout layout;

@@ -11,7 +11,7 @@
 namespace grainbridge::coupling {
 
 BridgingScaleCoupling::BridgingScaleCoupling(Teuchos::ParameterList& coupling)
-    : regions_(coupling.sublist("Regions")) {
+    : regions_(coupling.sublist("Regions"), ContinuumSide::read(coupling)) {
   // Validated (and defaults filled in) here, instantiated once the nodes are known.
   // (The interval does not matter for validation; B-tilde may be empty, b = c.)
   EnergyPartition::create(coupling.sublist("Energy Partition"), 0.0, 1.0);
@@ -36,22 +36,29 @@ CouplingLayout BridgingScaleCoupling::layout(const CoupledGeometry& g) const {
                                                   g.nodeX, g.nodeDofMap)
                               .matrix();
   // The handshake damping's band (FineScaleDamping): the free particles of B-hat, whose motion
-  // the prescribed nodes follow; its profile rises from a (DE side) to b (the first ghosts).
+  // the prescribed nodes follow; its profile rises from a (DE side) to b (the first ghosts), in
+  // either orientation.
   layout.dampingBand = {roles.projectionParticles, roles.prescribedNodes, regions_.prescribedStart(),
                         regions_.ghostStart()};
   if (roles.prescribedNodes.empty()) layout.dampingBand = {};
+  // b' = the first node past b toward the continuum (or c): compared in s = sign x (ContinuumSide).
+  const ContinuumSide& side = regions_.side();
+  const long long nn = static_cast<long long>(g.nodeX.size());
   double bPrime = regions_.ghostStart();
-  for (double x : g.nodeX)
-    if (x > regions_.ghostStart()) {
-      bPrime = std::min(x, regions_.ghostEnd());
+  for (long long k = 0; k < nn; ++k) {
+    const double x = g.nodeX[static_cast<size_t>(side.inSOrder(k, nn))];
+    if (side.s(x) > side.s(regions_.ghostStart())) {
+      bPrime = side.s(std::min(side.s(x), side.s(regions_.ghostEnd())));
       break;
     }
+  }
   Teuchos::ParameterList partitionList = partitionList_;
   const double c = regions_.ghostEnd();
   // No free node inside the ghost overlap: the energy passes from particles to continuum at c.
   const EnergyPartition partition =
-      c > bPrime ? EnergyPartition::create(partitionList, bPrime, c)
-                 : EnergyPartition(EnergyPartition::Ramp::Linear, c, c + 1e-12 * std::max(1e-3, std::abs(c)));
+      side.s(c) > side.s(bPrime)
+          ? EnergyPartition::create(partitionList, bPrime, c)
+          : EnergyPartition(EnergyPartition::Ramp::Linear, c, c + side.sign() * 1e-12 * std::max(1e-3, std::abs(c)));
   layout.weights = PartitionWeights::compute(partition, g.particleX, g.nodeX);
   // The partition lives on [b', c]: B-hat^h (x <= b) is counted by the particles alone, its
   // nodes following them.

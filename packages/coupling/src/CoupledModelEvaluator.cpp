@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -75,6 +76,7 @@ Teuchos::RCP<const Teuchos::ParameterList> CoupledModelEvaluator::getValidParame
       "Strategy", strategies.names().front(), "How the particles and the continuum are coupled",
       Teuchos::Array<std::string>(strategies.names())(), valid.get());
   ContinuumCalibration::addValidParameter(*valid);
+  ContinuumSide::addValidParameter(*valid);
   FineScaleDamping::addValidParameters(*valid);
   for (const auto& name : strategies.names())
     valid->setParametersNotAlreadySet(*strategies.at(name, "Strategy").validParameters());
@@ -146,10 +148,13 @@ CoupledModelEvaluator::CoupledModelEvaluator(const Modules& modules, Teuchos::Pa
   g.nodeDofMap = fe0.topology().ownedDofMap();
   g.comm = comm;
 
+  side_ = ContinuumSide::read(coupling);
+  requireBodiesOnParticleSide(de0, g);
   const auto strategy = couplingStrategyRegistry().create(coupling.get<std::string>("Strategy"),
                                                           parameterPath(coupling, "Strategy"), coupling);
   strategyName_ = strategy->name();
   layout_ = strategy->layout(g);
+  requireBodiesInParticleRegion(de0);
 
   // The modules with every dof free: the coupling decides what the unknowns are.
   de_.model = de0.withKernel(std::make_shared<WeightedCellKernel>(de0.kernelPointer(), layout_.weights.bonds,
@@ -180,6 +185,10 @@ CoupledModelEvaluator::CoupledModelEvaluator(const Modules& modules, Teuchos::Pa
     }
     for (size_t p = 0; p < driven.size(); ++p)
       if (driven[p]) m.roles[p] = drivenRole;
+    // A role of the module's own beyond free / prescribed (the DE striker's "striker") stays.
+    const std::vector<std::string> own = original.pointRoles();
+    for (size_t p = 0; p < own.size() && p < m.roles.size(); ++p)
+      if (own[p] != "free" && own[p] != "prescribed") m.roles[p] = own[p];
   };
   classify(de_, de0, layout_.ghostParticle, "ghost", "particle");
   classify(fe_, fe0, layout_.drivenNode, "prescribed", "node");
@@ -195,7 +204,82 @@ CoupledModelEvaluator::CoupledModelEvaluator(const Modules& modules, Teuchos::Pa
   pSpace_ = spaceOf(rcp(new Map(1, 0, comm, Tpetra::LocallyReplicated)));
   MEB::InArgs<double> nominal = createInArgs();
   setRestNominalValues(nominal, xSpace_, pSpace_);
+  if (const auto rates = initialRates(de0, fe0); nonnull(rates)) nominal.set_x_dot(rates);
   nominal_ = nominal;
+}
+
+void CoupledModelEvaluator::requireBodiesOnParticleSide(const PhysicsModule& particles, const CoupledGeometry& g) const {
+  for (const auto& body : particles.points().bodies) {
+    // A body approaching along `direction` comes from the continuum's side when it moves toward
+    // -s (s = sign x grows toward the continuum): there it would sit in the continuum.
+    if (body.direction * side_.sign() > 0.0) continue;
+    std::string name = body.name;
+    if (!name.empty()) name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[0])));
+    std::ostringstream os;
+    os << particleModuleName() << "->" << name << ": the " << body.name << " strikes particle " << body.target
+       << " (x = " << g.particleX[static_cast<size_t>(body.target)] << " m) along " << (body.direction > 0 ? "+x" : "-x")
+       << ", from the continuum's side: with Coupling->" << ContinuumSide::parameterName() << " = " << side_.name()
+       << " it would lie in the continuum (allowed: " << ContinuumSide::parameterName() << " = "
+       << (side_.sign() > 0 ? "Left" : "Right") << ", the DE window at the struck end and the continuum beyond)";
+    throw InputError(os.str());
+  }
+}
+
+void CoupledModelEvaluator::requireBodiesInParticleRegion(const PhysicsModule& particles) const {
+  // Does a driven node read the x dof of point p (a projection particle of B-hat)? Collective.
+  auto drivesANode = [&](long long p) {
+    int local = 0, global = 0;
+    if (nonnull(layout_.nodeOperator))
+      local = layout_.nodeOperator->getColMap()->isNodeGlobalElement(static_cast<GO>(p) * kDofsPerPoint) ? 1 : 0;
+    Teuchos::reduceAll<int, int>(*particles.topology().comm(), Teuchos::REDUCE_MAX, local, Teuchos::outArg(global));
+    return global != 0;
+  };
+  for (const auto& body : particles.points().bodies)
+    for (long long p : {body.point, body.target}) {
+      const size_t i = static_cast<size_t>(p);
+      const bool ghost = layout_.ghostParticle[i] != 0;
+      const bool weighted = layout_.weights.particles[i] != 1.0;
+      if (!ghost && !weighted && !drivesANode(p)) continue;
+      std::ostringstream os;
+      os << particleModuleName() << ": the " << body.name << " (point " << body.point << ") strikes particle "
+         << body.target << ", and point " << p << " lies in the overlap of Coupling->Strategy \"" << strategyName_
+         << "\" (" << (ghost ? "a ghost of the continuum" : weighted ? "its energy shared with the continuum"
+                                                                     : "it drives the continuum's nodes")
+         << "): both must lie in the pure particle region, where the contact is the DE module's alone "
+            "(allowed: move the overlap away from the struck end)";
+      throw InputError(os.str());
+    }
+}
+
+RCP<Thyra::VectorBase<double>> CoupledModelEvaluator::initialRates(const PhysicsModule& particles,
+                                                                   const PhysicsModule& continuum) const {
+  // Each module's nominal x' (on its free dofs) spread onto all of its dofs (0 where held).
+  int moving = 0;
+  auto allRates = [&](const PhysicsModule& m, const Module& w) {
+    Vector all(w.model->dofSplit().freeMap());  // every dof free: the module's all-dof layout
+    const auto xd = m.getNominalValues().get_x_dot();
+    if (nonnull(xd)) {
+      const auto f = tpetraOf(*xd)->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto a = all.getLocalViewHost(Tpetra::Access::ReadWrite);
+      const auto& toAll = m.dofSplit().freeToAll();
+      for (size_t i = 0; i < toAll.size(); ++i) {
+        a(toAll[i], 0) = f(i, 0);
+        if (f(i, 0) != 0.0) moving = 1;
+      }
+    }
+    return all;
+  };
+  const Vector q = allRates(particles, de_), d = allRates(continuum, fe_);
+  int anyMoving = 0;
+  Teuchos::reduceAll<int, int>(*xMap_->getComm(), Teuchos::REDUCE_MAX, moving, Teuchos::outArg(anyMoving));
+  if (!anyMoving) return Teuchos::null;
+  auto x = Thyra::createMember(xSpace_);
+  restrictToUnknowns(q, d, *x);
+  return x;
+}
+
+double CoupledModelEvaluator::stiffeningSquaredFrequency() const {
+  return de_.model->kernel().stiffeningSquaredFrequency() + fe_.model->kernel().stiffeningSquaredFrequency();
 }
 
 void CoupledModelEvaluator::buildMaps(const RCP<const Comm>& comm) {

@@ -1,5 +1,7 @@
 #include "grainbridge/coupling/EnergyPartition.hpp"
 
+#include <cmath>
+
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
 #include "grainbridge/core/Errors.hpp"
@@ -9,7 +11,8 @@ namespace grainbridge::coupling {
 
 EnergyPartition::EnergyPartition(Ramp ramp, double x0, double x1, double constant)
     : ramp_(ramp), x0_(x0), x1_(x1), constant_(constant) {
-  if (!(x1 > x0)) throw InputError("the energy partition needs an overlap of positive length");
+  // x1 < x0 is the mirror image (Coupling -> Continuum Side = Left): the ramp runs toward -x.
+  if (!(x1 != x0) || !std::isfinite(x1 - x0)) throw InputError("the energy partition needs an overlap of positive length");
   if (!(constant >= 0.0 && constant <= 1.0))
     throw InputError("the constant particle weight must lie in [0, 1]");
 }
@@ -32,9 +35,14 @@ EnergyPartition EnergyPartition::create(Teuchos::ParameterList& list, double x0,
   return EnergyPartition(ramp, x0, x1, value);
 }
 
+bool EnergyPartition::beforeOverlap(double x) const { return x1_ > x0_ ? x <= x0_ : x >= x0_; }
+
+bool EnergyPartition::outside(double x) const {
+  return beforeOverlap(x) || (x1_ > x0_ ? x >= x1_ : x <= x1_);
+}
+
 double EnergyPartition::particleWeight(double x) const {
-  if (x <= x0_) return 1.0;
-  if (x >= x1_) return 0.0;
+  if (outside(x)) return beforeOverlap(x) ? 1.0 : 0.0;
   const double s = (x - x0_) / (x1_ - x0_);
   switch (ramp_) {
     case Ramp::Constant: return constant_;
@@ -45,7 +53,8 @@ double EnergyPartition::particleWeight(double x) const {
 }
 
 double EnergyPartition::particleWeightSlope(double x) const {
-  if (x <= x0_ || x >= x1_ || ramp_ == Ramp::Constant) return 0.0;
+  // d w / dx = (d w / ds) / L with the signed length L = x1 - x0.
+  if (outside(x) || ramp_ == Ramp::Constant) return 0.0;
   const double L = x1_ - x0_, s = (x - x0_) / L;
   return ramp_ == Ramp::Linear ? -1.0 / L : -6.0 * s * (1.0 - s) / L;
 }

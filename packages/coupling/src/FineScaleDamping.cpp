@@ -103,7 +103,8 @@ FineScaleDamping::FineScaleDamping(const CoupledGeometry& g, const DampingBand& 
       const double m = g.particleMass[kDofsPerPoint * p];
       const double rate = coefficient * std::sqrt(bondStiffness / m);
       localMax = std::max(localMax, rate);
-      const double xi = width > 0.0 ? (g.particleX[p] - band.start) / width : 1.0;
+      // xi runs from 0 at start to 1 at end in either direction (width < 0: Continuum Side = Left).
+      const double xi = width != 0.0 ? (g.particleX[p] - band.start) / width : 1.0;
       c(i, 0) = rate * profileValue(profile, xi) * g.particleMass[static_cast<size_t>(dof)];
     }
   }

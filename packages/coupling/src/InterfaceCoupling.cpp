@@ -17,24 +17,28 @@ namespace grainbridge::coupling {
 CouplingLayout InterfaceCoupling::layout(const CoupledGeometry& g) const {
   if (g.particleX.empty() || g.nodeX.size() < 2)
     throw InputError("Coupling -> Strategy \"Interface\" needs particles and at least one element");
-  const double xLast = g.particleX.back(), x0 = g.nodeX.front();
-  const double spacing = g.particleX.size() > 1 ? xLast - g.particleX[g.particleX.size() - 2]
-                                                : g.nodeX[1] - x0;
+  // On the Right the mesh starts at the last particle; on the Left (ContinuumSide) it ends at the
+  // first one: the particle at the chain's end and the node at the mesh's start in s = sign x.
+  const bool right = side_.sign() > 0;
+  const size_t np = g.particleX.size(), nn = g.nodeX.size();
+  const size_t tip = right ? np - 1 : 0, node = right ? 0 : nn - 1;
+  const double xLast = g.particleX[tip], x0 = g.nodeX[node];
+  const double spacing = np > 1 ? std::abs(xLast - g.particleX[right ? np - 2 : 1]) : std::abs(g.nodeX[1] - g.nodeX[0]);
   if (std::abs(x0 - xLast) > 1e-9 * std::abs(spacing)) {
     std::ostringstream os;
-    os << "Coupling -> Strategy \"Interface\": the mesh must start at the last particle (x = "
-       << xLast << " m), but node 0 is at x = " << x0
-       << " m; set \"Micropolar Continuum -> Mesh -> Start\" (or the first of its \"Node Coordinates\") to "
-       << xLast << " m";
+    os << "Coupling -> Strategy \"Interface\": the mesh must " << (right ? "start" : "end") << " at the "
+       << (right ? "last" : "first") << " particle (x = " << xLast << " m), but node " << node << " is at x = " << x0
+       << " m; set \"Micropolar Continuum -> Mesh -> " << (right ? "Start" : "End") << "\" (or the "
+       << (right ? "first" : "last") << " of its \"Node Coordinates\") to " << xLast << " m";
     throw InputError(os.str());
   }
   CouplingLayout layout;
   layout.ghostParticle.assign(g.particleX.size(), 0);
   layout.drivenNode.assign(g.nodeX.size(), 0);
-  layout.drivenNode[0] = 1;
+  layout.drivenNode[node] = 1;
   const RCP<const Map> rows = selectedPointDofs(*g.nodeDofMap, layout.drivenNode);
   auto tie = rcp(new CrsMatrix(rows, 1));
-  const GO last = static_cast<GO>(g.particleX.size() - 1) * kDofsPerPoint;
+  const GO last = static_cast<GO>(tip) * kDofsPerPoint;
   for (size_t i = 0; i < rows->getNodeNumElements(); ++i) {
     const GO row = rows->getGlobalElement(static_cast<LO>(i));
     const GO col = last + row % kDofsPerPoint;
@@ -52,7 +56,9 @@ void registerInterfaceCoupling(CouplingStrategyRegistry& registry) {
   registry.add(
       "Interface", "the last particle is the first node: no overlap",
       [] { return Teuchos::RCP<const Teuchos::ParameterList>(Teuchos::rcp(new Teuchos::ParameterList("Coupling"))); },
-      [](Teuchos::ParameterList&) -> std::unique_ptr<CouplingStrategy> { return std::make_unique<InterfaceCoupling>(); });
+      [](Teuchos::ParameterList& coupling) -> std::unique_ptr<CouplingStrategy> {
+        return std::make_unique<InterfaceCoupling>(ContinuumSide::read(coupling));
+      });
 }
 
 }  // namespace grainbridge::coupling

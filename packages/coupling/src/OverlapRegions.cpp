@@ -23,15 +23,26 @@ Teuchos::RCP<const Teuchos::ParameterList> OverlapRegions::getValidParameters() 
   return valid;
 }
 
-OverlapRegions::OverlapRegions(Teuchos::ParameterList& regions) {
+OverlapRegions::OverlapRegions(Teuchos::ParameterList& regions, ContinuumSide side) : side_(side) {
   validateAndSetDefaults(regions, *getValidParameters());
   a_ = regions.get<double>("Prescribed Overlap Start");
   b_ = regions.get<double>("Ghost Overlap Start");
   c_ = regions.get<double>("Ghost Overlap End");
   const double big = std::numeric_limits<double>::max();
   requireInRange(regions, "Prescribed Overlap Start", a_, -big, big, true);
-  requireInRange(regions, "Ghost Overlap Start", b_, a_, big, true);
-  requireInRange(regions, "Ghost Overlap End", c_, b_, big, true);
+  if (side_.side() == ContinuumSide::Side::Right) {
+    requireInRange(regions, "Ghost Overlap Start", b_, a_, big, true);
+    requireInRange(regions, "Ghost Overlap End", c_, b_, big, true);
+    return;
+  }
+  // The mirror image: a >= b >= c (s = -x increases toward the continuum).
+  try {
+    requireInRange(regions, "Ghost Overlap Start", b_, -big, a_, true);
+    requireInRange(regions, "Ghost Overlap End", c_, -big, b_, true);
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) + " (with Coupling->Continuum Side = Left the regions run "
+                                             "right to left: a >= b >= c)");
+  }
 }
 
 OverlapRegions::Roles OverlapRegions::classify(const std::vector<double>& particles,
@@ -46,12 +57,24 @@ OverlapRegions::Roles OverlapRegions::classify(const std::vector<double>& partic
     os << what << " " << i << " at x = " << x << " " << why;
     throw InputError(os.str());
   };
+  // Everything below compares s = sign x (ContinuumSide): the regions of Fig. 4 in increasing s.
+  const ContinuumSide& S = side_;
+  const bool right = S.side() == ContinuumSide::Side::Right;
+  const double sa = S.s(a_), sb = S.s(b_), sc = S.s(c_);
+  const long long np = static_cast<long long>(particles.size()), nn = static_cast<long long>(nodes.size());
+  // The node that starts the mesh in s (its first node on the Right, its last on the Left), and
+  // the particle that ends the chain in s.
+  const long long meshStart = S.inSOrder(0, nn), meshEnd = S.inSOrder(nn - 1, nn);
+  const long long chainEnd = S.inSOrder(np - 1, np);
   const bool hatEmpty = same(a_, b_);
-  for (long long n = 0; n < static_cast<long long>(nodes.size()); ++n)
-    if (nodes[n] < a_ - tol) fail("node", n, nodes[n], "lies in the pure particle region (x < a = Coupling->Regions->Prescribed Overlap Start)");
-  if (!same(nodes.front(), a_) && nodes.front() > a_)
-    fail("node", 0, nodes.front(), "starts the mesh right of the overlap start a = " + std::to_string(a_) +
-                                       ": the mesh must start at a");
+  for (long long n = 0; n < nn; ++n)
+    if (S.s(nodes[n]) < sa - tol)
+      fail("node", n, nodes[n], std::string("lies in the pure particle region (") + (right ? "x < a" : "x > a") +
+                                    " = Coupling->Regions->Prescribed Overlap Start)");
+  if (!same(nodes[meshStart], a_) && S.s(nodes[meshStart]) > sa)
+    fail("node", meshStart, nodes[meshStart],
+         std::string(right ? "starts" : "ends") + " the mesh " + S.towardContinuum() + " of the overlap start a = " +
+             std::to_string(a_) + ": the mesh must " + (right ? "start" : "end") + " at a");
   auto isNode = [&](double x) {
     return std::any_of(nodes.begin(), nodes.end(), [&](double n) { return same(n, x); });
   };
@@ -62,39 +85,42 @@ OverlapRegions::Roles OverlapRegions::classify(const std::vector<double>& partic
        << "] must start and end on FE nodes, so that it is made of whole elements";
     throw InputError(os.str());
   }
-  if (c_ > nodes.back() + tol) {
+  if (sc > S.s(nodes[meshEnd]) + tol) {
     std::ostringstream os;
-    os << "Coupling->Regions->Ghost Overlap End: the ghost overlap ends at c = " << c_
-       << ", right of the last node at x = " << nodes.back() << " (allowed: c <= the end of the mesh)";
+    os << "Coupling->Regions->Ghost Overlap End: the ghost overlap ends at c = " << c_ << ", "
+       << S.towardContinuum() << " of the " << S.continuumEnd() << " node at x = " << nodes[meshEnd]
+       << " (allowed: c " << (right ? "<=" : ">=") << " the " << (right ? "end" : "start") << " of the mesh)";
     throw InputError(os.str());
   }
 
   // Between the last particle and c the DE weight of the energy partition would be positive on
   // a region without particles: energy of the overlap lost (the tip rotation of the seed's
   // transverse scene moved by 1.2 %, issue 17).
-  if (!particles.empty() && c_ > particles.back() + tol) {
+  if (sc > S.s(particles[chainEnd]) + tol) {
     std::ostringstream os;
-    os << "Coupling->Regions->Ghost Overlap End: the ghost overlap ends at c = " << c_
-       << ", right of the last particle at x = " << particles.back()
-       << " (allowed: b <= c <= the last particle; the overlap must be covered by particles)";
+    os << "Coupling->Regions->Ghost Overlap End: the ghost overlap ends at c = " << c_ << ", "
+       << S.towardContinuum() << " of the " << S.continuumEnd() << " particle at x = " << particles[chainEnd]
+       << " (allowed: " << (right ? "b <= c <= the last" : "b >= c >= the first")
+       << " particle; the overlap must be covered by particles)";
     throw InputError(os.str());
   }
   Roles r;
-  for (long long i = 0; i < static_cast<long long>(particles.size()); ++i) {
-    const double x = particles[i];
-    if (x <= b_ + tol) {
+  for (long long i = 0; i < np; ++i) {
+    const double x = particles[i], s = S.s(x);
+    if (s <= sb + tol) {
       r.freeParticles.push_back(i);
-      if (!hatEmpty && x >= a_ - tol) r.projectionParticles.push_back(i);
-    } else if (x <= c_ + tol) {
+      if (!hatEmpty && s >= sa - tol) r.projectionParticles.push_back(i);
+    } else if (s <= sc + tol) {
       r.ghostParticles.push_back(i);
     } else {
-      fail("particle", i, x, "lies in the pure continuum region (x > c = " + std::to_string(c_) +
-                                 ", Coupling->Regions->Ghost Overlap End): the chain must end inside the overlap");
+      fail("particle", i, x, std::string("lies in the pure continuum region (") + (right ? "x > c" : "x < c") +
+                                 " = " + std::to_string(c_) +
+                                 ", Coupling->Regions->Ghost Overlap End): the chain must " +
+                                 (right ? "end" : "start") + " inside the overlap");
     }
   }
-  for (long long a = 0; a < static_cast<long long>(nodes.size()); ++a) {
-    const double x = nodes[a];
-    if (!hatEmpty && x <= b_ + tol)
+  for (long long a = 0; a < nn; ++a) {
+    if (!hatEmpty && S.s(nodes[a]) <= sb + tol)
       r.prescribedNodes.push_back(a);
     else
       r.freeNodes.push_back(a);

@@ -18,6 +18,7 @@
 
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/PhysicsModule.hpp"
+#include "grainbridge/core/StiffeningModel.hpp"
 #include "grainbridge/core/Types.hpp"
 #include "grainbridge/solvers/AbsoluteRowProduct.hpp"
 #include "grainbridge/solvers/MassMatrixInverse.hpp"
@@ -269,8 +270,12 @@ CriticalStepEstimate estimateCriticalTimeStep(const Thyra::ModelEvaluator<double
   CriticalStepEstimate e = linearisedEstimate(model, point, Minv, method);
   // Cells that stiffen as they close (the DE striker's Hertz contact, open at t = 0) can raise
   // omega_max^2 by at most their bound (Weyl: lambda_max(A + B) <= lambda_max(A) + lambda_max(B)).
+  // A module gives its kernel's bound, a model of several modules (the coupled one) its own.
   const auto* module = dynamic_cast<const PhysicsModule*>(&model);
-  const double stiffening = module ? module->kernel().stiffeningSquaredFrequency() : 0.0;
+  const auto* several = dynamic_cast<const StiffeningModel*>(&model);
+  const double stiffening = module    ? module->kernel().stiffeningSquaredFrequency()
+                            : several ? several->stiffeningSquaredFrequency()
+                                      : 0.0;
   if (!(stiffening > 0.0)) return e;
   const double omega2 = std::isfinite(e.timeStep) ? 4.0 / (e.timeStep * e.timeStep) : 0.0;
   e.timeStep = stepOf(omega2 + stiffening);

@@ -3,6 +3,7 @@
 /// \brief The Arlequin (bridging domain) coupling: both models over the whole overlap with
 /// partitioned energies, tied by a weak compatibility constraint.
 
+#include "grainbridge/coupling/ContinuumSide.hpp"
 #include "grainbridge/coupling/CouplingStrategy.hpp"
 #include "grainbridge/coupling/EnergyPartition.hpp"
 
@@ -12,7 +13,8 @@ namespace grainbridge::coupling {
 ///
 /// Reads Coupling -> Arlequin: "Overlap Start" s, "Overlap End" e (the mesh starts at s, the chain
 /// ends at or before e), "Enforcement" (Lagrange Multipliers | Penalty), "Penalty Factor"; and
-/// Coupling -> Energy Partition over [s, e]. Every particle and node stays an unknown; the
+/// Coupling -> Energy Partition over [s, e]. With Coupling -> Continuum Side = Left the mirror
+/// image: e < s, the mesh ends at s and the chain starts at or after e (ContinuumSide). Every particle and node stays an unknown; the
 /// compatibility q_alpha = u^h(x_alpha) of the overlap particles is imposed weakly with
 /// multipliers interpolated by the FE shape functions (one per dof of each node whose elements
 /// hold overlap particles):
@@ -29,6 +31,7 @@ class ArlequinCoupling final : public CouplingStrategy {
 
  private:
   double start_, end_;
+  ContinuumSide side_;
   CouplingLayout::Enforcement enforcement_;
   double penaltyFactor_;
   EnergyPartition partition_;

@@ -17,6 +17,8 @@
 #include "grainbridge/core/MechanicsModelEvaluator.hpp"
 #include "grainbridge/core/PhysicsModule.hpp"
 #include "grainbridge/core/SaddlePointModel.hpp"
+#include "grainbridge/core/StiffeningModel.hpp"
+#include "grainbridge/coupling/ContinuumSide.hpp"
 #include "grainbridge/coupling/CouplingStrategy.hpp"
 #include "grainbridge/coupling/FineScaleDamping.hpp"
 
@@ -43,7 +45,17 @@ namespace grainbridge::coupling {
 /// With Coupling -> Handshake Damping (FineScaleDamping) the particle residual gains the
 /// fine-scale damping force K_d q' (q' = B_Q x' + b_Q') and W gains alpha B_Q^T K_d B_Q.
 ///
-/// exact and symmetric (docs/theory/coupling.md). The coupled model is handed the two modules
+/// exact and symmetric (docs/theory/coupling.md).
+///
+/// Coupling -> Continuum Side (ContinuumSide) orients the layout: Right (the seed's Fig. 4) or Left
+/// (its mirror image). A striking body among the particle module's points (PointDescription::
+/// bodies: the DE striker, point N, approaching along -x) is coupled as a point of B^DE: it and the
+/// point it strikes must be free points of weight 1 that drive no node, so that their contact and
+/// its critical-step bound (stiffeningSquaredFrequency()) are those of the DE module alone; a
+/// body that approaches from the continuum's side (the striker with Continuum Side = Right) is
+/// refused. The modules' initial velocities (the striker's -v0) are the nominal x'.
+///
+/// The coupled model is handed the two modules
 /// (PhysicsModule, built by moduleRegistry()) and works with each through PhysicsModule::withKernel():
 /// the same module with every dof free and its kernel weighted by the strategy.
 class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
@@ -51,7 +63,8 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
                               public HistoryDependentModel,
                               public BlockStructuredModel,
                               public SaddlePointModel,
-                              public IntegratorEnergyAccount {
+                              public IntegratorEnergyAccount,
+                              public StiffeningModel {
  public:
   /// The two modules a coupling joins: the particles (whose ghosts the continuum drives) and the
   /// continuum.
@@ -136,6 +149,11 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
   /// IntegratorEnergyAccount: the interface dissipation a multi-time-step stepper reports.
   void setIntegratorDissipation(double energy) override { integratorDissipation_ = energy; }
   double integratorDissipation() const override { return integratorDissipation_; }
+  /// StiffeningModel: the modules' bounds (the DE striker's contact), which hold because its
+  /// points are free, of weight 1 and drive nothing (checked when the model is built).
+  double stiffeningSquaredFrequency() const override;
+  /// The orientation of the layout (Coupling -> Continuum Side).
+  const ContinuumSide& continuumSide() const { return side_; }
   /// evalModel with only the modules marked in \p modules ({particles, continuum}) evaluated:
   /// f and W then hold B_m^T r_m and B_m^T W_m B_m of those modules (and the constraint terms).
   void evaluateModules(const Thyra::ModelEvaluatorBase::InArgs<double>& in,
@@ -186,6 +204,14 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
   void buildMaps(const RCP<const Comm>& comm);
   void buildOperators();
   void buildJacobianGraph();
+  /// InputError unless every striking body of \p particles approaches from the particles' side
+  /// (before the layout: on the other side it would lie in the continuum).
+  void requireBodiesOnParticleSide(const PhysicsModule& particles, const CoupledGeometry& g) const;
+  /// InputError unless every striking body and the point it strikes are free, of weight 1 and
+  /// read by no driven node (after the layout).
+  void requireBodiesInParticleRegion(const PhysicsModule& particles) const;
+  /// The modules' nominal velocities as x' of the unknowns (null if all are zero).
+  RCP<Thyra::VectorBase<double>> initialRates(const PhysicsModule& particles, const PhysicsModule& continuum) const;
   /// Per component (x, y, rotation): the largest diagonal entry of the DE stiffness.
   std::array<double, kDofsPerPoint> stiffnessScales() const;
 
@@ -194,6 +220,7 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
   std::vector<std::pair<GO, GO>> deIdentity_, feIdentity_;
   CouplingLayout layout_;
   std::string strategyName_;
+  ContinuumSide side_;
   long long nQ_ = 0, nD_ = 0, nL_ = 0;
   LO localQ_ = 0, localD_ = 0, localL_ = 0;
   RCP<const Map> xMap_, lambdaMap_;
