@@ -498,12 +498,6 @@ void buildCoupled(const Scene& scene, const Arguments& args, const Teuchos::RCP<
       throw InputError("\"" + parameterPath(couplingList, moved) + "\" has moved to \"" +
                        parameterPath(scene.sublist("Piro"), moved) + "\" (with the other solver settings; "
                        "docs/solvers.md, \"Partitioned solution\")");
-  // The striker is a point of the DE module after its particles; the coupling strategies place
-  // their ghosts and driven nodes on the particles alone (issue 14: not yet coupled).
-  const Teuchos::ParameterList& de = scene.sublist(CoupledModelEvaluator::particleModuleName());
-  if (de.isSublist("Striker"))
-    throw InputError("\"" + parameterPath(de, "Striker") + "\" is not supported in a coupled scene (with "
-                     "\"Coupling\") yet: run the striker on the Discrete Elements module alone");
   const bool strategyGiven = couplingList.isParameter("Strategy");  // before the validator fills it in
   try {
     run.coupled = Teuchos::rcp(new CoupledModelEvaluator(
@@ -527,6 +521,8 @@ void buildCoupled(const Scene& scene, const Arguments& args, const Teuchos::RCP<
       piro, run.coupled, withProgress(run, args, comm->getRank() == 0, run.coupledObserver));
   run.solution = piro->get<std::string>("Solution");
   run.tables = tableList({&run.coupled->particleModule(), &run.coupled->continuumModule()}, scene.vtk);
+  // The DE striker (a point of B^DE with Coupling -> Continuum Side = Left) writes its record too.
+  for (const auto& body : run.particlePoints().bodies) run.tables += ", " + io::BodyTable::fileName(body);
   scheduleOutputs(scene, *run.coupledObserver);
 }
 
@@ -821,12 +817,11 @@ PlotNotes drawPlots(const Scene& scene, const Run& run, bool root, io::RunSummar
   notes.energyPlot = drawPlot(scene.energyPlot, root, "energy_plot", io::EnergyPlot::kImageFile,
                               [&] { io::EnergyPlot(scene.outDir, title).write(); }, summary);
   // A striking body's force-time and force-displacement record (the DE striker), with Plot.
-  if (run.model)
-    for (const auto& body : run.model->points().bodies) {
-      const std::string image = io::BodyPlot::imageFile(body.name), key = body.name + "_plot";
-      notes.bodies.push_back(drawPlot(scene.plot, root, key.c_str(), image.c_str(),
-                                      [&] { io::BodyPlot(scene.outDir, title, body.name).write(); }, summary));
-    }
+  for (const auto& body : run.particlePoints().bodies) {
+    const std::string image = io::BodyPlot::imageFile(body.name), key = body.name + "_plot";
+    notes.bodies.push_back(drawPlot(scene.plot, root, key.c_str(), image.c_str(),
+                                    [&] { io::BodyPlot(scene.outDir, title, body.name).write(); }, summary));
+  }
   return notes;
 }
 

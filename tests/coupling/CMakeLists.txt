@@ -10,6 +10,9 @@ gb_add_unit_test(NAME coupling_calibration_test SOURCES ContinuumCalibrationTest
   DEPENDS grainbridge::coupling MPI_RANKS 1 2)
 gb_add_unit_test(NAME coupling_model_test SOURCES CoupledModelTest.cpp
   DEPENDS grainbridge::coupling MPI_RANKS 1 2)
+# Continuum Side = Left against the mirror image of the seed's layout (direct solves: one rank).
+gb_add_unit_test(NAME coupling_mirrored_layout_test SOURCES MirroredLayoutTest.cpp
+  DEPENDS grainbridge::coupling grainbridge::solvers)
 gb_add_unit_test(NAME coupling_patch_test SOURCES GhostForcePatchTest.cpp DEPENDS grainbridge::coupling)
 gb_add_unit_test(NAME coupling_reference_test SOURCES FullDEReferenceTest.cpp
   DEPENDS grainbridge::coupling grainbridge::solvers)

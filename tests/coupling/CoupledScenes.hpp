@@ -31,6 +31,9 @@ struct CoupledSceneSpec {
   double kappa = 1.16e9;            ///< micropolar Kappa (Mu = 1.16e10)
   std::string deConditions;         ///< extra XML inside DE Boundary Conditions
   std::string feConditions;         ///< extra XML inside FE Boundary Conditions
+  /// The mirror image x -> -x (Coupling -> Continuum Side = Left): the chain from -(N-1) d to 0,
+  /// the mesh and the regions negated; the conditions are the caller's (their indices and signs).
+  bool mirrored = false;
 };
 
 /// Particle spacing of a spec.
@@ -42,12 +45,23 @@ inline Teuchos::RCP<Teuchos::ParameterList> coupledScene(const CoupledSceneSpec&
   const bool interface = s.strategy == "Interface";
   const int meshStartParticle = interface ? s.particles - 1 : s.meshStartParticle;
   const double x0 = meshStartParticle * d, x1 = x0 + s.elements * s.elementSpacings * d;
-  const double a = x0, b = s.ghostStartParticle * d, c = (s.particles - 1) * d;
+  double a = x0, b = s.ghostStartParticle * d, c = (s.particles - 1) * d;
+  // The mirror image: every position negated (the chain's origin at -(N-1) d, the mesh from -x1).
+  const double m = s.mirrored ? -1.0 : 1.0;
+  const double origin = s.mirrored ? -((s.particles - 1) * d) : 0.0;
+  const double meshStart = s.mirrored ? -x1 : x0, meshEnd = s.mirrored ? -x0 : x1;
+  a *= m;
+  b *= m;
+  c *= m;
+  std::ostringstream originXml;
+  originXml.precision(17);
+  if (s.mirrored) originXml << "<Parameter name=\"Origin\" type=\"double\" value=\"" << origin << "\"/>";
   std::ostringstream xml;
   xml.precision(17);
   xml << "<ParameterList name=\"grainbridge\">"
       << "<ParameterList name=\"Discrete Elements\">"
       << "<Parameter name=\"Number of Particles\" type=\"int\" value=\"" << s.particles << "\"/>"
+      << originXml.str()
       << "<Parameter name=\"Radius\" type=\"double\" value=\"" << s.radius << "\"/>"
       << "<Parameter name=\"Density\" type=\"double\" value=\"2650.0\"/>"
       << "<Parameter name=\"Young's Modulus\" type=\"double\" value=\"2.9e10\"/>"
@@ -81,8 +95,8 @@ inline Teuchos::RCP<Teuchos::ParameterList> coupledScene(const CoupledSceneSpec&
         << "<Parameter name=\"Height\" type=\"double\" value=\"1.0e-3\"/>";
   xml << "</ParameterList>"
       << "<ParameterList name=\"Mesh\">"
-      << "<Parameter name=\"Start\" type=\"double\" value=\"" << x0 << "\"/>"
-      << "<Parameter name=\"End\" type=\"double\" value=\"" << x1 << "\"/>"
+      << "<Parameter name=\"Start\" type=\"double\" value=\"" << meshStart << "\"/>"
+      << "<Parameter name=\"End\" type=\"double\" value=\"" << meshEnd << "\"/>"
       << "<Parameter name=\"Number of Elements\" type=\"int\" value=\"" << s.elements << "\"/>"
       << "</ParameterList>"
       << "<ParameterList name=\"Boundary Conditions\">" << s.feConditions << "</ParameterList>"
@@ -90,6 +104,7 @@ inline Teuchos::RCP<Teuchos::ParameterList> coupledScene(const CoupledSceneSpec&
       << "<ParameterList name=\"Coupling\">"
       << "<Parameter name=\"Strategy\" type=\"string\" value=\"" << s.strategy << "\"/>"
       << "<Parameter name=\"Continuum Calibration\" type=\"string\" value=\"" << s.calibration << "\"/>";
+  if (s.mirrored) xml << "<Parameter name=\"Continuum Side\" type=\"string\" value=\"Left\"/>";
   if (s.strategy == "Bridging Scale")
     xml << "<ParameterList name=\"Regions\">"
         << "<Parameter name=\"Prescribed Overlap Start\" type=\"double\" value=\"" << a << "\"/>"

@@ -13,7 +13,13 @@ namespace grainbridge::coupling {
 
 bool GhostParticleInterpolation::locate(const std::vector<double>& nodes, double x,
                                         long long& element, double& wLeft, double& wRight) {
-  if (nodes.size() < 2 || !(x >= nodes.front() && x <= nodes.back())) return false;
+  if (nodes.size() < 2) return false;
+  // A particle meant to sit on an end node may land a round-off outside the mesh (its centre is a
+  // sum of spacings: the mirrored layout's chain, Continuum Side = Left, ends on the mesh's last
+  // node from the other side): within 1e-12 of the end element it is on the node.
+  const size_t n = nodes.size();
+  const double below = 1e-12 * (nodes[1] - nodes[0]), above = 1e-12 * (nodes[n - 1] - nodes[n - 2]);
+  if (!(x >= nodes.front() - below && x <= nodes.back() + above)) return false;
   // First node strictly right of x, clamped so that x = nodes.back() falls in the last element.
   auto right = std::upper_bound(nodes.begin(), nodes.end(), x);
   if (right == nodes.end()) --right;

@@ -49,6 +49,8 @@ CoupledOutputObserver::CoupledOutputObserver(Teuchos::RCP<const coupling::Couple
   for (const PhysicsModule* m : {&model_->particleModule(), &model_->continuumModule()})
     if (m->hasHistory() && m->kernel().failureVariable() >= 0)
       failures_.push_back(std::make_unique<CellFailureTable>(*m, directory));
+  const PhysicsModule& particles = model_->particleModule();
+  for (const auto& body : particles.points().bodies) bodies_.push_back(std::make_unique<BodyTable>(particles, body, directory));
 }
 
 bool CoupledOutputObserver::cellsDissipate() const {
@@ -199,6 +201,7 @@ void CoupledOutputObserver::write(const Step& s, double t) {
   lastWritten_ = step_;
   particles_.write(step_, t, *s.particles.q, *s.particles.internal);
   nodes_.write(step_, t, *s.nodes.q, *s.nodes.internal);
+  for (const auto& body : bodies_) body->write(step_, t, *s.particles.q, *s.particles.v, *s.particles.internal);
   // Only written steps need the overlap parts (a gather each; collective, so before the rank test).
   const double overlapDE = overlapEnergy(model_->particleModule(), model_->layout().weights.bonds, *s.particles.q);
   const double overlapFE = overlapEnergy(model_->continuumModule(), model_->layout().weights.elements, *s.nodes.q);
@@ -256,6 +259,7 @@ void CoupledOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Ve
   for (const auto& table : failures_) table->resume(step_);
   particles_.resume(checkpoint, "output." + model_->particleModule().points().setName, lastWritten_);
   nodes_.resume(checkpoint, "output." + model_->continuumModule().points().setName, lastWritten_);
+  for (const auto& body : bodies_) body->resume(lastWritten_);
   const long long written = lastWritten_;
   onRankZero(*model_->particleModule().topology().comm(), [&] {
     energy_ = OutputFile::resume(directory_ + "/energy.csv", [written](long long k) { return k <= written; });
@@ -271,6 +275,7 @@ void CoupledOutputObserver::finish(const std::string& stopMessage) {
   particles_.finish(stopMessage);
   nodes_.finish(stopMessage);
   for (const auto& table : failures_) table->finish();
+  for (const auto& body : bodies_) body->finish();
   onRankZero(*model_->particleModule().topology().comm(), [&] { energy_.close(); });
 }
 

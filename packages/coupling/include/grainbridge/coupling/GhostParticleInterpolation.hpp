@@ -48,7 +48,8 @@ class GhostParticleInterpolation {
   const RCP<const CrsMatrix>& matrix() const { return N_; }
 
   /// The element e with nodes[e] <= x <= nodes[e + 1] (the left one at a shared node) and the
-  /// weights (N_e(x), N_e+1(x)); returns false if x is outside the mesh.
+  /// weights (N_e(x), N_e+1(x)); returns false if x is outside the mesh (by more than 1e-12 of
+  /// the end element: closer, it is on the end node).
   static bool locate(const std::vector<double>& nodes, double x, long long& element, double& wLeft,
                      double& wRight);
 

@@ -9,6 +9,7 @@
 
 
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
+#include "grainbridge/io/BodyTable.hpp"
 #include "grainbridge/io/CellFailureTable.hpp"
 #include "grainbridge/io/EnergyBalance.hpp"
 #include "grainbridge/io/ExternalWork.hpp"
@@ -37,6 +38,9 @@ namespace grainbridge::io {
 ///    energy: total = T + U + W_damp + D_interface + D - W_ext;
 ///  - with a module whose cells fail, every step's newly failed cells to CellFailureTable
 ///    (bond_failures.csv);
+///  - for every striking body of the particle module (PointDescription::bodies: the DE striker,
+///    Coupling -> Continuum Side = Left), its record at the written steps to BodyTable
+///    (striker.csv), as ChainOutputObserver writes it;
 ///  - with \p vtk, the same steps as VTK files (VtkPointSetWriter): particles.pvd, nodes.pvd and
 ///    vtk/particles_NNNNNN.vtu, vtk/nodes_NNNNNN.vtu.
 /// The external work counts the loads and the reactions of the dofs held by Displacement
@@ -128,6 +132,7 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
   long long step_ = -1, lastWritten_ = -1;
   Step last_;
   std::vector<std::unique_ptr<CellFailureTable>> failures_;  ///< one per module whose cells can fail
+  std::vector<std::unique_ptr<BodyTable>> bodies_;          ///< one per striking body of the particles
 };
 
 }  // namespace grainbridge::io
