@@ -59,3 +59,18 @@ TEST(EnergyPartition, RejectsBadInput) {
   EXPECT_THROW(EnergyPartition::create(bad, 0.0, 1.0), InputError);
   EXPECT_THROW(EnergyPartition(EnergyPartition::Ramp::Linear, 1.0, 1.0), InputError);
 }
+
+TEST(EnergyPartition, AReversedOverlapIsTheMirrorImage) {
+  // x1 < x0 (Coupling -> Continuum Side = Left): w(-x) of the overlap [-x0, -x1] is w(x) of
+  // [x0, x1], value for value (the reflection negates x - x0 and x1 - x0 exactly), and the slope
+  // changes sign.
+  for (auto ramp : {EnergyPartition::Ramp::Constant, EnergyPartition::Ramp::Linear, EnergyPartition::Ramp::Cubic}) {
+    const EnergyPartition right(ramp, 4e-3, 10e-3, 0.3), left(ramp, -4e-3, -10e-3, 0.3);
+    for (double x = 0.0; x <= 14e-3; x += 0.25e-3) {
+      EXPECT_EQ(left.particleWeight(-x), right.particleWeight(x)) << x;
+      EXPECT_EQ(left.particleWeightSlope(-x), -right.particleWeightSlope(x)) << x;
+    }
+    EXPECT_EQ(left.particleWeight(-3e-3), 1.0);  // the particle side is x > x0 = -4 mm
+    EXPECT_EQ(left.particleWeight(-11e-3), 0.0);
+  }
+}

@@ -2,6 +2,7 @@
 // elements), and refusal of inconsistent layouts with messages naming the culprit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 #include "grainbridge/core/Errors.hpp"
@@ -12,12 +13,22 @@ using coupling::OverlapRegions;
 
 namespace {
 
-OverlapRegions regions(double a, double b, double c) {
+OverlapRegions regions(double a, double b, double c,
+                       coupling::ContinuumSide side = coupling::ContinuumSide()) {
   Teuchos::ParameterList pl("Regions");
   pl.set("Prescribed Overlap Start", a);
   pl.set("Ghost Overlap Start", b);
   pl.set("Ghost Overlap End", c);
-  return OverlapRegions(pl);
+  return OverlapRegions(pl, side);
+}
+
+const coupling::ContinuumSide kLeft(coupling::ContinuumSide::Side::Left);
+
+/// The seed's layout reflected x -> -x: particles at -10 .. 0 mm, nodes at -12 .. -4 mm.
+std::vector<double> negated(std::vector<double> x) {
+  for (double& v : x) v = -v;
+  std::reverse(x.begin(), x.end());
+  return x;
 }
 
 std::vector<double> seedParticles() {
@@ -69,4 +80,33 @@ TEST(OverlapRegions, RefusesInconsistentLayouts) {
                    "right of the last node");
   expectInputError([] { regions(5e-3, 6e-3, 10e-3).classify(seedParticles(), {4e-3, 6e-3, 8e-3, 10e-3}); },
                    "node 0");  // x = 4 mm < a: a node in the pure particle region
+}
+
+TEST(OverlapRegions, LeftIsTheMirrorImageOfFigure4) {
+  // Continuum Side = Left: B-bar (..., c), B-tilde [c, b), B-hat [b, a], B^DE (a, ...), with
+  // a = -4, b = -6, c = -10 mm: particle i of the mirror is particle 10 - i of the seed.
+  const auto r = regions(-4e-3, -6e-3, -10e-3, kLeft).classify(negated(seedParticles()), negated(kSeedNodes));
+  EXPECT_EQ(r.freeParticles, (std::vector<long long>{4, 5, 6, 7, 8, 9, 10}));
+  EXPECT_EQ(r.projectionParticles, (std::vector<long long>{4, 5, 6}));
+  EXPECT_EQ(r.ghostParticles, (std::vector<long long>{0, 1, 2, 3}));
+  EXPECT_EQ(r.prescribedNodes, (std::vector<long long>{3, 4}));
+  EXPECT_EQ(r.freeNodes, (std::vector<long long>{0, 1, 2}));
+}
+
+TEST(OverlapRegions, LeftRefusesTheMirrorsOfTheInconsistentLayouts) {
+  const auto P = negated(seedParticles()), N = negated(kSeedNodes);
+  // The order: a >= b >= c, each refusal naming the parameter and the orientation.
+  expectInputError([] { regions(-6e-3, -4e-3, -10e-3, kLeft); }, "Ghost Overlap Start");
+  expectInputError([] { regions(-6e-3, -4e-3, -10e-3, kLeft); }, "a >= b >= c");
+  expectInputError([] { regions(-4e-3, -6e-3, -5e-3, kLeft); }, "Ghost Overlap End");
+  expectInputError([] { regions(4e-3, 6e-3, 10e-3, kLeft); }, "Continuum Side = Left");  // Right's order
+  expectInputError([&] { regions(-4e-3, -6e-3, -8e-3, kLeft).classify(P, N); }, "particle 0");  // x = -10 mm < c
+  expectInputError([&] { regions(-4e-3, -6e-3, -8e-3, kLeft).classify(P, N); }, "the chain must start inside");
+  expectInputError([&] { regions(-3e-3, -6e-3, -10e-3, kLeft).classify(P, N); }, "mesh must end at a");
+  expectInputError([&] { regions(-4e-3, -7e-3, -10e-3, kLeft).classify(P, N); }, "must start and end on FE nodes");
+  expectInputError([&] { regions(-4e-3, -6e-3, -13e-3, kLeft).classify(P, N); }, "left of the first node");
+  expectInputError([&] { regions(-4e-3, -6e-3, -10e-3, kLeft).classify({-9e-3, -8e-3, -7e-3, -6e-3, -5e-3, -4e-3}, N); },
+                   "left of the first particle");  // c beyond the chain: the overlap not covered
+  expectInputError([] { regions(-5e-3, -6e-3, -10e-3, kLeft).classify(negated(seedParticles()), {-10e-3, -8e-3, -6e-3, -4e-3}); },
+                   "node 3");  // x = -4 mm > a: a node in the pure particle region
 }
