@@ -878,7 +878,7 @@ void printReport(const Scene& scene, const Run& run, const Outcome& outcome, con
   // Breakable bonds: the balance counts the dissipated energy D (friction, breaks).
   // The handshake damping: its work W_damp (FineScaleDamping).
   const bool dissipates = (!run.coupled && !run.model->kernel().dissipationVariables().empty()) ||
-                          (run.coupled && run.coupled->handshakeDamping());
+                          (run.coupled && (run.coupled->handshakeDamping() || run.coupledObserver->cellsDissipate()));
   os << "\n  energy  |T + U " << (dissipates ? "+ D " : "") << "- W_ext - E_0| / max(T + U) = " << std::setprecision(3)
      << lines.energyError << "\n"
      << "  outputs " << scene.outDir << "/{" << run.tables << ", energy.csv, summary.json}\n";

@@ -16,7 +16,11 @@
                                            argmin_i sigma_c,i pi R*_i D over realized_chain.csv
                                            (a glued Hertz bond's strength in tension, computed here),
                                            '<!-- check: first_failure bond = B at time = T within REL -->':
-                                           the first row of bond_failures.csv is bond B at T
+                                           the first row of bond_failures.csv is bond B at T, and
+                                           '<!-- check: striker QUANTITY = VALUE within REL -->' for
+                                           the first contact of striker.csv: contact_duration (the
+                                           overlap's zero crossings, interpolated linearly),
+                                           max_overlap, or rebound_velocity (the last row's)
   run_scene.py EXE SCENE OUTDIR --on-ranks N MPIEXEC
                                            the same checks with the scene run on N ranks
   run_scene.py EXE SCENE OUTDIR --bad      the scene is refused: exit 2, a message containing
@@ -246,6 +250,35 @@ def check_first_failure(outdir, cell, time, rel):
         fail(f"bond {first} broke first at t = {t:.6e}; expected bond {cell} at t = {time:.6e} within {rel} relative")
 
 
+def striker_contact(outdir):
+    """The first contact of striker.csv: (duration, largest overlap, velocity of the last row).
+    The contact starts and ends where the overlap crosses zero, each crossing interpolated
+    linearly between the two rows around it (the overlap is linear in t there, to first order)."""
+    header, rows = table(os.path.join(outdir, "striker.csv"))
+    t = [float(r[header.index("time")]) for r in rows]
+    overlap = [float(r[header.index("overlap")]) for r in rows]
+    start = next((k for k in range(1, len(rows)) if overlap[k] > 0.0 >= overlap[k - 1]), None)
+    end = next((k for k in range(start, len(rows)) if overlap[k] <= 0.0), None) if start else None
+    if start is None or end is None:
+        fail("striker.csv: no complete contact (the overlap does not rise above 0 and fall back)")
+
+    def crossing(k):
+        return t[k - 1] + (t[k] - t[k - 1]) * (0.0 - overlap[k - 1]) / (overlap[k] - overlap[k - 1])
+
+    return {"contact_duration": crossing(end) - crossing(start), "max_overlap": max(overlap[start:end]),
+            "rebound_velocity": float(rows[-1][header.index("velocity")])}
+
+
+def check_striker(outdir, quantity, expected, rel):
+    """A closed-form value of the striker's first contact (striker_contact)."""
+    got = striker_contact(outdir).get(quantity)
+    if got is None:
+        fail(f"striker check: unknown quantity {quantity!r} (contact_duration, max_overlap, rebound_velocity)")
+    print(f"  check striker {quantity} = {got:.6e}, expected {expected:.6e} within {rel}")
+    if not abs(got - expected) <= rel * abs(expected):
+        fail(f"striker {quantity} = {got:.6e}, expected {expected:.6e} within {rel} relative")
+
+
 def main():
     exe, scene, outdir = sys.argv[1:4]
     mode = sys.argv[4] if len(sys.argv) > 4 else ""
@@ -335,6 +368,9 @@ def main():
             for cell, time, rel in re.findall(r"<!--\s*check:\s*first_failure\s+bond\s*=\s*(\d+)\s+at\s+time\s*=\s*" +
                                               number + r"\s+within\s+" + number + r"\s*-->", text):
                 check_first_failure(outdir, int(cell), float(time), float(rel))
+            for quantity, expected, rel in re.findall(r"<!--\s*check:\s*striker\s+(\w+)\s*=\s*" + number +
+                                                      r"\s+within\s+" + number + r"\s*-->", text):
+                check_striker(outdir, quantity, float(expected), float(rel))
             f.seek(0)
             pattern = r"<!--\s*check:\s*(\w+\.csv)\s+id=(-?\d+)\s+(\w+)\s*=\s*([0-9.eE+-]+)\s+within\s+([0-9.eE+-]+)\s*-->"
             for name, pid, column, expected, rel in re.findall(pattern, f.read()):

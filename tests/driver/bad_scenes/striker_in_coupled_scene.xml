@@ -1,27 +1,31 @@
-<!-- expect: Discrete Elements->Striker" is not supported in a coupled scene -->
-<!-- A striker in a coupled scene: not supported yet (issue 14, item 3; docs/theory/dem-contact.md). -->
+<!-- expect: Discrete Elements->Striker -->
+<!-- expect: from the continuum's side: with Coupling->Continuum Side = Right it would lie in the continuum -->
+<!-- expect: allowed: Continuum Side = Left -->
+<!-- A striker in a coupled scene with the continuum on the right (the default): the striker hits
+     the chain's last particle from +x, which is the continuum's side; input/coupled_striker_hits_chain.xml
+     without its Continuum Side = Left. -->
 <ParameterList name="grainbridge">
-  <Parameter name="Title" type="string" value="Seed Fig. 5, axial: bridging scale coupling of 11 grains and 4 elements"/>
+  <Parameter name="Title" type="string" value="A steel ball strikes the DE window of a coupled glued quartz bar at 1 m/s"/>
 
   <ParameterList name="Discrete Elements">
-    <ParameterList name="Striker">
-      <Parameter name="Mass" type="double" value="3.2882e-5"/>
-    </ParameterList>
-    <Parameter name="Number of Particles" type="int" value="11"/>
-    <Parameter name="Radius" type="double" value="5.0e-4"/>          <!-- m -->
-    <Parameter name="Density" type="double" value="2650.0"/>          <!-- kg/m^3, quartz -->
-    <Parameter name="Young's Modulus" type="double" value="2.9e10"/>  <!-- Pa, quartz (seed) -->
+    <Parameter name="Number of Particles" type="int" value="30"/>
+    <Parameter name="Origin" type="double" value="2.9985e-2"/>         <!-- m: 30d -->
+    <Parameter name="Radius" type="double" value="5.0e-4"/>
+    <Parameter name="Density" type="double" value="2650.0"/>
+    <Parameter name="Young's Modulus" type="double" value="2.9e10"/>
     <Parameter name="Poisson's Ratio" type="double" value="0.25"/>
     <ParameterList name="Bond">
       <Parameter name="Law" type="string" value="Hertz-Mindlin"/>
-      <Parameter name="Initial Overlap" type="double" value="5.0e-7"/> <!-- m: delta0 = R/1000 -->
+      <Parameter name="Initial Overlap" type="double" value="5.0e-7"/>  <!-- m: R/1000 -->
     </ParameterList>
-    <ParameterList name="Boundary Conditions">
-      <ParameterList name="Clamp left end">
-        <Parameter name="Type" type="string" value="Displacement"/>
-        <Parameter name="Particles" type="Array(int)" value="{0}"/>
-        <Parameter name="Components" type="Array(string)" value="{x, y, rotation}"/>
-      </ParameterList>
+    <ParameterList name="Striker">
+      <Parameter name="Radius" type="double" value="1.8e-4"/>
+      <Parameter name="Young's Modulus" type="double" value="2.0e11"/>
+      <Parameter name="Poisson's Ratio" type="double" value="0.3"/>
+      <Parameter name="Mass" type="double" value="1.918e-7"/>            <!-- kg: steel, 7850 kg/m^3 -->
+      <Parameter name="Initial Velocity" type="double" value="1.0"/>     <!-- m/s toward the chain -->
+      <Parameter name="Initial Gap" type="double" value="1.0e-7"/>       <!-- m: contact at t = 0.1 us -->
+      <Parameter name="Motion" type="string" value="Free"/>
     </ParameterList>
   </ParameterList>
 
@@ -31,7 +35,7 @@
       <Parameter name="Elastic Constants" type="string" value="Lame"/>
       <Parameter name="Lambda" type="double" value="1.16e10"/>      <!-- Pa; replaced by the calibration -->
       <Parameter name="Mu" type="double" value="1.16e10"/>
-      <Parameter name="Kappa" type="double" value="5.8e9"/>         <!-- kappa/mu = 1/2 (>= 1/3 needed) -->
+      <Parameter name="Kappa" type="double" value="5.8e9"/>
       <Parameter name="Gamma" type="double" value="2900.0"/>
       <Parameter name="Density" type="double" value="2650.0"/>
       <Parameter name="Micro-Inertia" type="double" value="1.0e-7"/>
@@ -41,20 +45,15 @@
       <Parameter name="Radius" type="double" value="1.1e-5"/>       <!-- m: the glued contact disc -->
     </ParameterList>
     <ParameterList name="Mesh">
-      <Parameter name="Start" type="double" value="3.998e-3"/>      <!-- 4d -->
-      <Parameter name="End" type="double" value="1.1994e-2"/>       <!-- 12d -->
-      <Parameter name="Number of Elements" type="int" value="4"/>
+      <Parameter name="Start" type="double" value="0.0"/>
+      <Parameter name="End" type="double" value="3.998e-2"/>        <!-- 40d = a -->
+      <Parameter name="Number of Elements" type="int" value="20"/>
     </ParameterList>
     <ParameterList name="Boundary Conditions">
-      <ParameterList name="Push right end">
-        <Parameter name="Type" type="string" value="Force"/>
-        <Parameter name="Nodes" type="Array(int)" value="{-1}"/>
-        <Parameter name="Components" type="Array(string)" value="{x}"/>
-        <ParameterList name="Function">
-          <Parameter name="Type" type="string" value="Ramp"/>
-          <Parameter name="Value" type="double" value="-1.0e-4"/>    <!-- N: 1e-3 of the glue preload, nearly linear -->
-          <Parameter name="Ramp Time" type="double" value="1.0"/>
-        </ParameterList>
+      <ParameterList name="Clamp left end">
+        <Parameter name="Type" type="string" value="Displacement"/>
+        <Parameter name="Nodes" type="Array(int)" value="{0}"/>
+        <Parameter name="Components" type="Array(string)" value="{x, y, rotation}"/>
       </ParameterList>
     </ParameterList>
   </ParameterList>
@@ -63,9 +62,9 @@
     <Parameter name="Strategy" type="string" value="Bridging Scale"/>
     <Parameter name="Continuum Calibration" type="string" value="Homogenized"/>
     <ParameterList name="Regions">
-      <Parameter name="Prescribed Overlap Start" type="double" value="3.998e-3"/>  <!-- a = 4d -->
-      <Parameter name="Ghost Overlap Start" type="double" value="5.997e-3"/>       <!-- b = 6d -->
-      <Parameter name="Ghost Overlap End" type="double" value="9.995e-3"/>         <!-- c = 10d -->
+      <Parameter name="Prescribed Overlap Start" type="double" value="3.998e-2"/>  <!-- a = 40d -->
+      <Parameter name="Ghost Overlap Start" type="double" value="3.7981e-2"/>     <!-- b = 38d -->
+      <Parameter name="Ghost Overlap End" type="double" value="2.9985e-2"/>       <!-- c = 30d -->
     </ParameterList>
     <ParameterList name="Energy Partition">
       <Parameter name="Ramp" type="string" value="Linear"/>
@@ -73,13 +72,15 @@
   </ParameterList>
 
   <ParameterList name="Piro">
-    <Parameter name="Solver Type" type="string" value="NOX"/>
-    <ParameterList name="Load Stepping">
-      <Parameter name="Number of Steps" type="int" value="5"/>
-      <Parameter name="Final Time" type="double" value="1.0"/>
+    <Parameter name="Solver Type" type="string" value="Central Difference"/>
+    <ParameterList name="Central Difference">
+      <Parameter name="Final Time" type="double" value="1.0e-4"/>
+      <Parameter name="Critical Step Fraction" type="double" value="0.05"/>
     </ParameterList>
-    <ParameterList name="Newton">
-      <Parameter name="Relative Tolerance" type="double" value="1.0e-10"/>
-    </ParameterList>
+  </ParameterList>
+
+  <ParameterList name="Output">
+    <Parameter name="Interval" type="int" value="2"/>
+    <Parameter name="Energy Plot" type="bool" value="true"/>
   </ParameterList>
 </ParameterList>
