@@ -31,7 +31,8 @@ foreach(case "dem_axial_compression;1e-12" "dem_transverse_shear;1e-9" "dem_axia
              "coupled_axial_interface;1e-12" "dem_chain_breaks_at_weakest_bond;1e-12"
              "coupled_axial_pulse_handshake_damping;1e-12"
              "dem_striker_hits_chain;1e-12" "dem_heterogeneous_chain_breaks;1e-12"
-             "coupled_axial_pulse_multirate;1e-12" "coupled_axial_tension_pulse_breaks;1e-12")
+             "coupled_axial_pulse_multirate;1e-12" "coupled_axial_tension_pulse_breaks;1e-12"
+             "coupled_striker_hits_chain;1e-12")
   list(GET case 0 name)
   list(GET case 1 force_tol)
   add_test(NAME ranks_agree_${name}
