@@ -141,6 +141,17 @@ add_test(NAME driver_output_interval_coupled
           ${GB_OUT}/output_interval_coupled)
 set_tests_properties(driver_output_interval_coupled PROPERTIES LABELS "regression" TIMEOUT 300)
 
+# The striker in a coupled bar (Continuum Side = Left) against the same bar all in DE: the
+# striker's record and the broken bonds are the full chain's (the contact and the breaks are over
+# before the wave reaches the overlap); the far field is printed (docs/performance.md, "The
+# striker in a coupled bar").
+foreach(name coupled_striker_hits_chain coupled_striker_breaks_bonds)
+  add_test(NAME driver_striker_window_${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_striker_window.py $<TARGET_FILE:grainbridge>
+            ${PROJECT_SOURCE_DIR}/input/${name}.xml ${GB_OUT}/striker_window_${name})
+  set_tests_properties(driver_striker_window_${name} PROPERTIES LABELS "regression" TIMEOUT 300)
+endforeach()
+
 # Output failures are collective: a bad output directory (below a regular file, or a regular
 # file) is bad input, exit 2 naming it, nothing written; a file that cannot be written during
 # the run (energy.csv, summary.json, vtk/) stops it, exit 3 naming the file; on 1 and 2 ranks,

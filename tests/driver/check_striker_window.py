@@ -1,0 +1,155 @@
+#!/usr/bin/env python3
+"""The coupled striker scenes against the same bar all in DE (issue 14).
+
+  check_striker_window.py EXE SCENE WORKDIR
+
+SCENE is a coupled scene with a striker and Coupling -> Continuum Side = Left (the DE window on
+the right, the continuum on the left, clamped at its first node x = 0). The reference is the
+same bar all in DE: the window's grains continued to x = 0 at the same spacing, particle 0
+clamped, the same striker; it is built here from SCENE (the Micropolar Continuum and Coupling
+lists dropped). Both run; then
+
+  - the striker's record (striker.csv) must be the chain's: the contact is over before the wave
+    it sends reaches the overlap, so the window's dynamics is the chain's up to round-off
+    (asserted: 1e-10 of the largest contact force, and of the largest |displacement|);
+  - with breakable bonds, the bonds that break (bond_failures.csv) must be the chain's, bond for
+    bond (window bond k is chain bond k + offset) at the same steps, as long as they break before
+    the wave reaches the overlap, i.e. in all of the scenes of input/;
+  - printed, not asserted (docs/performance.md, "The striker in a coupled bar"): the far-field
+    wave, u of each node against q_x of the chain's grain at the same x at the last step, over
+    the largest |q_x| of the chain's grains; and the two runs' wall times.
+"""
+import csv
+import math
+import os
+import shutil
+import subprocess
+import sys
+import time
+import xml.etree.ElementTree as ET
+
+from run_scene import fail, run, table
+
+
+def sublist(node, name):
+    for child in node:
+        if child.tag == "ParameterList" and child.get("name") == name:
+            return child
+    return None
+
+
+def parameter(node, name):
+    for child in node:
+        if child.tag == "Parameter" and child.get("name") == name:
+            return child
+    return None
+
+
+def full_chain_scene(scene, path):
+    """The coupled scene's bar all in DE, written to path; returns the index offset of the window's
+    first grain in the chain."""
+    tree = ET.parse(scene)
+    root = tree.getroot()
+    de = sublist(root, "Discrete Elements")
+    radius = float(parameter(de, "Radius").get("value"))
+    overlap = float(parameter(sublist(de, "Bond"), "Initial Overlap").get("value"))
+    spacing = 2.0 * radius - overlap
+    origin = parameter(de, "Origin")
+    offset = round(float(origin.get("value")) / spacing)
+    if abs(offset * spacing - float(origin.get("value"))) > 1e-9 * spacing:
+        fail(f"{scene}: the window's Origin is not a whole number of spacings from x = 0")
+    de.remove(origin)
+    count = parameter(de, "Number of Particles")
+    count.set("value", str(int(count.get("value")) + offset))
+    if sublist(de, "Boundary Conditions") is not None:
+        fail(f"{scene}: the window carries conditions; the comparison expects them on the continuum")
+    bcs = ET.SubElement(de, "ParameterList", name="Boundary Conditions")
+    clamp = ET.SubElement(bcs, "ParameterList", name="Clamp left end")
+    ET.SubElement(clamp, "Parameter", name="Type", type="string", value="Displacement")
+    ET.SubElement(clamp, "Parameter", name="Particles", type="Array(int)", value="{0}")
+    ET.SubElement(clamp, "Parameter", name="Components", type="Array(string)", value="{x, y, rotation}")
+    for name in ("Micropolar Continuum", "Coupling"):
+        root.remove(sublist(root, name))
+    tree.write(path)
+    return offset
+
+
+def timed(exe, scene, outdir):
+    start = time.perf_counter()
+    code, out = run([exe, scene, "--output", outdir])
+    if code != 0:
+        print(out)
+        fail(f"{scene}: exit code {code}")
+    return time.perf_counter() - start
+
+
+def last_step(path, key):
+    header, rows = table(path)
+    last = [r for r in rows if r[0] == rows[-1][0]]
+    return [(float(r[header.index("x0")]), float(r[header.index(key)]), r[header.index("role")]) for r in last]
+
+
+def main():
+    exe, scene, work = sys.argv[1:4]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    chain = os.path.join(work, "full_chain.xml")
+    offset = full_chain_scene(scene, chain)
+    t_coupled = timed(exe, scene, os.path.join(work, "coupled"))
+    t_chain = timed(exe, chain, os.path.join(work, "chain"))
+
+    # The striker's record.
+    hc, rc = table(os.path.join(work, "coupled", "striker.csv"))
+    hd, rd = table(os.path.join(work, "chain", "striker.csv"))
+    if hc != hd or len(rc) != len(rd):
+        fail("striker.csv: the two runs differ in shape")
+    for column in ("force", "displacement", "velocity"):
+        k = hc.index(column)
+        scale = max(abs(float(r[k])) for r in rd)
+        worst = max(abs(float(a[k]) - float(b[k])) for a, b in zip(rc, rd)) / scale
+        print(f"  striker.csv {column}: max |coupled - chain| / max |chain| = {worst:.3e}")
+        if not worst <= 1e-10:
+            fail(f"striker.csv {column} differs from the full chain's by {worst:.3e} (allowed 1e-10)")
+
+    # Broken bonds.
+    failures = os.path.join(work, "coupled", "bond_failures.csv")
+    if os.path.exists(failures):
+        _, bc = table(failures)
+        _, bd = table(os.path.join(work, "chain", "bond_failures.csv"))
+        coupled = [(int(r[0]), int(r[2]) + offset) for r in bc]
+        full = [(int(r[0]), int(r[2])) for r in bd]
+        print(f"  broken bonds (step, chain bond): coupled {coupled}, chain {full}")
+        if coupled != full:
+            fail("the coupled window breaks other bonds, or at other steps, than the full chain")
+
+    # The far field (printed).
+    grains = [(x, q) for x, q, role in last_step(os.path.join(work, "chain", "particles.csv"), "qx") if role != "striker"]
+    scale = max(abs(q) for _, q in grains)
+    spacing = grains[1][0] - grains[0][0]
+    print(f"  far field at the last step, over max |q_x| = {scale:.4e} m of the chain's grains:")
+    worst, pairs = 0.0, []
+    nodes = last_step(os.path.join(work, "coupled", "nodes.csv"), "u")
+    for x, u, _ in nodes:
+        q = min(grains, key=lambda g: abs(g[0] - x))
+        if abs(q[0] - x) > 1e-6 * spacing:
+            continue
+        pairs.append((x, u, q[1]))
+        worst = max(worst, abs(u - q[1]) / scale)
+        print(f"    x = {x * 1e3:8.4f} mm: node u = {u:+.4e}, chain q_x = {q[1]:+.4e}, difference {(u - q[1]) / scale:+.3e}")
+    print(f"  far field: max |u - q_x| / max |q_x| = {worst:.3e}")
+    # Behind the front (the mesh's right half, which the wave has crossed): the mean displacement,
+    # the momentum the wave has carried in.
+    half = [(u, q) for x, u, q in pairs if x >= 0.5 * nodes[-1][0]]
+    mean_u, mean_q = sum(u for u, _ in half) / len(half), sum(q for _, q in half) / len(half)
+    print(f"  behind the front (x >= {0.5 * nodes[-1][0] * 1e3:.2f} mm): mean u = {mean_u:+.4e}, mean chain q_x = "
+          f"{mean_q:+.4e}, relative difference {(mean_u - mean_q) / mean_q:+.3e}")
+    window = [(x, q) for x, q, role in last_step(os.path.join(work, "coupled", "particles.csv"), "qx")
+              if role == "free" and q is not None]
+    wworst = max(abs(q - min(grains, key=lambda g: abs(g[0] - x))[1]) for x, q in window) / scale
+    print(f"  window (free grains): max |q_x - chain q_x| / max |q_x| = {wworst:.3e}")
+    print(f"  wall time: coupled {t_coupled:.2f} s, full chain {t_chain:.2f} s")
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
