@@ -1,4 +1,4 @@
-<!-- Bonds near the impact break (issue 14: "a rigid striker hitting a glued chain hard enough to
+<!-- Bonds near the impact break (issue 14: "a rigid striker hitting a ... glued chain hard enough to
      break bonds near the impact: ... coupled (DE window where the bonds break, homogenized
      continuum beyond)"). The layout of input/coupled_striker_hits_chain.xml (Continuum Side =
      Left: 20 homogenized elements on x = 0 .. 40d clamped at x = 0, 30 grains on 30d .. 59d, the
@@ -16,10 +16,11 @@
      is 5.4e-8 s (5.9e-3 of 9.09 us): asserted within 1e-3, the same step.
      Not everything is this clean: with sigma_c = 1e7 the full chain keeps every bond, but the
      coupled run breaks bonds 9 and 10 of the overlap (x = 39d, 40d, at the end a of B-hat) at
-     52 and 58 us, when the wave crosses it: the overlap reflects part of the wave as tension
-     (its partitioned energies and the projected nodes are no longer a chain; the reflection is
-     measured in docs/theory/coupling.md, section 8). Damage belongs in B^DE, far enough from
-     the overlap that the tension which breaks bonds does not reach it. -->
+     52 and 58 us, when the wave crosses it: the impact's pulse is ~2d long (3.6 us at ~500 m/s),
+     no longer than an element, so the mesh cannot carry it and the overlap reflects part of it
+     (docs/theory/coupling.md section 8.1 measures that reflection; the handshake damping of
+     section 8 is the remedy the code has). Damage belongs in B^DE, far enough from the overlap
+     that the tension which breaks bonds does not reach it. -->
 <!-- How much: each break releases the bond's stored energy at the breaking force F_b (break_energy
      of energy.csv): with C = E* sqrt(R*), delta_b = ((F_n(delta0) - F_b) / (4/3 C))^(2/3),
      U_b = V(delta_b) - V(delta0) + F_n(delta0) (delta0 - delta_b), V = 8/15 C delta^(5/2); at
