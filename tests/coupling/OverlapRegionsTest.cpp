@@ -48,15 +48,20 @@ void expectInputError(const std::function<void()>& f, const std::string& needle)
   }
 }
 
+/// Every role list of \p got against \p expected (the same struct, written out).
+void expectRoles(const OverlapRegions::Roles& got, const OverlapRegions::Roles& expected) {
+  EXPECT_EQ(got.freeParticles, expected.freeParticles);
+  EXPECT_EQ(got.ghostParticles, expected.ghostParticles);
+  EXPECT_EQ(got.projectionParticles, expected.projectionParticles);
+  EXPECT_EQ(got.prescribedNodes, expected.prescribedNodes);
+  EXPECT_EQ(got.freeNodes, expected.freeNodes);
+}
+
 }  // namespace
 
 TEST(OverlapRegions, SeedLayoutOfFigure4) {
-  const auto r = regions(4e-3, 6e-3, 10e-3).classify(seedParticles(), kSeedNodes);
-  EXPECT_EQ(r.freeParticles, (std::vector<long long>{0, 1, 2, 3, 4, 5, 6}));
-  EXPECT_EQ(r.projectionParticles, (std::vector<long long>{4, 5, 6}));
-  EXPECT_EQ(r.ghostParticles, (std::vector<long long>{7, 8, 9, 10}));
-  EXPECT_EQ(r.prescribedNodes, (std::vector<long long>{0, 1}));
-  EXPECT_EQ(r.freeNodes, (std::vector<long long>{2, 3, 4}));
+  expectRoles(regions(4e-3, 6e-3, 10e-3).classify(seedParticles(), kSeedNodes),
+              {{0, 1, 2, 3, 4, 5, 6}, {7, 8, 9, 10}, {4, 5, 6}, {0, 1}, {2, 3, 4}});
 }
 
 TEST(OverlapRegions, EmptyPrescribedOverlapLeavesEveryNodeFree) {
@@ -85,12 +90,8 @@ TEST(OverlapRegions, RefusesInconsistentLayouts) {
 TEST(OverlapRegions, LeftIsTheMirrorImageOfFigure4) {
   // Continuum Side = Left: B-bar (..., c), B-tilde [c, b), B-hat [b, a], B^DE (a, ...), with
   // a = -4, b = -6, c = -10 mm: particle i of the mirror is particle 10 - i of the seed.
-  const auto r = regions(-4e-3, -6e-3, -10e-3, kLeft).classify(negated(seedParticles()), negated(kSeedNodes));
-  EXPECT_EQ(r.freeParticles, (std::vector<long long>{4, 5, 6, 7, 8, 9, 10}));
-  EXPECT_EQ(r.projectionParticles, (std::vector<long long>{4, 5, 6}));
-  EXPECT_EQ(r.ghostParticles, (std::vector<long long>{0, 1, 2, 3}));
-  EXPECT_EQ(r.prescribedNodes, (std::vector<long long>{3, 4}));
-  EXPECT_EQ(r.freeNodes, (std::vector<long long>{0, 1, 2}));
+  expectRoles(regions(-4e-3, -6e-3, -10e-3, kLeft).classify(negated(seedParticles()), negated(kSeedNodes)),
+              {{4, 5, 6, 7, 8, 9, 10}, {0, 1, 2, 3}, {4, 5, 6}, {3, 4}, {0, 1, 2}});
 }
 
 TEST(OverlapRegions, LeftRefusesTheMirrorsOfTheInconsistentLayouts) {
