@@ -182,7 +182,7 @@ endforeach()
 # 1 and 2 ranks; the breaking chain, whose bonds carry history; a partitioned coupled Newmark
 # run); a checkpoint of 2 ranks continues on 1 within 1e-12 (a monolithic coupled Newmark run and
 # the breaking chain: scenes whose 1- and 2-rank runs agree to that; the striker, whose record
-# striker.csv continues too; a heterogeneous chain, whose realized values are rebuilt from the
+# striker.csv continues too, alone and in a coupled bar; a heterogeneous chain, whose realized values are rebuilt from the
 # scene and its seed, not stored); a run extended to a later Final
 # Time equals the longer run; bad restarts are refused (check_restart.py).
 foreach(case "sigkill;1;dem_axial_pulse" "sigkill;2;dem_axial_pulse" "sigkill;1;dem_chain_breaks_at_weakest_bond"
@@ -193,7 +193,7 @@ foreach(case "sigkill;1;dem_axial_pulse" "sigkill;2;dem_axial_pulse" "sigkill;1;
              "sigterm;2;dem_striker_hits_chain" "sigkill;1;dem_heterogeneous_chain_breaks"
              "ranks;2;dem_heterogeneous_chain_breaks"
              "sigkill;1;coupled_axial_pulse_multirate" "ranks;2;coupled_axial_pulse_multirate"
-             "sigkill;1;coupled_axial_tension_pulse_breaks")
+             "sigkill;1;coupled_axial_tension_pulse_breaks" "sigkill;1;coupled_striker_hits_chain")
   list(GET case 0 name)
   list(GET case 1 np)
   list(GET case 2 scene)

@@ -54,6 +54,8 @@ LONGER = {
     "dem_striker_hits_chain": (["--set", "Output/Interval=20", "--set", "Output/VTK=true"], 100,
                                "Piro/Central Difference/Final Time"),
     "coupled_axial_pulse_bridging_scale": (["--set", "Output/Interval=3"], 20, "Piro/Newmark/Final Time"),
+    # The striker in a coupled bar: striker.csv (CoupledOutputObserver's body table) continues too.
+    "coupled_striker_hits_chain": (["--set", "Output/Interval=10"], 300, "Piro/Central Difference/Final Time"),
     # 4535 steps; bond 0 breaks in step ~3230, after the first checkpoints (the failure table,
     # the weighted break energy and the history continue across the restart).
     "coupled_axial_tension_pulse_breaks": (["--set", "Piro/Central Difference/Critical Step Fraction=0.02",
