@@ -208,6 +208,35 @@ TEST_P(MirroredLayout, StaticSolutionIsTheMirrorImage) {
   for (size_t k = 0; k < 3; ++k) EXPECT_NE(R.d[R.d.size() - 3 + k], 0.0) << k;
 }
 
+// The handshake damping (Bridging Scale, FineScaleDamping) on a B-hat of two elements: its profile
+// rises from a to b in either orientation, so the damping force of a mirrored velocity is the
+// mirrored force (Quadratic profile: a profile read the wrong way round would differ by O(1)).
+TEST(MirroredLayout, HandshakeDampingForceIsMirrored) {
+  auto damped = [](bool mirrored) {
+    CoupledSceneSpec s = spec(Case{"Bridging Scale", ""}, mirrored);
+    s.ghostStartParticle = 8;  // B-hat = [4d, 8d]: particles 4..8
+    auto scene = coupledScene(s);
+    scene->sublist("Coupling").sublist("Handshake Damping").set("Type", "Fine Scale").set("Profile", "Quadratic");
+    return rcp(new CoupledModelEvaluator(scene->sublist("Discrete Elements"), scene->sublist("Micropolar Continuum"),
+                                         scene->sublist("Coupling"), Tpetra::getDefaultComm()));
+  };
+  const auto right = damped(false), left = damped(true);
+  ASSERT_NE(right->handshakeDamping(), nullptr);
+  // Velocities only (x = 0, x'' = 0): f is the damping force B_Q^T K_d q'.
+  const size_t n = static_cast<size_t>(right->numFreeParticleDofs() + right->numFreeNodeDofs());
+  State sR{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), 0.0};
+  sR.xDot.assign(n, 0.0);
+  for (size_t i = 0; i < n; ++i) sR.xDot[i] = (i % 3 == 2 ? 1e2 : 1e-1) * std::sin(2.1 * static_cast<double>(i) + 0.5);
+  const Fields vR = fieldsOf(*right, sR.xDot);
+  State sL{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), 0.0};
+  sL.xDot = unknownsOf(*left, {mirror(vR.q), mirror(vR.d)});
+  const auto fR = residual(*right, sR), fL = residual(*left, sL);
+  const Fields gR = fieldsOf(*right, fR);
+  const auto expected = unknownsOf(*left, {mirror(gR.q), mirror(gR.d)});
+  EXPECT_GT(*std::max_element(fR.begin(), fR.end()), 0.0);  // the band damps this velocity
+  EXPECT_LT(relativeDifference(fL, expected, 3), kTolerance);
+}
+
 INSTANTIATE_TEST_SUITE_P(Strategies, MirroredLayout,
                          ::testing::Values(Case{"Bridging Scale", ""}, Case{"Arlequin", "Penalty"},
                                            Case{"Arlequin", "Lagrange Multipliers"}, Case{"Interface", ""}),

@@ -67,7 +67,7 @@ std::unique_ptr<FineScaleDamping> FineScaleDamping::create(Teuchos::ParameterLis
                      strategyName +
                      "\" has no band of free particles whose motion drives the continuum's nodes to damp "
                      "(allowed for it: \"" + kTypeNone + "\"; the fine-scale damping needs Strategy \"Bridging Scale\" "
-                     "with a prescribed overlap, a < b)");
+                     "with a prescribed overlap, a != b)");
   const auto validator = Teuchos::rcp_dynamic_cast<const ProfileValidator>(d.getEntry("Profile").validator(), true);
   return std::make_unique<FineScaleDamping>(geometry, band, validator->getIntegralValue(d.get<std::string>("Profile")),
                                             coefficient, bondStiffness);
