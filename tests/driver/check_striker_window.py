@@ -76,7 +76,8 @@ def full_chain_scene(scene, path):
 
 def timed(exe, scene, outdir):
     start = time.perf_counter()
-    code, out = run([exe, scene, "--output", outdir])
+    # No plots: the comparison reads the tables only.
+    code, out = run([exe, scene, "--output", outdir, "--set", "Output/Plot=false", "--set", "Output/Energy Plot=false"])
     if code != 0:
         print(out)
         fail(f"{scene}: exit code {code}")
