@@ -145,7 +145,7 @@ set_tests_properties(driver_output_interval_coupled PROPERTIES LABELS "regressio
 # striker's record and the broken bonds are the full chain's (the contact and the breaks are over
 # before the wave reaches the overlap); the far field is printed (docs/performance.md, "The
 # striker in a coupled bar").
-foreach(name coupled_striker_hits_chain coupled_striker_breaks_bonds)
+foreach(name coupled_striker_hits_chain coupled_striker_breaks_bonds coupled_indenter_pushes_window)
   add_test(NAME driver_striker_window_${name}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_striker_window.py $<TARGET_FILE:grainbridge>
             ${PROJECT_SOURCE_DIR}/input/${name}.xml ${GB_OUT}/striker_window_${name})

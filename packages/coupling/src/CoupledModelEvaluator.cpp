@@ -168,6 +168,7 @@ CoupledModelEvaluator::CoupledModelEvaluator(const Modules& modules, Teuchos::Pa
   auto classify = [&](Module& m, const PhysicsModule& original,
                       const std::vector<char>& driven, const char* drivenRole, const char* what) {
     const ChainTopology& topo = original.topology();
+    m.conditions = original.conditions();
     m.held.assign(topo.ownedDofMap()->getNodeNumElements(), nullptr);
     m.roles.assign(static_cast<size_t>(topo.numPoints()), "free");
     for (const auto& c : original.conditions().conditions()) {

@@ -40,8 +40,9 @@ CoupledOutputObserver::CoupledOutputObserver(Teuchos::RCP<const coupling::Couple
       directory_(directory),
       particles_(model_->particleModule(), directory, model_->particleRoles(), vtk),
       nodes_(model_->continuumModule(), directory, model_->nodeRoles(), vtk),
-      particleWork_(model_->particleModule()),
-      nodeWork_(model_->continuumModule()),
+      // The Displacement conditions do work too: they are the coupled model's, not the modules'.
+      particleWork_(model_->particleModule(), model_->particleConditions()),
+      nodeWork_(model_->continuumModule(), model_->nodeConditions()),
       qParticles_(model_->particleModule().dofSplit().freeMap()),
       qNodes_(model_->continuumModule().dofSplit().freeMap()) {
   // The handshake damping's work needs its force G(v) at every step (EnergyBalance::update()).

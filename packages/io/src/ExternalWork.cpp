@@ -12,7 +12,9 @@
 
 namespace grainbridge::io {
 
-ExternalWork::ExternalWork(const PhysicsModule& module) : module_(module) {
+ExternalWork::ExternalWork(const PhysicsModule& module) : ExternalWork(module, module.conditions()) {}
+
+ExternalWork::ExternalWork(const PhysicsModule& module, const BoundaryConditionSet& conditions) : module_(module) {
   const ChainTopology& topo = module.topology();
   const DofSplit& split = module.dofSplit();
   std::vector<Dof> byLid;
@@ -23,7 +25,7 @@ ExternalWork::ExternalWork(const PhysicsModule& module) : module_(module) {
     return byLid.back();
   };
   // The loads in the order of the conditions, as the model's f_ext adds them up.
-  for (const auto& c : module.conditions().conditions()) {
+  for (const auto& c : conditions.conditions()) {
     if (c.kind == DofCondition::Kind::Displacement) allHeld_.push_back(&c);
     if (!topo.ownsPoint(c.point)) continue;
     Dof& d = entry(topo.ownedDof(c.point, c.component));

@@ -130,6 +130,10 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
   /// particles) or "ghost" (particles driven by the continuum).
   const std::vector<std::string>& particleRoles() const { return de_.roles; }
   const std::vector<std::string>& nodeRoles() const { return fe_.roles; }
+  /// The scene's conditions of each module, Displacement and Force (the weighted modules carry
+  /// the Force ones only): what does work on the coupled system (io::ExternalWork).
+  const BoundaryConditionSet& particleConditions() const { return de_.conditions; }
+  const BoundaryConditionSet& nodeConditions() const { return fe_.conditions; }
   /// Is owned all-dof \p lid of the module held by a Displacement condition (reactions)?
   bool particleDofHeld(LO lid) const { return de_.held[static_cast<size_t>(lid)] != nullptr; }
   bool nodeDofHeld(LO lid) const { return fe_.held[static_cast<size_t>(lid)] != nullptr; }
@@ -193,6 +197,7 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
     std::vector<std::string> roles;                 ///< per point (all points)
     RCP<CrsMatrix> B;                               ///< module dofs <- x
     RCP<CrsMatrix> Bt;                              ///< B^T, formed once
+    BoundaryConditionSet conditions;                ///< the module's own (all kinds)
   };
   /// b^(k)(t) of both modules: the prescribed values (k = 0), rates (1), accelerations (2).
   void prescribedValues(double t, double lambda, int derivative, Vector& bQ, Vector& bD) const;

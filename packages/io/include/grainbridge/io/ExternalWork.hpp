@@ -32,6 +32,12 @@ namespace grainbridge::io {
 class ExternalWork {
  public:
   explicit ExternalWork(const PhysicsModule& module);
+  /// The same with \p conditions in place of the module's own (they must outlive this object): a
+  /// coupled run's modules have every dof free and carry only the Force conditions, so the
+  /// Displacement conditions that hold their dofs come from the coupled model
+  /// (CoupledModelEvaluator::particleConditions()); a held dof's q is then read from x like a
+  /// free one's, which equals lambda g(t) there.
+  ExternalWork(const PhysicsModule& module, const BoundaryConditionSet& conditions);
 
   /// Does any Displacement condition of the module (on any rank: every rank decides the same
   /// without communicating) have another value at \p t1 than at \p t0?
