@@ -9,9 +9,13 @@ same bar all in DE: the window's grains continued to x = 0 at the same spacing, 
 clamped, the same striker; it is built here from SCENE (the Micropolar Continuum and Coupling
 lists dropped). Both run; then
 
-  - the striker's record (striker.csv) must be the chain's: the contact is over before the wave
-    it sends reaches the overlap, so the window's dynamics is the chain's up to round-off
-    (asserted: 1e-10 of the largest contact force, and of the largest |displacement|);
+  - the striker's record (striker.csv) must be the chain's: the contact is over (the indenter's
+    run ends) before the wave it sends reaches the overlap, so the window's dynamics is the
+    chain's. Not quite to round-off: a discrete chain's response ahead of its front is
+    exponentially small but not zero (the Bessel-function tail of a lattice), so the overlap's
+    difference reaches the striker early and faintly (measured: 0 for the free striker, 1.6e-11
+    of the largest force for the indenter, in contact until its end at 60 us); asserted 1e-9 of
+    the largest |value| of each column;
   - with breakable bonds, the bonds that break (bond_failures.csv) must be the chain's, bond for
     bond (window bond k is chain bond k + offset) at the same steps, as long as they break before
     the wave reaches the overlap, i.e. in all of the scenes of input/;
@@ -109,8 +113,8 @@ def main():
         scale = max(abs(float(r[k])) for r in rd)
         worst = max(abs(float(a[k]) - float(b[k])) for a, b in zip(rc, rd)) / scale
         print(f"  striker.csv {column}: max |coupled - chain| / max |chain| = {worst:.3e}")
-        if not worst <= 1e-10:
-            fail(f"striker.csv {column} differs from the full chain's by {worst:.3e} (allowed 1e-10)")
+        if not worst <= 1e-9:
+            fail(f"striker.csv {column} differs from the full chain's by {worst:.3e} (allowed 1e-9)")
 
     # Broken bonds.
     failures = os.path.join(work, "coupled", "bond_failures.csv")
