@@ -31,7 +31,8 @@ foreach(case "dem_axial_compression;1e-12" "dem_transverse_shear;1e-9" "dem_axia
              "coupled_axial_interface;1e-12" "dem_chain_breaks_at_weakest_bond;1e-12"
              "coupled_axial_pulse_handshake_damping;1e-12"
              "dem_striker_hits_chain;1e-12" "dem_heterogeneous_chain_breaks;1e-12"
-             "coupled_axial_pulse_multirate;1e-12" "coupled_axial_tension_pulse_breaks;1e-12")
+             "coupled_axial_pulse_multirate;1e-12" "coupled_axial_tension_pulse_breaks;1e-12"
+             "coupled_striker_hits_chain;1e-12")
   list(GET case 0 name)
   list(GET case 1 force_tol)
   add_test(NAME ranks_agree_${name}
@@ -140,6 +141,17 @@ add_test(NAME driver_output_interval_coupled
           ${GB_OUT}/output_interval_coupled)
 set_tests_properties(driver_output_interval_coupled PROPERTIES LABELS "regression" TIMEOUT 300)
 
+# The striker in a coupled bar (Continuum Side = Left) against the same bar all in DE: the
+# striker's record and the broken bonds are the full chain's (the contact and the breaks are over
+# before the wave reaches the overlap); the far field is printed (docs/performance.md, "The
+# striker in a coupled bar").
+foreach(name coupled_striker_hits_chain coupled_striker_breaks_bonds coupled_indenter_pushes_window)
+  add_test(NAME driver_striker_window_${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_striker_window.py $<TARGET_FILE:grainbridge>
+            ${PROJECT_SOURCE_DIR}/input/${name}.xml ${GB_OUT}/striker_window_${name})
+  set_tests_properties(driver_striker_window_${name} PROPERTIES LABELS "regression" TIMEOUT 300)
+endforeach()
+
 # Output failures are collective: a bad output directory (below a regular file, or a regular
 # file) is bad input, exit 2 naming it, nothing written; a file that cannot be written during
 # the run (energy.csv, summary.json, vtk/) stops it, exit 3 naming the file; on 1 and 2 ranks,
@@ -170,7 +182,7 @@ endforeach()
 # 1 and 2 ranks; the breaking chain, whose bonds carry history; a partitioned coupled Newmark
 # run); a checkpoint of 2 ranks continues on 1 within 1e-12 (a monolithic coupled Newmark run and
 # the breaking chain: scenes whose 1- and 2-rank runs agree to that; the striker, whose record
-# striker.csv continues too; a heterogeneous chain, whose realized values are rebuilt from the
+# striker.csv continues too, alone and in a coupled bar; a heterogeneous chain, whose realized values are rebuilt from the
 # scene and its seed, not stored); a run extended to a later Final
 # Time equals the longer run; bad restarts are refused (check_restart.py).
 foreach(case "sigkill;1;dem_axial_pulse" "sigkill;2;dem_axial_pulse" "sigkill;1;dem_chain_breaks_at_weakest_bond"
@@ -181,7 +193,7 @@ foreach(case "sigkill;1;dem_axial_pulse" "sigkill;2;dem_axial_pulse" "sigkill;1;
              "sigterm;2;dem_striker_hits_chain" "sigkill;1;dem_heterogeneous_chain_breaks"
              "ranks;2;dem_heterogeneous_chain_breaks"
              "sigkill;1;coupled_axial_pulse_multirate" "ranks;2;coupled_axial_pulse_multirate"
-             "sigkill;1;coupled_axial_tension_pulse_breaks")
+             "sigkill;1;coupled_axial_tension_pulse_breaks" "sigkill;1;coupled_striker_hits_chain")
   list(GET case 0 name)
   list(GET case 1 np)
   list(GET case 2 scene)
