@@ -24,5 +24,17 @@ if(GRAINBRIDGE_SANITIZE)
     message(WARNING "GRAINBRIDGE_SANITIZE with CMAKE_BUILD_TYPE=Release: no debug info in the "
                     "reports; use RelWithDebInfo (tools/dev sanitize)")
   endif()
-  message(STATUS "grainbridge: sanitizers ON (${GB_SANITIZE_FLAGS}), build type ${CMAKE_BUILD_TYPE}")
+  # Unity build (CMake's default batches of 8 sources per target): the package libraries'
+  # sources share their Trilinos headers and template instantiations, which dominate each
+  # compile; the coupling library compiled in 53 s CPU in one unity unit against 187 s as 17
+  # units (docs/performance.md, "Test suite and CI"). Only here: the Release build, which CI
+  # runs first and the benchmarks measure, keeps one unit per source, so every source still
+  # compiles on its own and a name can never bind to another file's internal one there.
+  # GRAINBRIDGE_SANITIZE_UNITY_BUILD=OFF turns it off.
+  option(GRAINBRIDGE_SANITIZE_UNITY_BUILD "Unity build of the sanitizer build" ON)
+  if(GRAINBRIDGE_SANITIZE_UNITY_BUILD)
+    set(CMAKE_UNITY_BUILD ON)
+  endif()
+  message(STATUS "grainbridge: sanitizers ON (${GB_SANITIZE_FLAGS}), build type ${CMAKE_BUILD_TYPE}, "
+                 "unity build ${GRAINBRIDGE_SANITIZE_UNITY_BUILD}")
 endif()

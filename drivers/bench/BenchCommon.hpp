@@ -41,7 +41,6 @@ constexpr double kOverlap = 1.0e-6;          // m, "Initial Overlap" (default)
 constexpr double kNormalStiffness = 1.0e7;   // N/m
 constexpr double kTangentStiffness = 1.0e7;  // N/m
 constexpr double kBendingStiffness = 1.0;    // N m / rad
-constexpr double kPi = 3.14159265358979323846;
 
 /// The "Discrete Elements" list of an \p n particle chain, with the keys of
 /// input/dem_axial_pulse.xml (Linear bonds, particle 0 clamped).

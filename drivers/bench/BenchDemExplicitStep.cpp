@@ -153,7 +153,7 @@ struct PlainLoopPath {
       lb[b] = d - la[b];
       x0 = x1;
     }
-    const double m = kDensity * 4.0 / 3.0 * kPi * std::pow(kRadius, 3);
+    const double m = kDensity * 4.0 / 3.0 * grainbridge::kPi * std::pow(kRadius, 3);
     const double mw = 0.4 * m * kRadius * kRadius;
     for (long long p = 0; p < n; ++p) {
       minv[3 * p] = minv[3 * p + 1] = 1.0 / m;

@@ -25,7 +25,6 @@ using coupling::ContinuumCalibration;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kE = 2.9e10, kNu = 0.25;  // quartz, as in the seed
 
 /// A "Discrete Elements" list of \p n particles of radius \p R (or the given radii), quartz.

@@ -24,7 +24,6 @@ using namespace grainbridge;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 using Complex = std::complex<double>;
 
 /// A lattice of cells of length h: per cell an axial spring k_a, a shear spring k_t on

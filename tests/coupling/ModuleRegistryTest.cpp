@@ -23,7 +23,6 @@ using coupling::CoupledModelEvaluator;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 RCP<const Comm> comm() { return Tpetra::getDefaultComm(); }
 

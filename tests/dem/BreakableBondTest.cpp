@@ -28,7 +28,6 @@ using dem::ParticleChainKernel;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double E = 2.9e10, nu = 0.25, R = 5.0e-4;
 
 /// Two particles of radius R with a breakable bond of law \p law (Parallel Bond: delta0 = 0;

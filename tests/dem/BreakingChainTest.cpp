@@ -30,7 +30,6 @@ using namespace grainbridge;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double E = 2.9e10, nu = 0.25, R = 5.0e-4, rho = 2650.0;
 
 /// What a run recorded: per step the failed bonds, and at the end the state and every bond's

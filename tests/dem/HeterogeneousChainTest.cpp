@@ -42,7 +42,6 @@ using namespace grainbridge;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double R = 5.0e-4, E = 2.9e10, nu = 0.25, rho = 2650.0;
 
 /// A validated "Distribution" list of type \p type with \p set applied.

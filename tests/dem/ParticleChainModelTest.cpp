@@ -20,7 +20,6 @@ using grainbridge::test::State;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Teuchos::RCP<dem::ParticleChainModel> makeModel(Teuchos::ParameterList de) {
   return Teuchos::rcp(new dem::ParticleChainModel(de, Tpetra::getDefaultComm()));

@@ -33,7 +33,6 @@ using namespace grainbridge;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // The chain: quartz grains of R = 0.5 mm (ChainFixtures); the striker: a steel ball of 1 mm,
 // 4x the grain's radius' mass ratio, so that E*, R* and m* differ from the grain's own.
 constexpr double Rp = 5.0e-4, Ep = 2.9e10, nup = 0.25, rho = 2650.0;

@@ -27,7 +27,6 @@ namespace grainbridge::mptest {
 
 using micropolar::MicropolarBeamModel;
 using test::Extract;
-constexpr double kPi = 3.14159265358979323846;
 
 /// Quartz-like micropolar material and a rectangular b x h section on a uniform mesh of
 /// \p n elements over [0, L]; kappa and gamma nonzero so that every micropolar term acts.

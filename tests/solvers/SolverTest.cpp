@@ -27,7 +27,6 @@ using namespace grainbridge;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Teuchos::RCP<dem::ParticleChainModel> makeModel(Teuchos::ParameterList de) {
   return Teuchos::rcp(new dem::ParticleChainModel(de, Tpetra::getDefaultComm()));

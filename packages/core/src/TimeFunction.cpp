@@ -12,11 +12,11 @@
 
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/core/Types.hpp"
 
 namespace grainbridge {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 class ConstantFunction final : public TimeFunction {
  public:

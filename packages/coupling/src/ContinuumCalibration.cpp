@@ -7,12 +7,12 @@
 
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/core/Types.hpp"
 #include "grainbridge/micropolar/MicropolarBeamModel.hpp"
 
 namespace grainbridge::coupling {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// Bonds whose stiffnesses agree to this (relative) count as alike; a lever-arm offset below it
 /// (relative to the spacing) counts as zero.
 constexpr double kUniformTolerance = 1e-12;

@@ -8,16 +8,13 @@
 #include <Teuchos_Array.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/Types.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/dem/HertzMindlinBond.hpp"
 #include "grainbridge/dem/HeterogeneousProperty.hpp"
 #include "grainbridge/dem/ParticleChain.hpp"
 
 namespace grainbridge::dem {
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
 
 void BondFailureModel::addValidParameters(Teuchos::ParameterList& bond) {
   bond.set("Breakable", false,

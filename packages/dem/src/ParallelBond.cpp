@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/core/Types.hpp"
 #include "grainbridge/dem/BondLawRegistry.hpp"
 #include "grainbridge/dem/LinearBond.hpp"
 
@@ -14,7 +15,6 @@ namespace grainbridge::dem {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 /// A cylinder of cement of radius R_bar = lambda min(R_a, R_b) between the particle centres,
 /// with normal and shear stiffness per unit area k_n_bar = E / L and k_s_bar = k_n_bar / kappa,

@@ -10,6 +10,7 @@
 
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/core/Types.hpp"
 #include "grainbridge/dem/BondFailureModel.hpp"
 #include "grainbridge/dem/BondLawRegistry.hpp"
 #include "grainbridge/dem/HertzMindlinBond.hpp"
@@ -19,7 +20,6 @@
 
 namespace grainbridge::dem {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/Types.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/dem/HertzMindlinBond.hpp"
 #include "grainbridge/dem/ParticleChain.hpp"
@@ -15,7 +16,6 @@ namespace grainbridge::dem {
 
 namespace {
 constexpr const char* kSublist = "Striker";
-constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 void Striker::addValidParameters(Teuchos::ParameterList& de) {

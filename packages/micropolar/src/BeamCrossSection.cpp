@@ -6,12 +6,12 @@
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
 #include "grainbridge/core/Errors.hpp"
+#include "grainbridge/core/Types.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
 
 namespace grainbridge::micropolar {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 /// A size must be given (> 0) for the chosen shape; 0 is the "not given" default.
 double requireSize(const std::string& path, double v, const std::string& shape) {

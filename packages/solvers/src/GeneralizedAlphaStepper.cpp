@@ -12,7 +12,7 @@ namespace grainbridge::solvers {
 
 namespace {
 
-Teuchos::RCP<const Teuchos::ParameterList> validParameters() {
+Teuchos::RCP<const Teuchos::ParameterList> generalizedAlphaParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Generalized Alpha"));
   TimeStepControl::addValidParameters(*valid, 1.0e-5, "dt in s (> 0); shrunk to fit t_end exactly", true);
   valid->set("Spectral Radius", 0.8,
@@ -41,7 +41,7 @@ NewmarkCoefficients coefficientsOf(const Teuchos::ParameterList& p) {
 }  // namespace
 
 void registerGeneralizedAlphaStepper(StepperRegistry& registry) {
-  registry.add("Generalized Alpha", "implicit generalized-alpha (Spectral Radius), order 2", validParameters,
+  registry.add("Generalized Alpha", "implicit generalized-alpha (Spectral Radius), order 2", generalizedAlphaParameters,
                [](const Teuchos::ParameterList& p) -> std::unique_ptr<Stepper> {
                  return std::make_unique<NewmarkFamilyStepper>(coefficientsOf(p));
                });

@@ -13,7 +13,7 @@ namespace grainbridge::solvers {
 
 namespace {
 
-Teuchos::RCP<const Teuchos::ParameterList> validParameters() {
+Teuchos::RCP<const Teuchos::ParameterList> newmarkParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Newmark"));
   TimeStepControl::addValidParameters(*valid, 1.0e-5, "dt in s (> 0); shrunk to fit t_end exactly", true);
   valid->set("Beta", 0.25, "Newmark beta, in (0, 0.5]");
@@ -36,13 +36,13 @@ NewmarkCoefficients coefficientsOf(const Teuchos::ParameterList& p) {
 }  // namespace
 
 void registerNewmarkStepper(StepperRegistry& registry) {
-  registry.add("Newmark", "implicit Newmark (Beta, Gamma), order 2 for Gamma = 1/2", validParameters,
+  registry.add("Newmark", "implicit Newmark (Beta, Gamma), order 2 for Gamma = 1/2", newmarkParameters,
                [](const Teuchos::ParameterList& p) -> std::unique_ptr<Stepper> {
                  return std::make_unique<NewmarkFamilyStepper>(coefficientsOf(p));
                });
   // Piro's own TrapezoidRuleSolver needs a Piro::TransientDecorator model and is not used
   // (docs/solvers.md): the name selects Newmark with its fixed coefficients.
-  registry.add("Trapezoid Rule", "Newmark with Beta = 1/4, Gamma = 1/2", validParameters,
+  registry.add("Trapezoid Rule", "Newmark with Beta = 1/4, Gamma = 1/2", newmarkParameters,
                [](const Teuchos::ParameterList& p) -> std::unique_ptr<Stepper> {
                  const NewmarkCoefficients c = coefficientsOf(p);
                  if (c.beta != 0.25 || c.gamma != 0.5)

@@ -82,10 +82,12 @@ class Registry {
 /// file (e.g. StepperRegistry.cpp) is then just its list: a new object is one line there.
 #define GRAINBRIDGE_DECLARE_REGISTRAR_(Name) void register##Name(GrainbridgeRegistryType_&);
 #define GRAINBRIDGE_CALL_REGISTRAR_(Name) register##Name(r);
+/// The registrars are declared inside the accessor (each still names the function of the enclosing
+/// namespace), so that two registries can share a translation unit (a unity build).
 #define GRAINBRIDGE_DEFINE_REGISTRY(RegistryType, accessor, kind, LIST) \
-  using GrainbridgeRegistryType_ = RegistryType;                        \
-  LIST(GRAINBRIDGE_DECLARE_REGISTRAR_)                                   \
   const RegistryType& accessor() {                                       \
+    using GrainbridgeRegistryType_ = RegistryType;                       \
+    LIST(GRAINBRIDGE_DECLARE_REGISTRAR_)                                 \
     static const RegistryType registry = [] {                            \
       RegistryType r(kind);                                              \
       LIST(GRAINBRIDGE_CALL_REGISTRAR_)                                  \

@@ -31,6 +31,9 @@ using Comm = Teuchos::Comm<int>;
 /// transverse displacement and rotation about z (seed eq. 1 and eq. 13).
 inline constexpr int kDofsPerPoint = 3;
 
+/// pi, for the laws' closed forms (contact discs, cross sections, pulses).
+inline constexpr double kPi = 3.14159265358979323846;
+
 /// The name of a dof component as it appears in scenes and output.
 inline const char* componentName(int component) {
   static const char* names[kDofsPerPoint] = {"x", "y", "rotation"};
