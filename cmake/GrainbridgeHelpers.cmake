@@ -67,6 +67,10 @@ function(gb_add_unit_test)
   if(GRAINBRIDGE_SANITIZE)
     target_compile_options(${GB_NAME} PRIVATE -O0)
   endif()
+  # A test is one source (or a few unrelated ones): a unity build (the sanitizer build's) gains
+  # nothing there, and a source included into a unity unit counts as a header for GCC's
+  # -Wsubobject-linkage (fixtures in anonymous namespaces).
+  set_target_properties(${GB_NAME} PROPERTIES UNITY_BUILD OFF)
   set_target_properties(${GB_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
   if(NOT GB_MPI_RANKS)
     set(GB_MPI_RANKS 1)

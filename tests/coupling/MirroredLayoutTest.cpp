@@ -165,7 +165,7 @@ TEST_P(MirroredLayout, StatesAndResidualsOfMirroredStatesAreMirrored) {
   // accelerations too, and their mirror images as unknowns of the Left model.
   const size_t n = static_cast<size_t>(right->numFreeParticleDofs() + right->numFreeNodeDofs());
   const size_t all = n + static_cast<size_t>(right->numMultipliers());
-  State sR{std::vector<double>(all, 0.0), std::vector<double>(all, 0.0), 0.0};
+  State sR{std::vector<double>(all, 0.0), std::vector<double>(all, 0.0), 0.0, {}};
   for (size_t i = 0; i < n; ++i) {
     const double r = std::sin(1.3 * static_cast<double>(i) + 0.2), a = std::cos(0.7 * static_cast<double>(i));
     sR.x[i] = i % 3 == 2 ? 1e-5 * r : 1e-8 * r;
@@ -173,7 +173,7 @@ TEST_P(MirroredLayout, StatesAndResidualsOfMirroredStatesAreMirrored) {
   }
   const Fields qR = fieldsOf(*right, sR.x), aR = fieldsOf(*right, sR.xDotDot);
   const Fields qL{mirror(qR.q), mirror(qR.d)}, aL{mirror(aR.q), mirror(aR.d)};
-  State sL{unknownsOf(*left, qL), unknownsOf(*left, aL), 0.0};
+  State sL{unknownsOf(*left, qL), unknownsOf(*left, aL), 0.0, {}};
   // Kinematics: the Left model's states of those unknowns (ghosts and driven nodes included)
   // are the mirrored ones.
   const Fields back = fieldsOf(*left, sL.x);
@@ -224,11 +224,11 @@ TEST(MirroredLayout, HandshakeDampingForceIsMirrored) {
   ASSERT_NE(right->handshakeDamping(), nullptr);
   // Velocities only (x = 0, x'' = 0): f is the damping force B_Q^T K_d q'.
   const size_t n = static_cast<size_t>(right->numFreeParticleDofs() + right->numFreeNodeDofs());
-  State sR{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), 0.0};
+  State sR{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), 0.0, {}};
   sR.xDot.assign(n, 0.0);
   for (size_t i = 0; i < n; ++i) sR.xDot[i] = (i % 3 == 2 ? 1e2 : 1e-1) * std::sin(2.1 * static_cast<double>(i) + 0.5);
   const Fields vR = fieldsOf(*right, sR.xDot);
-  State sL{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), 0.0};
+  State sL{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), 0.0, {}};
   sL.xDot = unknownsOf(*left, {mirror(vR.q), mirror(vR.d)});
   const auto fR = residual(*right, sR), fL = residual(*left, sL);
   const Fields gR = fieldsOf(*right, fR);
