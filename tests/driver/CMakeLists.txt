@@ -144,12 +144,13 @@ set_tests_properties(driver_output_interval_coupled PROPERTIES LABELS "regressio
 # The striker in a coupled bar (Continuum Side = Left) against the same bar all in DE: the
 # striker's record and the broken bonds are the full chain's (the contact and the breaks are over
 # before the wave reaches the overlap); the far field is printed (docs/performance.md, "The
-# striker in a coupled bar").
+# striker in a coupled bar"). Label agreement: two runs' numbers compared (the sanitizer pass
+# runs each scene itself as scene_*).
 foreach(name coupled_striker_hits_chain coupled_striker_breaks_bonds coupled_indenter_pushes_window)
   add_test(NAME driver_striker_window_${name}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_striker_window.py $<TARGET_FILE:grainbridge>
             ${PROJECT_SOURCE_DIR}/input/${name}.xml ${GB_OUT}/striker_window_${name})
-  set_tests_properties(driver_striker_window_${name} PROPERTIES LABELS "regression" TIMEOUT 300)
+  set_tests_properties(driver_striker_window_${name} PROPERTIES LABELS "regression;agreement" TIMEOUT 300)
 endforeach()
 
 # Output failures are collective: a bad output directory (below a regular file, or a regular
