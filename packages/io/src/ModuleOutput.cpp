@@ -12,7 +12,6 @@ namespace grainbridge::io {
 
 namespace {
 
-/// The values of a vector gathered on rank 0 (empty elsewhere).
 /// Every point's values of \p v on rank 0 (empty on the others): on one rank \p v's own entries,
 /// else a gathered vector's, which the returned ArrayRCP keeps alive; no copy into a
 /// std::vector (at 1e6 points the copies of a written step's q and f were 48 MB).
