@@ -209,3 +209,44 @@ TEST(BreakingChain, TwoSphereHertzImpactHasHertzsDurationAndRestitutionOne) {
   // conserve energy to O((omega dt)^2)).
   EXPECT_NEAR(relativeAfter / v0, 1.0, 1e-6);
 }
+
+TEST(BreakingChain, EnergyBalanceAcrossABreakIsSecondOrderInTheStep) {
+  // Two free glued Hertz spheres pulled apart at v0: the bond stretches, breaks in tension at
+  // F* = sigma_c pi R* delta0 (docs/theory/dem-bonds.md 6.1), and the broken pair's contact pushes
+  // them apart until they separate and fly off. Nothing acts from outside, so T + U + D (D the
+  // break energy) must stay T_0. Across the break the glued force F_H(delta) - F_H(delta0) becomes
+  // the contact's F_H(delta): a jump of F_H(delta0) whatever the step. Central differences with
+  // the broken force in the half kick that closes the breaking step miss 1/2 F_H(delta0) dq of
+  // work there, an O(dt) error (several 1e-3 of T_0 at the coarsest step below); with the left
+  // limit in that half kick (BranchingResidual) the balance has the scheme's O((omega dt)^2).
+  // Asserted: the observed order of max_n |T + U + D - T_0| / T_0 over two halvings of dt is
+  // above 1.8 (a first-order error gives 1), and the bond broke, once, in tension.
+  auto de = test::chainList(2, "Hertz-Mindlin", R);
+  Teuchos::ParameterList& bond = de.sublist("Bond");
+  bond.set("Breakable", true);
+  bond.set("Tensile Strength", 1.0e8);  // F* = 0.039 N, a third of F_H(delta0) = 0.115 N
+  bond.set("Shear Strength", 1.0e9);
+  const double v0 = 0.2;  // T_0 = 1.4e-8 J, about 6 times the energy the bond stores at F*
+  std::vector<double> errors;
+  for (const double dt : {2.0e-8, 1.0e-8, 5.0e-9}) {
+    auto model = rcp(new dem::ParticleChainModel(de, Tpetra::getDefaultComm()));
+    auto xDot = Thyra::createMember(model->get_x_space());
+    test::scatterAll({-0.5 * v0, 0, 0, 0.5 * v0, 0, 0}, *xDot);
+    model->setNominalState(Teuchos::null, xDot);
+    const double m = rho * 4.0 / 3.0 * kPi * R * R * R, T0 = 0.25 * m * v0 * v0;
+    double worst = 0.0;
+    const int steps = static_cast<int>(std::lround(5.0e-6 / dt));  // the break at ~0.6 us, apart by ~3 us
+    const Record rec = run(model, steps, dt, [&](const solvers::SolutionState& s) {
+      const ChainFields f = model->evaluateFields(*s.x, s.v.get(), s.a.get(), s.t);
+      worst = std::max(worst, std::abs(f.energies.kinetic + f.energies.potential + f.energies.totalDissipated() - T0) / T0);
+    });
+    ASSERT_EQ(rec.failedPerStep.back(), 1) << "dt = " << dt;
+    EXPECT_EQ(rec.history[dem::ParticleChainKernel::kState], dem::kBrokenInTension);
+    EXPECT_GT(rec.x[3] - rec.x[0], 0.0) << "the spheres did not move apart";
+    errors.push_back(worst);
+  }
+  std::cout << "energy balance across a break, dt = 2e-8, 1e-8, 5e-9 s: " << errors[0] << ", " << errors[1] << ", "
+            << errors[2] << "\n";
+  EXPECT_GT(std::log2(errors[0] / errors[1]), 1.8);
+  EXPECT_GT(std::log2(errors[1] / errors[2]), 1.8);
+}

@@ -57,7 +57,8 @@ void setVelocity(const dem::ParticleChainModel& model, double amplitude) {
 }
 
 /// Central differences written with Thyra operations, the residual evaluated with W requested
-/// (MechanicsModelEvaluator's per-cell assembly), the history committed after every step.
+/// (MechanicsModelEvaluator's per-cell assembly), the history committed after every step; at a
+/// break the left limit of the force closes the step, as in CentralDifferenceStepper.
 struct ReferenceStepper {
   RCP<dem::ParticleChainModel> model;
   Vec x, v, a, r, zero, minv;
@@ -97,6 +98,15 @@ struct ReferenceStepper {
     t += dt;
     accelerate();
     Thyra::Vp_StV(v.ptr(), 0.5 * dt, *a);
+    if (model->lastEvaluationBranched()) {
+      // A bond broke at x: the closing half kick takes the force's left limit (BranchingResidual),
+      // the jump found by the per-cell assembly here and by the force sweep in the fused step.
+      auto jump = Thyra::createMember(model->get_f_space()), rate = Thyra::createMember(model->get_x_space());
+      model->residualJump(*jump);
+      Thyra::assign(rate.ptr(), 0.0);
+      Thyra::ele_wise_prod(1.0, *minv, *jump, rate.ptr());
+      Thyra::Vp_StV(v.ptr(), -0.5 * dt, *rate);
+    }
     model->commitState();
   }
 };

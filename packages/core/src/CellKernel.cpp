@@ -1,5 +1,8 @@
 #include "grainbridge/core/CellKernel.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace grainbridge {
 
 void CellKernel::internalForces(CellForceSweep& sweep) const {
@@ -15,6 +18,11 @@ void CellKernel::internalForces(CellForceSweep& sweep) const {
                   evaluateCell(c, q, nullptr, g, nullptr);
                 });
   sweep.finish();
+}
+
+void CellKernel::committedBranchGradient(long long cell, const double*, const double*, double*) const {
+  throw std::logic_error("the " + cellWord() + " law declares a failure variable but no committed-branch gradient (" +
+                         cellWord() + " " + std::to_string(cell) + ")");
 }
 
 }  // namespace grainbridge

@@ -37,12 +37,15 @@ RCP<const Thyra::VectorSpaceBase<double>> replicatedSpace(int n, const RCP<const
 /// explanation. One integer reduction when nothing failed (the broadcasts only on failure).
 /// Points are owned by contiguous blocks of ranks in rank order (ChainTopology), so the lowest
 /// rank's first bad dof is the first bad dof of the chain.
-std::string agreeOnFailure(const Comm& comm, const std::string& local, int priority = 0) {
+/// The same reduction tells whether \p localFlag holds on any rank (\p anyFlag).
+std::string agreeOnFailure(const Comm& comm, const std::string& local, int priority, bool localFlag, bool& anyFlag) {
   const int size = comm.getSize();
   const int none = std::numeric_limits<int>::max();
-  const int mine = local.empty() ? none : priority * size + comm.getRank();
-  int key = none;
-  Teuchos::reduceAll<int, int>(comm, Teuchos::REDUCE_MIN, mine, Teuchos::outArg(key));
+  const int mine[2] = {local.empty() ? none : priority * size + comm.getRank(), localFlag ? 0 : 1};
+  int agreed[2] = {none, 1};
+  Teuchos::reduceAll<int, int>(comm, Teuchos::REDUCE_MIN, 2, mine, agreed);
+  anyFlag = agreed[1] == 0;
+  const int key = agreed[0];
   if (key == none) return std::string();
   const int first = key % size;
   int length = static_cast<int>(local.size());
@@ -369,6 +372,7 @@ std::string MechanicsModelEvaluator::sweepInternalForces(const Vector& qAll, Vec
   Vector& qOv = *work_.overlap;
   if (&qAll != work_.overlapOwned.get()) Tpetra::deep_copy(*work_.overlapOwned, qAll);
   work_.ghosts->doImport(*work_.overlapOwned, *topo.ghostImporter(), Tpetra::INSERT);  // collective
+  branched_.clear();
   if (skipCells) return std::string();
   {
     auto g = work_.ghosts->getLocalViewHost(Tpetra::Access::ReadOnly);
@@ -381,7 +385,7 @@ std::string MechanicsModelEvaluator::sweepInternalForces(const Vector& qAll, Vec
   CellForceSweep sweep(q.data(), topo.firstOverlapPoint(), f.data(), topo.firstOwnedPoint(),
                        topo.firstOwnedPoint() + topo.numOwnedPoints(), firstCell, firstCell + topo.numLocalCells(),
                        state_ ? state_->committedData() : nullptr, state_ ? state_->trialData() : nullptr,
-                       state_ ? state_->size() : 0);
+                       state_ ? state_->size() : 0, kernel_->failureVariable(), &branched_);
   try {
     kernel_->internalForces(sweep);
   } catch (const RunError& err) {
@@ -422,6 +426,8 @@ std::string MechanicsModelEvaluator::assembleCells(const Vector& qAll, Vector* f
     [[maybe_unused]] const std::size_t nh = kHistory ? static_cast<std::size_t>(state_->size()) : 0;
     [[maybe_unused]] const double* committed = kHistory ? state_->committedData() : nullptr;
     [[maybe_unused]] double* trial = kHistory ? state_->trialData() : nullptr;
+    [[maybe_unused]] const int failureVariable = kernel_->failureVariable();
+    branched_.clear();
     for (long long c = firstCell; c < endCell; ++c) {
       for (int k = 0; k < kDofsPerPoint; ++k) {
         qc[k] = q(topo.overlapDof(c, k), 0);
@@ -432,6 +438,8 @@ std::string MechanicsModelEvaluator::assembleCells(const Vector& qAll, Vector* f
           const std::size_t h = static_cast<std::size_t>(c - firstCell) * nh;
           kernel_->evaluateCellWithHistory(c, qc, committed + h, trial + h, energy ? &e : nullptr,
                                            fint ? grad : nullptr, W ? hess : nullptr);
+          if (failureVariable >= 0 && trial[h + failureVariable] != committed[h + failureVariable])
+            branched_.push_back(c);
         } else {
           kernel_->evaluateCell(c, qc, energy ? &e : nullptr, fint ? grad : nullptr,
                                 W ? hess : nullptr);
@@ -493,6 +501,33 @@ std::string joinedLines(const std::vector<std::string>& names) {
   return out;
 }
 }  // namespace
+
+void MechanicsModelEvaluator::residualJump(Thyra::VectorBase<double>& jump) const {
+  const ChainTopology& topo = *topology_;
+  if (is_null(jump_)) jump_ = rcp(new Vector(topo.ownedDofMap()));
+  jump_->putScalar(0.0);
+  jumpTime_ = lastEvaluationTime_;
+  if (!branched_.empty()) {
+    constexpr int n = CellKernel::kCellDofs;
+    auto q = work_.overlap->getLocalViewHost(Tpetra::Access::ReadOnly);  // the last evaluated state
+    auto J = jump_->getLocalViewHost(Tpetra::Access::ReadWrite);
+    std::vector<double> scratch(static_cast<size_t>(state_->size()));
+    double qc[n], left[n], right[n];
+    for (const long long c : branched_) {
+      for (int k = 0; k < kDofsPerPoint; ++k) {
+        qc[k] = q(topo.overlapDof(c, k), 0);
+        qc[kDofsPerPoint + k] = q(topo.overlapDof(c + 1, k), 0);
+      }
+      kernel_->committedBranchGradient(c, qc, state_->committed(c), left);
+      kernel_->evaluateCellWithHistory(c, qc, state_->committed(c), scratch.data(), nullptr, right, nullptr);
+      for (int a = 0; a < 2; ++a)
+        if (topo.ownsPoint(c + a))
+          for (int i = 0; i < kDofsPerPoint; ++i)
+            J(topo.ownedDof(c + a, i), 0) += left[a * kDofsPerPoint + i] - right[a * kDofsPerPoint + i];
+    }
+  }
+  split_->gatherFreeFindingNonFinite(*jump_, *Extract::getTpetraVector(Teuchos::rcpFromRef(jump)));
+}
 
 void MechanicsModelEvaluator::saveHistory(Checkpoint& checkpoint, const std::string& name) const {
   if (!state_) return;
@@ -560,7 +595,8 @@ std::string MechanicsModelEvaluator::nonFiniteMessage(const char* what, LO freeL
 }
 
 void MechanicsModelEvaluator::throwIfAnyFailed(const std::string& local, Failure kind) const {
-  const std::string first = agreeOnFailure(*topology_->comm(), local, static_cast<int>(kind));
+  const std::string first =
+      agreeOnFailure(*topology_->comm(), local, static_cast<int>(kind), !branched_.empty(), branchedAnywhere_);
   if (first.empty()) return;
   throw RunError(first);
 }
@@ -576,6 +612,7 @@ void MechanicsModelEvaluator::evalModelImpl(const MEB::InArgs<double>& in,
                                             const MEB::OutArgs<double>& out) const {
   const double t = in.get_t();
   const double lambda = nonnull(in.get_p(0)) ? Thyra::get_ele(*in.get_p(0), 0) : 1.0;
+  lastEvaluationTime_ = t;
 
   const RCP<Thyra::VectorBase<double>> fOut = out.get_f();
   const RCP<Thyra::LinearOpBase<double>> WOut = out.get_W_op();
@@ -721,6 +758,7 @@ ChainFields MechanicsModelEvaluator::evaluateFields(const Thyra::VectorBase<doub
   fields.energies.kinetic = 0.5 * fields.v->dot(*fields.inertia);
   applyMass(*fields.a, *fields.inertia);
   addHistoryTotals(fields.energies);
+  if (nonnull(jump_) && t == jumpTime_) fields.internalJump = rcp(new Vector(*jump_, Teuchos::Copy));
   return fields;
 }
 

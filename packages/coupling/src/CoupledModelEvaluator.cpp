@@ -279,6 +279,23 @@ RCP<Thyra::VectorBase<double>> CoupledModelEvaluator::initialRates(const Physics
   return x;
 }
 
+bool CoupledModelEvaluator::lastEvaluationBranched() const {
+  return de_.model->lastEvaluationBranched() || fe_.model->lastEvaluationBranched();
+}
+
+void CoupledModelEvaluator::residualJump(Thyra::VectorBase<double>& jump) const {
+  // Each module's answer is the same on every rank, so every rank takes part in the same B^T.
+  const RCP<Vector> J = Extract::getTpetraVector(Teuchos::rcpFromRef(jump));
+  J->putScalar(0.0);
+  for (const auto* m : {&de_, &fe_}) {
+    if (!m->model->lastEvaluationBranched()) continue;
+    Vector r(m->model->dofSplit().freeMap()), Btr(xMap_);
+    m->model->residualJump(*Thyra::createVector<double, LO, GO, Node>(Teuchos::rcpFromRef(r)));
+    m->B->apply(r, Btr, Teuchos::TRANS);
+    J->update(1.0, Btr, 1.0);
+  }
+}
+
 double CoupledModelEvaluator::stiffeningSquaredFrequency() const {
   return de_.model->kernel().stiffeningSquaredFrequency() + fe_.model->kernel().stiffeningSquaredFrequency();
 }

@@ -33,6 +33,12 @@ void WeightedCellKernel::evaluateCellWithHistory(long long cell, const double* q
   for (int i : dissipation_) trial[i] = committed[i] + w * (trial[i] - committed[i]);
 }
 
+void WeightedCellKernel::committedBranchGradient(long long cell, const double* q, const double* committed,
+                                                 double* gradient) const {
+  kernel_->committedBranchGradient(cell, q, committed, gradient);
+  weigh(cell, nullptr, gradient, nullptr);
+}
+
 void WeightedCellKernel::weigh(long long cell, double* energy, double* gradient, double* hessian) const {
   const double w = cellWeight(cell);
   if (energy) *energy *= w;

@@ -125,6 +125,16 @@ void ParticleChainKernel::evaluateCellWithHistory(long long cell, const double* 
   breakableBondResponse(chain_->bond(cell), *chain_, cell, q, committed, trial, energy, gradient, hessian);
 }
 
+void ParticleChainKernel::committedBranchGradient(long long cell, const double* q, const double* committed,
+                                                  double* gradient) const {
+  if (!isContact(cell) && committed[kState] == kIntact) {
+    bondGradient(chain_->bond(cell), *chain_, cell, q, gradient);
+    return;
+  }
+  double trial[kHistorySize];
+  evaluateCellWithHistory(cell, q, committed, trial, nullptr, gradient, nullptr);
+}
+
 void ParticleChainKernel::pointMass(long long point, double* m) const {
   if (point == chain_->numParticles()) {  // the striker
     m[0] = m[1] = striker_->mass();

@@ -49,6 +49,7 @@ bool ExternalWork::prescribedMotion(double t0, double t1) const {
 void ExternalWork::sample(const Vector& x, double t, const ChainFields* fields, std::vector<double>& q,
                           std::vector<double>& F) const {
   auto xv = x.getLocalViewHost(Tpetra::Access::ReadOnly);
+  closing_.assign(dofs_.size(), std::numeric_limits<double>::quiet_NaN());
   for (size_t k = 0; k < dofs_.size(); ++k) {
     const Dof& d = dofs_[k];
     if (d.held) {
@@ -58,6 +59,8 @@ void ExternalWork::sample(const Vector& x, double t, const ChainFields* fields, 
         auto in = fields->inertia->getLocalViewHost(Tpetra::Access::ReadOnly);
         auto fi = fields->internal->getLocalViewHost(Tpetra::Access::ReadOnly);
         F[k] = in(d.allLid, 0) + fi(d.allLid, 0);
+        if (nonnull(fields->internalJump))  // a cell broke here: the step ends on the left limit
+          closing_[k] = F[k] + fields->internalJump->getLocalViewHost(Tpetra::Access::ReadOnly)(d.allLid, 0);
       } else {
         F[k] = std::numeric_limits<double>::quiet_NaN();  // unknown
       }
@@ -77,7 +80,7 @@ double ExternalWork::interval(const std::vector<double>& q, const std::vector<do
   for (size_t k = 0; k < dofs_.size(); ++k) {
     const double dq = q[k] - lastQ_[k];
     if (dofs_[k].held && dq == 0.0) continue;  // a held dof at rest: no work, reaction not needed
-    double Fn = F[k], Fl = lastF_[k];
+    double Fn = std::isnan(closing_[k]) ? F[k] : closing_[k], Fl = lastF_[k];
     if (std::isnan(Fn) && !std::isnan(Fl)) Fn = Fl;  // one end unknown: the known one for both
     if (std::isnan(Fl) && !std::isnan(Fn)) Fl = Fn;
     w += (0.5 * Fn + 0.5 * Fl) * dq;

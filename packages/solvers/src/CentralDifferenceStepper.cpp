@@ -12,6 +12,7 @@
 #include <Thyra_VectorStdOps.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include "grainbridge/core/BranchingResidual.hpp"
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/FirstNonFinite.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
@@ -73,6 +74,14 @@ Teuchos::RCP<const Teuchos::ParameterList> validParameters() {
 /// zero (every model of grainbridge does), so that it adds no inertia. The arithmetic is that of
 /// the Thyra path operation by operation, so both give the same states (to the sign of a zero).
 /// Anything else (a factored mass, vectors of another kind) takes the Thyra path.
+///
+/// *A force that jumps* (a bond breaks at x_{n+1}, BranchingResidual): the closing half kick
+/// takes the left limit of the force, v_{n+1} = v_{n+1/2} + dt/2 a^-_{n+1} with
+/// a^- = a^+ - M^-1 (f^- - f^+), and a_{n+1} = a^+ (the broken bond's) opens the next step. The
+/// bond then breaks at x_{n+1} itself, each step integrates one smooth force, and the energy
+/// balance keeps its O(dt^2) (BranchingResidual explains the O(dt) it otherwise has). A model
+/// without the interface, or an evaluation in which nothing changed branch, costs nothing more:
+/// the model agrees on the flag in the reduction its evaluation already makes.
 class CentralDifferenceStepper : public Stepper {
  public:
   explicit CentralDifferenceStepper(const Teuchos::ParameterList& p)
@@ -108,6 +117,7 @@ class CentralDifferenceStepper : public Stepper {
              nonnull(tpetraBehind(state.a)) && nonnull(tpetraBehind(r_)) &&
              nonnull(Teuchos::rcp_dynamic_cast<const TpetraThyraVector>(massInverse_->inverseDiagonal()));
     if (fused_) in_.set_x_dot_dot(Teuchos::null);
+    branching_ = dynamic_cast<const BranchingResidual*>(model_.get());
     // a_0 = -M^-1 f(x_0)
     model_->evalModel(in_, out_);
     accelerationFromResidual(*state.a);
@@ -149,10 +159,26 @@ class CentralDifferenceStepper : public Stepper {
     model_->evalModel(in_, out_);
     accelerationFromResidual(*state.a);
     Thyra::Vp_StV(state.v.ptr(), 0.5 * dt, *state.a);
+    if (branched()) {
+      // v_{n+1} += dt/2 (a^- - a^+), a^- - a^+ = -M^-1 (f^- - f^+)
+      massInverse_->apply(*jump_, *jumpRate_);
+      Thyra::Vp_StV(state.v.ptr(), -0.5 * dt, *jumpRate_);
+    }
     return {};
   }
 
  private:
+  /// Did the last evaluation change a cell's branch? If so, jump_ = f^- - f^+ there.
+  bool branched() {
+    if (!branching_ || !branching_->lastEvaluationBranched()) return false;
+    if (is_null(jump_)) {
+      jump_ = Thyra::createMember(model_->get_f_space());
+      jumpRate_ = Thyra::createMember(model_->get_x_space());
+    }
+    branching_->residualJump(*jump_);
+    return true;
+  }
+
   /// a = -M^-1 r
   void accelerationFromResidual(Thyra::VectorBase<double>& a) const {
     massInverse_->apply(*r_, a);
@@ -203,6 +229,13 @@ class CentralDifferenceStepper : public Stepper {
       result.rates.velocity = bad ? FirstNonFinite::firstIn(vp, n) : FirstNonFinite::kNone;
       result.rates.acceleration = bad ? FirstNonFinite::firstIn(ap, n) : FirstNonFinite::kNone;
     }
+    if (branched()) {
+      // The same arithmetic as the Thyra path: v_{n+1} += dt/2 (-(M^-1 (f^- - f^+))).
+      const auto minv = Extract::getConstTpetraVector(massInverse_->inverseDiagonal())->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto J = Extract::getConstTpetraVector(jump_.getConst())->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto v = tpetraBehind(state.v)->getLocalViewHost(Tpetra::Access::ReadWrite);
+      for (std::size_t i = 0; i < v.extent(0); ++i) v(i, 0) += -h * (minv(i, 0) * J(i, 0));
+    }
     return result;
   }
 
@@ -214,6 +247,8 @@ class CentralDifferenceStepper : public Stepper {
   Thyra::ModelEvaluatorBase::InArgs<double> in_;
   Thyra::ModelEvaluatorBase::OutArgs<double> out_;
   Teuchos::RCP<Thyra::VectorBase<double>> r_, zero_;
+  const BranchingResidual* branching_ = nullptr;  ///< the model's, if it has one
+  Teuchos::RCP<Thyra::VectorBase<double>> jump_, jumpRate_;  ///< f^- - f^+ and M^-1 of it
   std::unique_ptr<MassMatrixInverse> massInverse_;
   CriticalStepEstimate crit_;
   bool estimated_ = false;

@@ -3,6 +3,8 @@
 /// \brief One pass over the cells of a rank that writes the internal force of every owned point
 /// once: the residual-only path of explicit dynamics (CellKernel::internalForces).
 
+#include <vector>
+
 #include "grainbridge/core/Types.hpp"
 
 namespace grainbridge {
@@ -27,11 +29,16 @@ class CellForceSweep {
   /// points); \param f forces of the owned points [fFirstPoint, fEndPoint), written;
   /// [firstCell, endCell) the cells touching them; \p committed / \p trial the history of the
   /// cells from firstCell (\p historySize each), null without history.
+  /// With \p branched, a cell whose trial failure variable (index \p failureVariable of its
+  /// history) differs from the committed one after its evaluation is appended to it: the cells
+  /// that changed branch (BranchingResidual). One comparison per cell, of values in cache.
   CellForceSweep(const double* q, long long qFirstPoint, double* f, long long fFirstPoint, long long fEndPoint,
                  long long firstCell, long long endCell, const double* committed = nullptr,
-                 double* trial = nullptr, int historySize = 0)
+                 double* trial = nullptr, int historySize = 0, int failureVariable = -1,
+                 std::vector<long long>* branched = nullptr)
       : q_(q), f_(f), committed_(committed), trial_(trial), qFirst_(qFirstPoint), fFirst_(fFirstPoint),
-        fEnd_(fEndPoint), firstCell_(firstCell), endCell_(endCell), nh_(historySize) {}
+        fEnd_(fEndPoint), firstCell_(firstCell), endCell_(endCell), nh_(historySize),
+        failure_(committed && trial && branched ? failureVariable : -1), branched_(branched) {}
 
   long long firstCell() const { return firstCell_; }
   long long endCell() const { return endCell_; }
@@ -45,6 +52,7 @@ class CellForceSweep {
       const double* qc = q_ + (c - qFirst_) * kDofsPerPoint;
       const long long h = (c - firstCell_) * nh_;
       gradient(c, qc, committed_ ? committed_ + h : nullptr, trial_ ? trial_ + h : nullptr, g);
+      if (failure_ >= 0 && trial_[h + failure_] != committed_[h + failure_]) branched_->push_back(c);
       if (c >= fFirst_) {  // false only for the cell straddling the boundary with the previous rank
         double* fc = f_ + (c - fFirst_) * kDofsPerPoint;
         for (int i = 0; i < kDofsPerPoint; ++i) fc[i] = carry_[i] + g[i];
@@ -71,6 +79,8 @@ class CellForceSweep {
   double* trial_;
   long long qFirst_, fFirst_, fEnd_, firstCell_, endCell_;
   long long nh_;
+  int failure_;                          ///< failure variable, -1: no record of branch changes
+  std::vector<long long>* branched_;
   double carry_[kDofsPerPoint] = {};  ///< the second half of the last cell's gradient
 };
 

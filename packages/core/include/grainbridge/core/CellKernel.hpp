@@ -88,6 +88,14 @@ class CellKernel {
   virtual int failureVariable() const { return -1; }
   /// The word for failure mode \p code (> 0) of failureVariable(), e.g. "tension".
   virtual std::string failureModeName(int /*code*/) const { return "failed"; }
+  /// The gradient (kCellDofs values) of cell \p cell at local state \p q on the branch of its
+  /// \p committed history: the response it has if its failure variable keeps the committed
+  /// value, i.e. a cell that fails at \p q still intact. It is the left limit f^- of the force
+  /// at the state where the cell fails (BranchingResidual); evaluateCellWithHistory() gives the
+  /// right limit. A kernel whose failureVariable() is >= 0 must implement it; the default throws
+  /// std::logic_error.
+  virtual void committedBranchGradient(long long cell, const double* q, const double* committed,
+                                       double* gradient) const;
   /// Indices of the history variables that accumulate energy dissipated by a cell (friction work,
   /// break energy; named by historyNames()); they only grow, the balance adds their sum to T + U.
   /// Accumulators: no response may depend on them (WeightedCellKernel weighs them). Default: none.

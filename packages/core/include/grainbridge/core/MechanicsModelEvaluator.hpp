@@ -3,6 +3,7 @@
 /// \brief The Thyra::ModelEvaluator of a chain module: residual of the semi-discrete equations of
 /// motion on the free dofs and their Jacobian.
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <Thyra_StateFuncModelEvaluatorBase.hpp>
 
 #include "grainbridge/core/BoundaryConditions.hpp"
+#include "grainbridge/core/BranchingResidual.hpp"
 #include "grainbridge/core/CellKernel.hpp"
 #include "grainbridge/core/CellState.hpp"
 #include "grainbridge/core/ChainTopology.hpp"
@@ -49,7 +51,7 @@ namespace grainbridge {
 /// It is the PhysicsModule of every module assembled from a CellKernel: positions and masses
 /// come from the kernel, the dof maps from the ChainTopology, the point names from the
 /// PointDescription the module gives.
-class MechanicsModelEvaluator : public PhysicsModule, public LumpedMass {
+class MechanicsModelEvaluator : public PhysicsModule, public LumpedMass, public BranchingResidual {
  public:
   /// \param points what the outputs call the points and how they draw them; by default the
   /// kernel's point word in the plural, components x, y, rotation, vertices.
@@ -115,7 +117,9 @@ class MechanicsModelEvaluator : public PhysicsModule, public LumpedMass {
 
   /// Fields and energies of the state (x, x', x'') at time t, for observers. Null x' or x''
   /// count as zero for the free dofs. With history, the energies also hold the dissipated
-  /// energies and the failed cells of the trial history this evaluation computed.
+  /// energies and the failed cells of the trial history this evaluation computed. If a stepper
+  /// asked for residualJump() at the state of time t (the state just stepped to), the fields
+  /// carry that jump (ChainFields::internalJump).
   ChainFields evaluateFields(const Thyra::VectorBase<double>& x,
                              const Thyra::VectorBase<double>* xDot,
                              const Thyra::VectorBase<double>* xDotDot, double t,
@@ -152,6 +156,16 @@ class MechanicsModelEvaluator : public PhysicsModule, public LumpedMass {
   bool hasLumpedMass() const override { return !kernel_->hasCellMass(); }
   /// The kernel's pointMass() of every owned free dof.
   void lumpedMass(Thyra::VectorBase<double>& m) const override;
+  //@}
+
+  /// \name BranchingResidual
+  //@{
+  /// Did a cell of any rank change branch (its failure variable) in the last evaluation?
+  bool lastEvaluationBranched() const override { return branchedAnywhere_; }
+  /// The free rows of f^- - f^+ of the cells this rank evaluated that changed branch, at the
+  /// state of the last evaluation (the overlap work vector): CellKernel::committedBranchGradient
+  /// less the trial response, on this rank's owned points. Local, no communication.
+  void residualJump(Thyra::VectorBase<double>& jump) const override;
   //@}
 
   /// \name History variables (HistoryDependentModel)
@@ -214,6 +228,8 @@ class MechanicsModelEvaluator : public PhysicsModule, public LumpedMass {
   /// Stops the run (RunError on every rank) if any rank failed: the failure of \p kind highest in
   /// precedence, of the lowest rank among those (its first bad dof is the chain's first). One
   /// integer reduction when nothing failed.
+  /// The same reduction also agrees on whether any rank's evaluation changed a cell's branch
+  /// (branched_ not empty), which lastEvaluationBranched() then tells.
   void throwIfAnyFailed(const std::string& localFailure, Failure kind) const;
   /// r += M x'' - f_ext (x'' of \p in, null: zero; seed eq. 2 / 20) and, with \p f, f = the free
   /// rows of r; returns the local index of f's first non-finite entry (FirstNonFinite::kNone).
@@ -258,6 +274,15 @@ class MechanicsModelEvaluator : public PhysicsModule, public LumpedMass {
   /// (Thyra's evalModel) but write the trial state, the result of the last evaluation like the
   /// work vectors above; the committed state changes only in commitState().
   std::unique_ptr<CellState> state_;
+  /// The cells this rank evaluated that changed branch in the last evaluation (BranchingResidual),
+  /// and whether any rank had one.
+  mutable std::vector<long long> branched_;
+  mutable bool branchedAnywhere_ = false;
+  mutable RCP<Vector> jump_;  ///< f^- - f^+ on the owned all-dof map, allocated at the first jump
+  /// The time of the last evalModel, and of the state jump_ belongs to (NaN: none): the fields
+  /// of that state carry the jump (ChainFields::internalJump).
+  mutable double lastEvaluationTime_ = std::numeric_limits<double>::quiet_NaN();
+  mutable double jumpTime_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace grainbridge

@@ -45,6 +45,10 @@ struct ChainFields {
   RCP<Vector> internal; ///< f_int = dU/dq
   RCP<Vector> external; ///< f_ext(t) from the Force conditions
   RCP<Vector> inertia;  ///< M a
+  /// f_int^- - f_int^+ (BranchingResidual) when a cell changed branch at this state: the left
+  /// limit of the internal force is internal + internalJump, the force of the step that ends
+  /// here. Null at every other state.
+  RCP<const Vector> internalJump;
   ChainEnergies energies;
 };
 

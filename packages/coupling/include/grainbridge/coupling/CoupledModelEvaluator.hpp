@@ -12,6 +12,7 @@
 #include <Thyra_StateFuncModelEvaluatorBase.hpp>
 
 #include "grainbridge/core/BlockStructuredModel.hpp"
+#include "grainbridge/core/BranchingResidual.hpp"
 #include "grainbridge/core/HistoryDependentModel.hpp"
 #include "grainbridge/core/IntegratorEnergyAccount.hpp"
 #include "grainbridge/core/MechanicsModelEvaluator.hpp"
@@ -64,7 +65,8 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
                               public BlockStructuredModel,
                               public SaddlePointModel,
                               public IntegratorEnergyAccount,
-                              public StiffeningModel {
+                              public StiffeningModel,
+                              public BranchingResidual {
  public:
   /// The two modules a coupling joins: the particles (whose ghosts the continuum drives) and the
   /// continuum.
@@ -156,6 +158,12 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
   /// StiffeningModel: the modules' bounds (the DE striker's contact), which hold because its
   /// points are free, of weight 1 and drive nothing (checked when the model is built).
   double stiffeningSquaredFrequency() const override;
+
+  /// \name BranchingResidual: the modules' jumps, B^T (f^- - f^+) of each (q = B x + b)
+  //@{
+  bool lastEvaluationBranched() const override;
+  void residualJump(Thyra::VectorBase<double>& jump) const override;
+  //@}
   /// The orientation of the layout (Coupling -> Continuum Side).
   const ContinuumSide& continuumSide() const { return side_; }
   /// evalModel with only the modules marked in \p modules ({particles, continuum}) evaluated:

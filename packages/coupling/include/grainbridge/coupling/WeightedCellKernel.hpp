@@ -50,6 +50,9 @@ class WeightedCellKernel final : public CellKernel {
                                double* energy, double* gradient, double* hessian) const override;
   int failureVariable() const override { return kernel_->failureVariable(); }
   std::string failureModeName(int code) const override { return kernel_->failureModeName(code); }
+  /// The law's committed-branch gradient times w_c.
+  void committedBranchGradient(long long cell, const double* q, const double* committed,
+                               double* gradient) const override;
   std::vector<int> dissipationVariables() const override { return kernel_->dissipationVariables(); }
   /// The law's bound: the weights are at most 1, so a weighted stiffening cell stiffens no more.
   double stiffeningSquaredFrequency() const override { return kernel_->stiffeningSquaredFrequency(); }

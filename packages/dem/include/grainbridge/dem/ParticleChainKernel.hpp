@@ -73,6 +73,11 @@ class ParticleChainKernel final : public CellKernel {
                                double* energy, double* gradient, double* hessian) const override;
   int failureVariable() const override { return chain_->failure() ? kState : -1; }
   std::string failureModeName(int code) const override { return BondFailureModel::modeName(code); }
+  /// A bond intact in \p committed responds with its glued law, whatever its strength (the
+  /// force just before it breaks at \p q); a broken bond and the striker's contact as they do in
+  /// evaluateCellWithHistory().
+  void committedBranchGradient(long long cell, const double* q, const double* committed,
+                               double* gradient) const override;
   std::vector<int> dissipationVariables() const override;
   //@}
 

@@ -28,6 +28,10 @@ namespace grainbridge::io {
 /// reaction needs the point fields, and only over an interval in which a held dof moves
 /// (prescribedMotion()): over any other interval q_{n+1} - q_n is exactly 0 there.
 ///
+/// At a state where a cell broke (ChainFields::internalJump) a held dof's reaction jumps: the
+/// interval that ends there takes its left limit, the next one starts from its right limit, as
+/// the explicit step does with the force (BranchingResidual).
+///
 /// Each rank sums its own dofs' terms (no communication per step); total() sums the ranks.
 class ExternalWork {
  public:
@@ -84,6 +88,10 @@ class ExternalWork {
   std::vector<const DofCondition*> allHeld_;  ///< every Displacement condition, all ranks
   std::vector<double> lastQ_, lastF_;
   mutable std::vector<double> q_, F_;  ///< scratch of the state being added
+  /// F at the end of the interval where it differs from F_ (the left limit of a held dof's
+  /// reaction at a state where a cell broke, ChainFields::internalJump), NaN elsewhere; F_ then
+  /// opens the next interval.
+  mutable std::vector<double> closing_;
   bool first_ = true;
   double local_ = 0.0;
 };
