@@ -29,15 +29,16 @@
      by at most that and U_b (~ F_b^2 / 2k_n at F*/F_n(delta0) = 0.14) by at most 3.6 %: asserted
      within 4e-2, measured +1.5 % (+6.1 %, +0.97 %, +0.08 % at Critical Step Fraction 0.2, 0.05,
      0.025: it converges to the closed form). -->
-<!-- Balance: T + U + D - W_ext stays within 5.4e-5 of max(T + U) until the break (central
-     differences' O((omega dt)^2) oscillation) and jumps at the breaking step by the O(F* dq)
-     work of a force that jumps (docs/theory/dem-bonds.md §6.4): 4.3e-3 at this step, first order
-     in dt (8.9e-3, 2.1e-3, 1.0e-3 at 0.2, 0.05, 0.025). 1 and 2 ranks agree to 1e-12, which bond
-     broke and when included (ranks_agree_coupled_axial_tension_pulse_breaks). -->
+<!-- Balance: T + U + D - W_ext stays within 5.4e-5 of max(T + U) until the break and within
+     1.4e-4 after it: central differences' O((omega dt)^2) oscillation on the vibration the break
+     releases (3.5e-5, 8.6e-6, 2.2e-6 at 0.05, 0.025, 0.0125). The breaking step closes on the
+     glued force and the next opens on the contact's (docs/theory/dem-bonds.md §6.4); with the
+     contact's force in both the break cost a first-order 4.3e-3 here. 1 and 2 ranks agree to
+     1e-12, which bond broke and when included (ranks_agree_coupled_axial_tension_pulse_breaks). -->
 <!-- check: failed_bonds = 1 within 0 -->
 <!-- check: first_failure bond = 0 at time = 8.559021e-5 within 1e-2 -->
 <!-- check: dissipated_energy = 3.6832657828480685e-10 within 4e-2 -->
-<!-- check: max_relative_energy_error < 5e-3 -->
+<!-- check: max_relative_energy_error < 2e-4 -->
 <ParameterList name="grainbridge">
   <Parameter name="Title" type="string" value="A tension pulse through a coupled bar breaks the bond at the clamp"/>
 

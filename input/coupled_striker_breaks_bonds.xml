@@ -26,12 +26,14 @@
      U_b = V(delta_b) - V(delta0) + F_n(delta0) (delta0 - delta_b), V = 8/15 C delta^(5/2); at
      F_b = F*: U_b = 8.0630e-12 J, 4 U_b = 3.2252e-11 J. F_b exceeds F* by the tension's growth over
      the breaking step: measured +1.7, +2.0, +0.5, +0.5 % per bond, +1.2 % in all; asserted
-     within 3e-2. Balance: T + U + D - W_ext within 5.4e-4 of max(T + U) (central differences,
-     and the O(F* dq) jump of a breaking force, docs/theory/dem-bonds.md section 6.4). -->
+     within 3e-2. Balance: T + U + D - W_ext within 3.0e-4 of max(T + U): central differences'
+     O((omega dt)^2) on the striker's contact and the breaks' vibration (7.6e-5, 1.9e-5, 4.6e-6 at
+     Critical Step Fraction 0.025, 0.0125, 0.00625); each breaking step closes on the glued force
+     (docs/theory/dem-bonds.md section 6.4; 5.4e-4 before). -->
 <!-- check: failed_bonds = 4 within 0 -->
 <!-- check: first_failure bond = 28 at time = 9.0909091e-06 within 1e-3 -->
 <!-- check: dissipated_energy = 3.2252169e-11 within 3e-2 -->
-<!-- check: max_relative_energy_error < 1e-3 -->
+<!-- check: max_relative_energy_error < 4e-4 -->
 <!-- check: external_work < 1e-30 -->
 <ParameterList name="grainbridge">
   <Parameter name="Title" type="string" value="A steel ball strikes a coupled bar and breaks bonds of its DE window"/>

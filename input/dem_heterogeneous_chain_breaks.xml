@@ -13,18 +13,21 @@
      chain on 1 and 2 ranks (ranks_agree: realized_chain.csv byte for byte, the run to 1e-12). -->
 <!-- The first break releases the chain suddenly and its release waves overshoot the static tension
      (as in dem_chain_breaks_at_weakest_bond, whose bonds have 33 % margins; here the random strengths
-     leave a few percent): four more bonds break in the ringing, five in all at Critical Step Fraction
-     0.25, 0.1 and 0.05 (bonds 8, 0, 14, 7 in this order always; which breaks fifth depends on the step,
-     the ringing being sensitive to it). The balance |T + U + D - W_ext - E_0| / max(T + U) rings with
-     the breaks, bounded and shrinking with the step: 1.8e-2, 6.9e-3 and 3.4e-3 at those fractions;
-     the scene runs at 0.1 (20127 steps, 1 s). The ramp takes ~18 periods of the chain's lowest mode:
-     the tension is uniform to far better than the 9 % between the two weakest bonds' F*. -->
+     leave a few percent): three more bonds break in the ringing, four in all (bonds 8, 0, 14, 7 in
+     this order) at Critical Step Fraction 0.25, 0.1, 0.05, 0.025 and 0.0125. The balance
+     |T + U + D - W_ext - E_0| / max(T + U) rings with the breaks, bounded and O(dt^2): 2.1e-3,
+     3.8e-4, 9.1e-5, 2.3e-5, 5.9e-6 at those fractions (bond 14 is next to the pulled particle: its
+     reaction's work closes the breaking step on the glued force too, docs/theory/dem-bonds.md 6.4).
+     Before each breaking step closed on the glued force a fifth, step-dependent bond broke and the
+     balance was first order (6.9e-3 at 0.1). The scene runs at 0.1 (20127 steps, 1 s). The ramp
+     takes ~18 periods of the chain's lowest mode: the tension is uniform to far better than the
+     9 % between the two weakest bonds' F*. -->
 <!-- check: weakest_bond_breaks_first delta0 = 2.5e-7 -->
 <!-- check: realized_radius_mean = 5.0e-4 within 6.2e-2 -->
 <!-- check: realized_youngs_modulus_mean = 2.9586e10 within 0.25 -->
 <!-- check: realized_poissons_ratio_mean = 0.25 within 0.145 -->
 <!-- check: realized_seed = 2026 within 0 -->
-<!-- check: max_relative_energy_error < 1.2e-2 -->
+<!-- check: max_relative_energy_error < 5e-4 -->
 <ParameterList name="grainbridge">
   <Parameter name="Title" type="string" value="A heterogeneous glued 16-particle chain pulled until its weakest bond breaks"/>
 
