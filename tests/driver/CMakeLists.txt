@@ -32,7 +32,7 @@ foreach(case "dem_axial_compression;1e-12" "dem_transverse_shear;1e-9" "dem_axia
              "coupled_axial_pulse_handshake_damping;1e-12"
              "dem_striker_hits_chain;1e-12" "dem_heterogeneous_chain_breaks;1e-12"
              "coupled_axial_pulse_multirate;1e-12" "coupled_axial_tension_pulse_breaks;1e-12"
-             "coupled_striker_hits_chain;1e-12")
+             "coupled_striker_hits_chain;1e-12" "dem_indenter_quasi_static_implicit;1e-12")
   list(GET case 0 name)
   list(GET case 1 force_tol)
   add_test(NAME ranks_agree_${name}
@@ -201,6 +201,16 @@ foreach(case "sigkill;1;dem_axial_pulse" "sigkill;2;dem_axial_pulse" "sigkill;1;
   gb_driver_check(driver_restart_${name}_${scene}_np${np} check_restart.py ${np} 300
                   ${PROJECT_SOURCE_DIR}/input/${scene}.xml ${GB_OUT}/restart_${name}_${scene}_np${np} ${name})
 endforeach()
+
+# Label agreement (Release runs them, the sanitizer pass leaves them out: tools/dev): restarts of
+# coupled scenes whose checkpoint code the sanitizers see in the Bridging Scale restarts above
+# (sigkill, ranks, extend) and the multi-time-step sigkill; these compare a restarted run's tables
+# with an uninterrupted run's, as ranks_agree_* compare rank counts (29-40 s each there).
+set_property(TEST driver_restart_sigkill_coupled_axial_pulse_handshake_damping_np1
+             driver_restart_ranks_coupled_axial_pulse_multirate_np2
+             driver_restart_sigkill_coupled_axial_tension_pulse_breaks_np1
+             driver_restart_sigkill_coupled_striker_hits_chain_np1
+             APPEND PROPERTY LABELS agreement)
 
 # Issue 17: the output directory is locked for a run (1 and 2 ranks), cleared of an earlier run's
 # outputs, planted links are not followed, summary.json stays valid JSON for any Title bytes

@@ -279,6 +279,69 @@ def check_striker(outdir, quantity, expected, rel):
         fail(f"striker {quantity} = {got:.6e}, expected {expected:.6e} within {rel} relative")
 
 
+def scene_parameters(scene, path):
+    """The values of the parameters in sublist \p path (names, outermost first) of \p scene: a
+    dict name -> value string."""
+    import xml.etree.ElementTree as ET
+    node = ET.parse(scene).getroot()
+    for name in path:
+        node = next((c for c in node.findall("ParameterList") if c.get("name") == name), None)
+        if node is None:
+            fail(f"{scene}: no sublist {'->'.join(path)}")
+    return {c.get("name"): c.get("value") for c in node.findall("Parameter")}
+
+
+def check_static_indentation(scene, outdir, rel):
+    """A slow indenter on a homogeneous glued Hertz chain clamped at particle 0, against the static
+    solution computed here from the scene's inputs alone: the contact and the N - 1 bonds are
+    springs in series carrying the same force F, so the indenter has travelled
+      s(F) = g0 + (F / (4/3 C_c))^(2/3) + (N - 1) [((F_H(delta0) + F) / (4/3 C_b))^(2/3) - delta0],
+    F_H(d) = 4/3 C d^(3/2), C = E* sqrt(R*) of the contact (grain and indenter) and of a bond (two
+    grains), delta0 the glued overlap. Each row of striker.csv gives s (its displacement) and F;
+    the largest |F - F_static(s)| over the largest F must be within \p rel (what inertia and the
+    time step leave of a quasi-static push)."""
+    de = scene_parameters(scene, ["Discrete Elements"])
+    bond = scene_parameters(scene, ["Discrete Elements", "Bond"])
+    body = scene_parameters(scene, ["Discrete Elements", "Striker"])
+    if bond.get("Law") != "Hertz-Mindlin" or "Radii" in de:
+        fail("static_indentation: needs a homogeneous Hertz-Mindlin chain")
+    n, R, E, nu = int(de["Number of Particles"]), float(de["Radius"]), float(de["Young's Modulus"]), float(de["Poisson's Ratio"])
+    Rs, Es, nus = float(body["Radius"]), float(body["Young's Modulus"]), float(body["Poisson's Ratio"])
+    g0, delta0 = float(body["Initial Gap"]), float(bond["Initial Overlap"])
+
+    def modulus(e1, n1, e2, n2):
+        return 1.0 / ((1 - n1 * n1) / e1 + (1 - n2 * n2) / e2)
+
+    cb = modulus(E, nu, E, nu) * math.sqrt(0.5 * R)
+    cc = modulus(E, nu, Es, nus) * math.sqrt(R * Rs / (R + Rs))
+    preload = 4.0 / 3.0 * cb * delta0 ** 1.5
+
+    def travel(F):
+        return g0 + (F / (4.0 / 3.0 * cc)) ** (2.0 / 3.0) + (n - 1) * (((preload + F) / (4.0 / 3.0 * cb)) ** (2.0 / 3.0) - delta0)
+
+    def static_force(s):
+        if s <= g0:
+            return 0.0
+        lo, hi = 0.0, 1.0
+        while travel(hi) < s:
+            hi *= 2.0
+        for _ in range(200):  # bisection: travel(F) increases with F
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if travel(mid) < s else (lo, mid)
+        return 0.5 * (lo + hi)
+
+    header, rows = table(os.path.join(outdir, "striker.csv"))
+    record = [(abs(float(r[header.index("displacement")])), float(r[header.index("force")])) for r in rows]
+    fmax = max(abs(F) for _, F in record)
+    if fmax <= 0.0:
+        fail("static_indentation: the indenter never pressed the chain")
+    worst = max(abs(F - static_force(s)) for s, F in record) / fmax
+    print(f"  check static indentation: max |F - F_static| / max F = {worst:.3e} within {rel} "
+          f"(F_static at the end {static_force(record[-1][0]):.6e} N, run {record[-1][1]:.6e} N)")
+    if not worst <= rel:
+        fail(f"force-travel record differs from the static series solution by {worst:.3e} of max F, above {rel}")
+
+
 def main():
     exe, scene, outdir = sys.argv[1:4]
     mode = sys.argv[4] if len(sys.argv) > 4 else ""
@@ -371,6 +434,8 @@ def main():
             for quantity, expected, rel in re.findall(r"<!--\s*check:\s*striker\s+(\w+)\s*=\s*" + number +
                                                       r"\s+within\s+" + number + r"\s*-->", text):
                 check_striker(outdir, quantity, float(expected), float(rel))
+            for rel in re.findall(r"<!--\s*check:\s*static_indentation\s+within\s+" + number + r"\s*-->", text):
+                check_static_indentation(scene, outdir, float(rel))
             f.seek(0)
             pattern = r"<!--\s*check:\s*(\w+\.csv)\s+id=(-?\d+)\s+(\w+)\s*=\s*([0-9.eE+-]+)\s+within\s+([0-9.eE+-]+)\s*-->"
             for name, pid, column, expected, rel in re.findall(pattern, f.read()):
