@@ -375,6 +375,15 @@ set_tests_properties(driver_wave_speed_mismatch_warns PROPERTIES LABELS "regress
 # h = 10d the handshake damping against the same band undamped, and its energy balance).
 gb_check_script(waves_quick 300 ${PROJECT_SOURCE_DIR}/drivers/study/check_waves.py)
 
+# Striker trade study (issue 14): drivers/study/grainbridge-striker-trade --quick (a heterogeneous
+# 300-grain chain struck at 0.1 m/s, full DE and DE windows of 40 and 80 grains on elements of 2d
+# and 5d) and drivers/study/check_striker_trade.py: the bonds broken before the overlap can be felt
+# (causality) and the striker's force record are the chain's; the far-field displacement the
+# wave leaves (momentum over impedance) within 5 %. Label agreement: coupled runs against full DE
+# (the sanitizer pass runs the code paths in scene_coupled_striker_*).
+gb_check_script(striker_trade_quick 300 ${PROJECT_SOURCE_DIR}/drivers/study/check_striker_trade.py)
+set_property(TEST striker_trade_quick APPEND PROPERTY LABELS agreement)
+
 # Hostile scene paths and texts (issue 17, point 6): 10,000 nested lists, a FIFO, a directory.
 gb_check_script(driver_hostile_inputs 200 ${CMAKE_CURRENT_SOURCE_DIR}/check_hostile_inputs.py)
 # Label long: the slowest checks whose code paths shorter tests run too (a wave study, the
