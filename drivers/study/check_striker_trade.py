@@ -45,6 +45,8 @@ import os
 import subprocess
 import sys
 
+import study_check
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 _loader = importlib.machinery.SourceFileLoader("gbtrade", os.path.join(HERE, "grainbridge-striker-trade"))
 _spec = importlib.util.spec_from_loader("gbtrade", _loader)
@@ -137,13 +139,8 @@ def main(exe, outdir):
                                     "for this chain" % (name, j, z_ratio))
                 if not abs(late) <= 0.05:
                     failures.append("%s: probe %d: late displacement off by %.3g (allowed 5e-2)" % (name, j, late))
-    for f in failures:
-        print("check_striker_trade: FAIL: " + f)
-    print("check_striker_trade: %d rows, %d failures" % (len(rows), len(failures)))
-    return 1 if failures else 0
+    return study_check.report("check_striker_trade", rows, failures)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    sys.exit(main(os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])))
+    study_check.script(main, __doc__)

@@ -38,6 +38,8 @@ import os
 import subprocess
 import sys
 
+import study_check
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
@@ -94,13 +96,8 @@ def main(exe, outdir):
                             (f(damped[6], "energy_error"), f(band[6], "energy_error")))
     except KeyError as e:
         failures.append("missing run %s" % (e,))
-    for f in failures:
-        print("check_waves: FAIL: " + f)
-    print("check_waves: %d rows, %d failures" % (len(rows), len(failures)))
-    return 1 if failures else 0
+    return study_check.report("check_waves", rows, failures)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    sys.exit(main(os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])))
+    study_check.script(main, __doc__)
