@@ -24,16 +24,21 @@ Checks, each from causality or momentum, not from the code's own figures:
     grain: the chain's to round-off, <= 1e-12 of the largest force (measured 6e-17).
  3. The far field, where the window holds the damage (its broken bonds are the chain's, all of
     them) and the elements are 2d: the displacement the wave leaves at each probe (the mean over
-    the last quarter of the record, the chain's averaged over one element) within 5 % of the
-    chain's. Why it holds: that displacement is the momentum P that passed the probe over the
-    impedance, u = P / Z; P is the long-wave (k -> 0) content of the pulse, which the overlap
-    transmits (the reflection coefficient vanishes as k -> 0, docs/theory/dispersion.md) and the
-    mesh carries, so what is left is the continuum's impedance (the window's series average)
-    against the chain's between window and probe, |Z_w / Z_path - 1|, computed here (it must be
-    below 2 %, half the bound), and the dispersive tail still passing in the averaging window,
-    which the chain and a mesh of 2d disperse differently (measured 1.4 % and 2.0 %). The
-    pointwise history is not bounded: the pulse is ~2 grains long, shorter than what an element
-    of 2d carries, and its shape at the probe differs by 7-16 % of its amplitude (reported only).
+    the last quarter of the record, the chain's averaged over one element). It is the momentum P
+    that passed the probe over the impedance, u = P / Z; P is the long-wave (k -> 0) content of
+    the pulse, which the overlap transmits (the reflection coefficient vanishes as k -> 0,
+    docs/theory/dispersion.md) and the mesh carries. What is left: the continuum's impedance
+    (the window's series average) against the chain's between window and probe,
+    |Z_w / Z_path - 1|, and how well the chain itself defines that displacement, the half range
+    of its (element-averaged) record over the same last quarter over its mean (the dispersive
+    tail and the heterogeneity still ring there; neither the mesh nor the mean carries that).
+    Asserted: |late error| <= their sum, computed here from the grains and the chain's record
+    (and that sum <= 10 %, or the check would allow anything: a window whose overlap breaks
+    bonds the chain keeps is off by 35-38 % at N = 1e4, docs/performance.md section 11).
+    Measured: 1.4 % and 2.0 % against bounds of 5.5 % and 7.5 % (impedance 0.4 % and 0.7 %, the
+    chain's ringing 5.1 % and 6.8 %). The pointwise history is not bounded: the pulse is ~2 grains long,
+    shorter than what an element of 2d carries, and its shape at the probe differs by 7-16 % of
+    its amplitude (reported only).
  4. The study's rows: every run completed, and the full-DE row broke bonds (the scene does what
     it is meant to).
 """
@@ -75,6 +80,17 @@ def impedance(chain, i0, i1):
     return c * mass / (chain.x[i1 - 1] - chain.x[i0])
 
 
+def late_ringing(grains, pid, k):
+    """Half the range of the chain's displacement at the probe (averaged over one element of k
+    grains, as the driver averages it) over the last quarter of the record, over its mean there:
+    how well the chain itself defines the displacement the wave leaves."""
+    steps = sorted(grains)
+    late = steps[-max(1, len(steps) // 4):]
+    half = k // 2
+    q = [sum(grains[s][pid + i] for i in range(-half, k - half)) / k for s in late]
+    return 0.5 * (max(q) - min(q)) / abs(sum(q) / len(q))
+
+
 def main(exe, outdir):
     cmd = [sys.executable, os.path.join(HERE, "grainbridge-striker-trade"), "--quick", "--keep",
            "--grainbridge", exe, "--output", outdir]
@@ -94,6 +110,8 @@ def main(exe, outdir):
     runs = os.path.join(outdir, "runs")
     full = dict(trade.failures(os.path.join(runs, "N%d_full_long" % n), 0))
     f_full = trade.striker_force(os.path.join(runs, "N%d_full_impact" % n))
+    grains = trade.point_history(os.path.join(runs, "N%d_full_long" % n, "particles.csv"),
+                                 [n - 1 - p + i for p in args.probes for i in range(-5, 6)], "qx")
     if not full:
         failures.append("the full chain broke no bond")
     t0 = trade.STRIKER["Initial Gap"] / args.speed
@@ -130,15 +148,18 @@ def main(exe, outdir):
             for j, p in enumerate(args.probes, start=1):
                 pid = n - 1 - p
                 z_ratio = impedance(chain, lay.first, n) / impedance(chain, pid, lay.first + 1) - 1.0
+                ring = late_ringing(grains, pid, k)
+                bound = abs(z_ratio) + ring
                 late = float(row["err_final_%d" % j])
                 print("check_striker_trade: %s: probe %d (%d grains from the impact): late displacement %+.4f of the "
-                      "chain's, pointwise history %.3g of its amplitude; Z_w / Z_path - 1 = %+.4f"
-                      % (name, j, p, late, float(row["err_far_%d" % j]), z_ratio))
-                if not abs(z_ratio) <= 0.02:
-                    failures.append("%s: probe %d: impedance mismatch %.3g > 2e-2: the 5 %% bound does not hold "
-                                    "for this chain" % (name, j, z_ratio))
-                if not abs(late) <= 0.05:
-                    failures.append("%s: probe %d: late displacement off by %.3g (allowed 5e-2)" % (name, j, late))
+                      "chain's (bound %.4f: |Z_w / Z_path - 1| = %.4f, the chain's own late ringing %.4f), pointwise "
+                      "history %.3g of its amplitude" % (name, j, p, late, bound, abs(z_ratio), ring,
+                                                         float(row["err_far_%d" % j])))
+                if not bound <= 0.10:
+                    failures.append("%s: probe %d: the bound %.3g exceeds 0.1: the check would allow anything"
+                                    % (name, j, bound))
+                if not abs(late) <= bound:
+                    failures.append("%s: probe %d: late displacement off by %.3g (allowed %.3g)" % (name, j, late, bound))
     return study_check.report("check_striker_trade", rows, failures)
 
 
