@@ -7,7 +7,7 @@ The quick study: a clamped heterogeneous glued chain of N = 300 grains struck at
 (0.1 m/s) and four coupled layouts, DE windows of the last W = 40 and 80 grains, continuum
 elements of h = 2d and 5d, Bridging Scale, Homogenized (docs/performance.md section 11).
 
-Checks, each from causality or momentum, not from the code's own figures:
+Checks, each from causality, momentum or the input, not from the code's own figures:
  1. Broken bonds. A coupled run differs from the chain only through its overlap: nothing the
     overlap does reaches bond j before a signal has gone from the impact to a (the overlap's end
     on the DE side, x_a) and back to j, t_safe(j) = t_0 + (2 (x_s - x_a) - (x_s - x_j)) / c_f, with
@@ -41,6 +41,8 @@ Checks, each from causality or momentum, not from the code's own figures:
     its amplitude (reported only).
  4. The study's rows: every run completed, and the full-DE row broke bonds (the scene does what
     it is meant to).
+ 5. The window's grains are the chain's last W: x0 at step 0 of particles.csv and every column of
+    realized_chain.csv, as written (17 digits), equal to the chain's rows N - W .. N - 1.
 """
 import csv
 import importlib.machinery
@@ -78,6 +80,17 @@ def impedance(chain, i0, i1):
     c = chain.wave_speed(i0, i1)
     mass = sum(trade.study.GRAIN["density"] * 4.0 / 3.0 * math.pi * chain.radius[i] ** 3 for i in range(i0, i1 - 1))
     return c * mass / (chain.x[i1 - 1] - chain.x[i0])
+
+
+def same_grains(path, key):
+    """{grain: its row's text} of a run's table: x0 at step 0 of particles.csv (key), or the
+    realized values (key None; the last grain's bond columns are empty in both: the window's last
+    bond is the chain's last)."""
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if key:
+        return {int(r["id"]): r[key] for r in rows if r["step"] == "0" and r["role"] != "striker"}
+    return {int(r["particle"]): tuple(v for k, v in r.items() if k != "particle") for r in rows}
 
 
 def late_ringing(grains, pid, k):
@@ -124,6 +137,10 @@ def main(exe, outdir):
         t_safe = lambda xj: t0 + (2.0 * (x_s - lay.a) - (x_s - xj)) / c_f
         bond_x = lambda b: 0.5 * (chain.x[b] + chain.x[b + 1])
         got = dict(trade.failures(os.path.join(runs, name + "_long"), lay.first))
+        for table, key in (("particles.csv", "x0"), ("realized_chain.csv", None)):
+            a, b = (same_grains(os.path.join(runs, d + "_long", table), key) for d in ("N%d_full" % n, name))
+            if any(b[i] != a[i + lay.first] for i in b):
+                failures.append("%s: %s differs from the chain's rows %d.." % (name, table, lay.first))
         early_full = {b: s for b, s in full.items() if s * dt < t_safe(bond_x(b))}
         early_got = {b: s for b, s in got.items() if s * dt < t_safe(bond_x(b))}
         print("check_striker_trade: %s: c_f = %.1f m/s, t_safe(struck grain) = %.3g s; bonds broken before their "
