@@ -74,6 +74,16 @@ void sumIntoRow(const LocalMatrix& A, const Map& colMap, LO row, int n, const GO
   }
 }
 
+/// The local state of cell \p c (its two points' dofs, CellKernel's q) from the overlap vector's
+/// host view \p q.
+template <class View>
+void cellDofs(const ChainTopology& topo, const View& q, long long c, double* qc) {
+  for (int k = 0; k < kDofsPerPoint; ++k) {
+    qc[k] = q(topo.overlapDof(c, k), 0);
+    qc[kDofsPerPoint + k] = q(topo.overlapDof(c + 1, k), 0);
+  }
+}
+
 RCP<const Vector> tpetraOf(const Thyra::VectorBase<double>& v) {
   return Extract::getConstTpetraVector(Teuchos::rcpFromRef(v));
 }
@@ -429,10 +439,7 @@ std::string MechanicsModelEvaluator::assembleCells(const Vector& qAll, Vector* f
     [[maybe_unused]] const int failureVariable = kernel_->failureVariable();
     branched_.clear();
     for (long long c = firstCell; c < endCell; ++c) {
-      for (int k = 0; k < kDofsPerPoint; ++k) {
-        qc[k] = q(topo.overlapDof(c, k), 0);
-        qc[kDofsPerPoint + k] = q(topo.overlapDof(c + 1, k), 0);
-      }
+      cellDofs(topo, q, c, qc);
       try {
         if constexpr (kHistory) {
           const std::size_t h = static_cast<std::size_t>(c - firstCell) * nh;
@@ -514,10 +521,7 @@ void MechanicsModelEvaluator::residualJump(Thyra::VectorBase<double>& jump) cons
     std::vector<double> scratch(static_cast<size_t>(state_->size()));
     double qc[n], left[n], right[n];
     for (const long long c : branched_) {
-      for (int k = 0; k < kDofsPerPoint; ++k) {
-        qc[k] = q(topo.overlapDof(c, k), 0);
-        qc[kDofsPerPoint + k] = q(topo.overlapDof(c + 1, k), 0);
-      }
+      cellDofs(topo, q, c, qc);
       kernel_->committedBranchGradient(c, qc, state_->committed(c), left);
       kernel_->evaluateCellWithHistory(c, qc, state_->committed(c), scratch.data(), nullptr, right, nullptr);
       for (int a = 0; a < 2; ++a)

@@ -38,6 +38,7 @@ ExternalWork::ExternalWork(const PhysicsModule& module, const BoundaryConditionS
   dofs_ = std::move(byLid);
   q_.resize(dofs_.size());
   F_.resize(dofs_.size());
+  closing_.resize(dofs_.size());
 }
 
 bool ExternalWork::prescribedMotion(double t0, double t1) const {
@@ -47,9 +48,9 @@ bool ExternalWork::prescribedMotion(double t0, double t1) const {
 }
 
 void ExternalWork::sample(const Vector& x, double t, const ChainFields* fields, std::vector<double>& q,
-                          std::vector<double>& F) const {
+                          std::vector<double>& F, std::vector<double>& closing) const {
   auto xv = x.getLocalViewHost(Tpetra::Access::ReadOnly);
-  closing_.assign(dofs_.size(), std::numeric_limits<double>::quiet_NaN());
+  const bool jump = fields && nonnull(fields->internalJump);  // a cell broke at this state
   for (size_t k = 0; k < dofs_.size(); ++k) {
     const Dof& d = dofs_[k];
     if (d.held) {
@@ -59,8 +60,6 @@ void ExternalWork::sample(const Vector& x, double t, const ChainFields* fields, 
         auto in = fields->inertia->getLocalViewHost(Tpetra::Access::ReadOnly);
         auto fi = fields->internal->getLocalViewHost(Tpetra::Access::ReadOnly);
         F[k] = in(d.allLid, 0) + fi(d.allLid, 0);
-        if (nonnull(fields->internalJump))  // a cell broke here: the step ends on the left limit
-          closing_[k] = F[k] + fields->internalJump->getLocalViewHost(Tpetra::Access::ReadOnly)(d.allLid, 0);
       } else {
         F[k] = std::numeric_limits<double>::quiet_NaN();  // unknown
       }
@@ -70,17 +69,21 @@ void ExternalWork::sample(const Vector& x, double t, const ChainFields* fields, 
       for (const auto* c : d.loads) f += 1.0 * c->function->value(t);
       F[k] = f;
     }
+    // The interval that ends here ends on the left limit of a held dof's reaction.
+    closing[k] = jump && d.held
+                     ? F[k] + fields->internalJump->getLocalViewHost(Tpetra::Access::ReadOnly)(d.allLid, 0)
+                     : F[k];
   }
 }
 
-double ExternalWork::interval(const std::vector<double>& q, const std::vector<double>& F) const {
+double ExternalWork::interval(const std::vector<double>& q, const std::vector<double>& closing) const {
   // The terms of EnergyBalance's dot product 1/2 (F_{n+1} + F_n) . (q_{n+1} - q_n), computed
   // the same way (0.5 F_{n+1} + 0.5 F_n, then q_{n+1} - q_n), in dof order.
   double w = 0.0;
   for (size_t k = 0; k < dofs_.size(); ++k) {
     const double dq = q[k] - lastQ_[k];
     if (dofs_[k].held && dq == 0.0) continue;  // a held dof at rest: no work, reaction not needed
-    double Fn = std::isnan(closing_[k]) ? F[k] : closing_[k], Fl = lastF_[k];
+    double Fn = closing[k], Fl = lastF_[k];
     if (std::isnan(Fn) && !std::isnan(Fl)) Fn = Fl;  // one end unknown: the known one for both
     if (std::isnan(Fl) && !std::isnan(Fn)) Fl = Fn;
     w += (0.5 * Fn + 0.5 * Fl) * dq;
@@ -89,12 +92,12 @@ double ExternalWork::interval(const std::vector<double>& q, const std::vector<do
 }
 
 double ExternalWork::trial(const Vector& x, double t, const ChainFields* fields) const {
-  sample(x, t, fields, q_, F_);
-  return first_ ? local_ : local_ + interval(q_, F_);
+  sample(x, t, fields, q_, F_, closing_);
+  return first_ ? local_ : local_ + interval(q_, closing_);
 }
 
 void ExternalWork::accept() {
-  if (!first_) local_ += interval(q_, F_);
+  if (!first_) local_ += interval(q_, closing_);
   first_ = false;
   lastQ_ = q_;
   lastF_ = F_;

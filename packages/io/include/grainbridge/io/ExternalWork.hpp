@@ -77,20 +77,21 @@ class ExternalWork {
     const DofCondition* held;                      ///< its Displacement condition, or null
     std::vector<const DofCondition*> loads;        ///< its Force conditions (free dofs)
   };
-  /// q and F of every entry of dofs_ at a state (F NaN where a reaction is unknown).
+  /// q and F of every entry of dofs_ at a state (F NaN where a reaction is unknown), and the F
+  /// that closes the interval ending there (\p closing: F, or its left limit at a held dof when
+  /// a cell broke at this state).
   void sample(const Vector& x, double t, const ChainFields* fields, std::vector<double>& q,
-              std::vector<double>& F) const;
-  /// The interval's terms from the last state to (q, F), summed in dof order.
-  double interval(const std::vector<double>& q, const std::vector<double>& F) const;
+              std::vector<double>& F, std::vector<double>& closing) const;
+  /// The interval's terms from the last state to (q, \p closing), summed in dof order.
+  double interval(const std::vector<double>& q, const std::vector<double>& closing) const;
 
   const PhysicsModule& module_;
   std::vector<Dof> dofs_;
   std::vector<const DofCondition*> allHeld_;  ///< every Displacement condition, all ranks
   std::vector<double> lastQ_, lastF_;
   mutable std::vector<double> q_, F_;  ///< scratch of the state being added
-  /// F at the end of the interval where it differs from F_ (the left limit of a held dof's
-  /// reaction at a state where a cell broke, ChainFields::internalJump), NaN elsewhere; F_ then
-  /// opens the next interval.
+  /// F at the end of the interval being added: F_, but the left limit of a held dof's reaction
+  /// at a state where a cell broke (ChainFields::internalJump); F_ opens the next interval.
   mutable std::vector<double> closing_;
   bool first_ = true;
   double local_ = 0.0;
