@@ -76,6 +76,7 @@ void ChainOutputObserver::recordBalance(const ChainFields& f, double externalWor
 void ChainOutputObserver::prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                                       const Thyra::VectorBase<double>& xDotDot, double t) {
   if (schedule_.lastEvaluated() || step_ < 0) return;
+  resumeBalance_ = balance_;
   evaluateLast(x, xDot, xDotDot, t);
 }
 
@@ -116,7 +117,7 @@ void ChainOutputObserver::write(const ChainFields& f, double t) {
 
 void ChainOutputObserver::saveCheckpoint(Checkpoint& checkpoint) const {
   checkpoint.setIntegers("output.steps", {step_, lastWritten_});
-  balance_.save(checkpoint, "output.energy");
+  (resumeBalance_ ? *resumeBalance_ : balance_).save(checkpoint, "output.energy");
   work_.save(checkpoint, "output.energy.external_work");
   points_.save(checkpoint, "output." + model_->points().setName);
 }

@@ -153,6 +153,7 @@ void CoupledOutputObserver::evaluateLast(const Thyra::VectorBase<double>& x, con
 void CoupledOutputObserver::prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                                         const Thyra::VectorBase<double>& xDotDot, double t) {
   if (schedule_.lastEvaluated() || step_ < 0) return;
+  resumeBalance_ = balance_;
   evaluateLast(x, xDot, xDotDot, t);
 }
 
@@ -233,7 +234,7 @@ void CoupledOutputObserver::write(const Step& s, double t) {
 
 void CoupledOutputObserver::saveCheckpoint(Checkpoint& checkpoint) const {
   checkpoint.setIntegers("output.steps", {step_, lastWritten_});
-  balance_.save(checkpoint, "output.energy");
+  (resumeBalance_ ? *resumeBalance_ : balance_).save(checkpoint, "output.energy");
   particleWork_.save(checkpoint, "output.energy.external_work.particles");
   nodeWork_.save(checkpoint, "output.energy.external_work.nodes");
   particles_.save(checkpoint, "output." + model_->particleModule().points().setName);

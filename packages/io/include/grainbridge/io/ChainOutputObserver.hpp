@@ -3,6 +3,7 @@
 /// \brief Writes the point table and the energy balance of a chain module while a solver runs.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,10 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   ModuleOutput points_;
   OutputFile energy_;
   EnergyBalance balance_;
+  /// The balance as it stood before prepareStop() recorded the stop's state (a step the schedule
+  /// does not evaluate): what a checkpoint of that stop saves, so that the continued run's
+  /// maxima are the uninterrupted run's.
+  std::optional<EnergyBalance> resumeBalance_;
   ExternalWork work_;
   std::unique_ptr<CellFailureTable> failures_;  ///< null unless the cells can fail
   std::vector<std::unique_ptr<BodyTable>> bodies_;  ///< one per PointDescription::Body

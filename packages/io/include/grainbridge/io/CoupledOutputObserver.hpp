@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -127,6 +128,10 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
   ModuleOutput particles_, nodes_;
   OutputFile energy_;
   EnergyBalance balance_;
+  /// The balance as it stood before prepareStop() recorded the stop's state (a step the schedule
+  /// does not evaluate): what a checkpoint of that stop saves, so that the continued run's
+  /// maxima are the uninterrupted run's.
+  std::optional<EnergyBalance> resumeBalance_;
   ExternalWork particleWork_, nodeWork_;  ///< W_ext of each module (not with the handshake damping)
   Vector qParticles_, qNodes_;            ///< the modules' displacements at a step not evaluated
   long long step_ = -1, lastWritten_ = -1;
