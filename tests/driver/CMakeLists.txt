@@ -337,6 +337,26 @@ foreach(np 1 2)
   set_tests_properties(driver_vtk_output_check_np${np} PROPERTIES FIXTURES_REQUIRED vtk_output_np${np}
     LABELS "regression")
 endforeach()
+# Broken bonds in VTK: a breaking DE scene on 2 ranks (each bond's code gathered to rank 0) and
+# a breaking coupled scene (the coupled observer) on 1; vtk_output_check also compares each
+# step's bond_failure cell data with bond_failures.csv.
+foreach(case "dem_heterogeneous_chain_breaks;2" "coupled_axial_tension_pulse_breaks;1")
+  list(GET case 0 scene)
+  list(GET case 1 np)
+  set(dir ${GB_OUT}/vtk_breaks_${scene})
+  set(launch)
+  if(np GREATER 1)
+    set(launch ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe)
+  endif()
+  add_test(NAME driver_vtk_breaks_${scene}_np${np}
+    COMMAND ${launch} $<TARGET_FILE:grainbridge> ${PROJECT_SOURCE_DIR}/input/${scene}.xml
+            --output ${dir} --quiet --set Output/VTK=true --set Output/Interval=1000 --set Output/Plot=false)
+  set_tests_properties(driver_vtk_breaks_${scene}_np${np} PROPERTIES FIXTURES_SETUP vtk_breaks_${scene}
+    PROCESSORS ${np} LABELS "regression" ENVIRONMENT "${GB_MPI_TEST_ENVIRONMENT}")
+  add_test(NAME driver_vtk_breaks_check_${scene} COMMAND vtk_output_check ${dir})
+  set_tests_properties(driver_vtk_breaks_check_${scene} PROPERTIES FIXTURES_REQUIRED vtk_breaks_${scene}
+    LABELS "regression")
+endforeach()
 add_test(NAME driver_vtk_output_stopped
   COMMAND grainbridge ${CMAKE_CURRENT_SOURCE_DIR}/stopping_scenes/bond_breaks.xml --output ${GB_OUT}/vtk_output_stopped
           --set Output/VTK=true --set Output/Plot=false)

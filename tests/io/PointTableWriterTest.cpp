@@ -71,7 +71,7 @@ void writeAndCheck(long long n) {
           q[static_cast<size_t>(3 * p + k)] = value(p, k, step);
           f[static_cast<size_t>(3 * p + k)] = -value(p, k, step);
         }
-      writer.write(step, 1e-7 * step, q, f);
+      writer.write(step, 1e-7 * step, q, f, {});
     }
     writer.finish("");
   }

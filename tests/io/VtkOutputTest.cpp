@@ -20,7 +20,9 @@
 #include <Teuchos_CommHelpers.hpp>
 #include <Thyra_VectorStdOps.hpp>
 #include <Tpetra_Core.hpp>
+#include <vtkCellData.h>
 #include <vtkCellType.h>
+#include <vtkDataArray.h>
 
 #include "../dem/ChainFixtures.hpp"
 #include "ModelTesting.hpp"
@@ -94,7 +96,7 @@ TEST_F(VtkOutputTest, KnownParticleStateReadsBackThroughVtk) {
   VtkPointSetWriter writer(dir_, set);
   const std::vector<double> times = {0.0, 0.7 / 3.0};
   const std::vector<long long> steps = {0, 5};
-  for (size_t s = 0; s < steps.size(); ++s) writer.write(steps[s], times[s], stateOf(1e-9 * (s + 1)), stateOf(-1e-4 * (s + 1)));
+  for (size_t s = 0; s < steps.size(); ++s) writer.write(steps[s], times[s], stateOf(1e-9 * (s + 1)), stateOf(-1e-4 * (s + 1)), {});
   writer.finish("");
 
   const auto series = test::readCollection(dir_ + "/particles.pvd");
@@ -151,7 +153,7 @@ TEST_F(VtkOutputTest, NodesAreJoinedByLineCells) {
     q[i] = -2.3128394753864599e-09 * (i + 1);
     f[i] = 5.0003613463417071e-05 / (i + 1);
   }
-  writer.write(3, 1.0, q, f);
+  writer.write(3, 1.0, q, f, {});
   writer.finish("");
   auto grid = test::readGrid(dir_ + "/vtk/nodes_000003.vtu");
   ASSERT_EQ(grid->GetNumberOfPoints(), 4);
@@ -172,6 +174,84 @@ TEST_F(VtkOutputTest, NodesAreJoinedByLineCells) {
   EXPECT_EQ(test::readCollection(dir_ + "/nodes.pvd").size(), 1u);
 }
 
+/// Particles whose bonds can fail: the bonds are VTK lines after the particles' vertices, and
+/// cell data bond_failure holds -1 on the vertices and each bond's code as written.
+TEST_F(VtkOutputTest, BondsThatCanFailAreLineCellsWithTheirFailureCode) {
+  if (!root()) return;
+  PointSet set = threeParticles();
+  set.cellWord = "bond";
+  set.failureModes = {"tension", "bending"};
+  VtkPointSetWriter writer(dir_, set);
+  EXPECT_THROW(writer.write(0, 0.0, stateOf(0.0), stateOf(0.0), {}), std::logic_error);  // one code per bond
+  const std::vector<int> codes = {0, 2};
+  writer.write(4, 0.25, stateOf(1e-9), stateOf(1e-4), codes);
+  writer.finish("");
+  auto grid = test::readGrid(dir_ + "/vtk/particles_000004.vtu");
+  ASSERT_EQ(grid->GetNumberOfPoints(), 3);
+  ASSERT_EQ(grid->GetNumberOfCells(), 5);
+  for (vtkIdType c = 0; c < 5; ++c) {
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    grid->GetCellPoints(c, count, ids);
+    if (c < 3) {
+      EXPECT_EQ(grid->GetCellType(c), VTK_VERTEX);
+      ASSERT_EQ(count, 1);
+      EXPECT_EQ(ids[0], c);
+    } else {
+      EXPECT_EQ(grid->GetCellType(c), VTK_LINE);
+      ASSERT_EQ(count, 2);
+      EXPECT_EQ(ids[0], c - 3);
+      EXPECT_EQ(ids[1], c - 2);
+    }
+  }
+  vtkDataArray* failure = grid->GetCellData()->GetArray("bond_failure");
+  ASSERT_NE(failure, nullptr);
+  ASSERT_EQ(failure->GetNumberOfTuples(), 5);
+  const double expected[] = {-1, -1, -1, 0, 2};
+  for (vtkIdType c = 0; c < 5; ++c) EXPECT_EQ(failure->GetComponent(c, 0), expected[c]) << "cell " << c;
+  const std::string text = contents(dir_ + "/vtk/particles_000004.vtu");
+  EXPECT_NE(text.find("bond_failure: -1 particle, 0 intact, 1 tension, 2 bending"), std::string::npos);
+}
+
+/// A breakable chain observed by a ChainOutputObserver with VTK on 1 or 2 ranks (the bonds'
+/// codes are gathered to rank 0): bond 5 is unbonded from the start, bond 2 breaks in tension
+/// when particle 3 is pulled away from particle 2; each step's bond_failure agrees with
+/// bond_failures.csv (compareSeriesWithTable), and the last step shows both.
+TEST_F(VtkOutputTest, ChainObserverShowsBrokenBondsAsTheFailureTableLists) {
+  Teuchos::ParameterList de = test::chainList(7, "Hertz-Mindlin");
+  Teuchos::ParameterList& bond = de.sublist("Bond");
+  bond.set("Breakable", true);
+  bond.set("Tensile Strength", 1.0e6);
+  bond.set("Shear Strength", 1.0e7);
+  bond.set("Unbonded Pairs", Teuchos::Array<int>(1, 5));
+  test::prescribe(de, "clamp", {0}, {"x", "y", "rotation"});
+  auto model = Teuchos::rcp(new dem::ParticleChainModel(de, comm_));
+  io::ChainOutputObserver observer(model, dir_, 1, true);
+  auto x = Thyra::createMember(model->get_x_space());
+  const long long n = x->space()->dim();
+  for (int s = 0; s < 3; ++s) {
+    std::vector<double> values(static_cast<size_t>(n), 0.0);
+    // x of particle 3 (particle 0 is held): half and 0.7 of delta0 = 5e-7 m, a bond tension of
+    // ~0.07 N against the strength's 4e-4 N, short of separation
+    if (s > 0) values[3 * 3 - 3] = 1.0e-7 + 1.5e-7 * s;
+    test::scatterAll(values, *x);
+    observer.observeSolution(*x, 0.1 * s);
+  }
+  observer.finish();
+  if (!root()) return;
+  for (const auto& d : test::compareSeriesWithTable(dir_, "particles")) ADD_FAILURE() << d;
+  auto first = test::readGrid(dir_ + "/vtk/particles_000000.vtu"), last = test::readGrid(dir_ + "/vtk/particles_000002.vtu");
+  vtkDataArray* before = first->GetCellData()->GetArray("bond_failure");
+  vtkDataArray* after = last->GetCellData()->GetArray("bond_failure");
+  ASSERT_NE(before, nullptr);
+  ASSERT_NE(after, nullptr);
+  ASSERT_EQ(after->GetNumberOfTuples(), 7 + 6);
+  for (long long b = 0; b < 6; ++b) {
+    EXPECT_EQ(before->GetComponent(7 + b, 0), b == 5 ? 4.0 : 0.0) << "bond " << b;
+    EXPECT_EQ(after->GetComponent(7 + b, 0), b == 5 ? 4.0 : b == 2 ? 1.0 : 0.0) << "bond " << b;
+  }
+}
+
 TEST_F(VtkOutputTest, RoleCodes) {
   EXPECT_EQ(VtkPointSetWriter::roleCode("free"), 0);
   EXPECT_EQ(VtkPointSetWriter::roleCode("prescribed"), 1);
@@ -186,11 +266,11 @@ TEST_F(VtkOutputTest, SeriesOnlyAtFinishAndAStoppedRunSaysSo) {
   for (const char* stale : {"/particles.pvd", "/vtk/particles_000099.vtu", "/vtk/nodes_000001.vtu"})
     std::ofstream(dir_ + stale) << "stale\n";
   VtkPointSetWriter writer(dir_, threeParticles());
-  writer.write(0, 0.0, stateOf(0.0), stateOf(0.0));
+  writer.write(0, 0.0, stateOf(0.0), stateOf(0.0), {});
   EXPECT_FALSE(fs::exists(dir_ + "/particles.pvd")) << "a series before the run is over";
   EXPECT_FALSE(fs::exists(dir_ + "/vtk/particles_000099.vtu"));
   EXPECT_TRUE(fs::exists(dir_ + "/vtk/nodes_000001.vtu"));
-  writer.write(1, 0.5, stateOf(1e-9), stateOf(1e-4));
+  writer.write(1, 0.5, stateOf(1e-9), stateOf(1e-4), {});
   writer.finish("bond 0 between particles 0 and 1 has separated -- not modelled-");
   const std::string pvd = contents(dir_ + "/particles.pvd");
   EXPECT_NE(pvd.find("<!-- run stopped: bond 0 between particles 0 and 1 has separated"), std::string::npos) << pvd;

@@ -1,15 +1,19 @@
 #include "VtkReadBack.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <functional>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 #include <vtkCallbackCommand.h>
+#include <vtkCellData.h>
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
 #include <vtkCommand.h>
@@ -71,25 +75,90 @@ std::string expectedFile(const std::string& name, long long step) {
   return os.str();
 }
 
-/// Differences of the grid of one step against its table rows.
-void compareStep(const std::string& where, vtkUnstructuredGrid& grid, const std::string& name,
-                 long long step, const std::vector<TableRow>& rows, std::vector<std::string>& bad) {
-  auto differ = [&](const std::string& what) { bad.push_back(where + ": " + what); };
-  const long long n = static_cast<long long>(rows.size());
-  const bool lines = name == "nodes";
-  const long long cells = lines ? n - 1 : n;
-  if (grid.GetNumberOfPoints() != n) differ("points " + std::to_string(grid.GetNumberOfPoints()) + " != " + std::to_string(n));
-  if (grid.GetNumberOfCells() != cells) differ("cells " + std::to_string(grid.GetNumberOfCells()) + " != " + std::to_string(cells));
-  if (!bad.empty()) return;
-  for (long long c = 0; c < cells; ++c) {
+/// One row of bond_failures.csv: the step at which a bond failed and how.
+struct FailureRow {
+  long long step = 0, bond = 0;
+  std::string mode;
+};
+
+/// The rows of `bond_failures.csv` (step,time,bond,particle_a,particle_b,mode,...).
+std::vector<FailureRow> readFailures(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<FailureRow> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (cells.size() < 6) throw std::runtime_error(path + ": row with " + std::to_string(cells.size()) + " columns");
+    rows.push_back({std::stoll(cells[0]), std::stoll(cells[2]), cells[5]});
+  }
+  return rows;
+}
+
+/// The code VtkPointSetWriter documents for a bond failure mode (-2 for an unknown word).
+int failureCode(const std::string& mode) {
+  const char* modes[] = {"tension", "bending", "shear", "unbonded"};
+  for (int k = 0; k < 4; ++k)
+    if (mode == modes[k]) return k + 1;
+  return -2;
+}
+
+/// Each cell of \p grid against the expected cells: \p vertices VTK_VERTEX p, then \p lines
+/// VTK_LINE (c, c + 1).
+void compareCells(vtkUnstructuredGrid& grid, long long vertices, long long lines,
+                  const std::function<void(const std::string&)>& differ) {
+  for (long long c = 0; c < vertices + lines; ++c) {
+    const bool line = c >= vertices;
+    const long long first = line ? c - vertices : c;
     const int type = grid.GetCellType(c);
     vtkIdType count = 0;
     const vtkIdType* ids = nullptr;
     grid.GetCellPoints(c, count, ids);
-    const bool ok = lines ? (type == VTK_LINE && count == 2 && ids[0] == c && ids[1] == c + 1)
-                          : (type == VTK_VERTEX && count == 1 && ids[0] == c);
-    if (!ok) differ("cell " + std::to_string(c) + " is not the expected " + (lines ? "line" : "vertex"));
+    const bool ok = line ? (type == VTK_LINE && count == 2 && ids[0] == first && ids[1] == first + 1)
+                         : (type == VTK_VERTEX && count == 1 && ids[0] == first);
+    if (!ok) differ("cell " + std::to_string(c) + " is not the expected " + (line ? "line" : "vertex"));
   }
+}
+
+/// Cell data bond_failure of a particle grid with \p n particles against the failures of
+/// bond_failures.csv up to \p step: -1 on every vertex, each bond's mode code (0 intact).
+void compareFailures(vtkUnstructuredGrid& grid, long long n, long long step, const std::vector<FailureRow>& failures,
+                     const std::function<void(const std::string&)>& differ) {
+  vtkDataArray* a = grid.GetCellData()->GetArray("bond_failure");
+  if (!a || a->GetNumberOfComponents() != 1 || a->GetNumberOfTuples() != 2 * n - 1) {
+    differ("no cell data bond_failure with one value per particle and per bond");
+    return;
+  }
+  std::vector<int> expected(static_cast<size_t>(n - 1), 0);
+  for (const FailureRow& r : failures)
+    if (r.step <= step && r.bond >= 0 && r.bond < n - 1) expected[static_cast<size_t>(r.bond)] = failureCode(r.mode);
+  for (long long c = 0; c < 2 * n - 1; ++c) {
+    const double want = c < n ? -1.0 : expected[static_cast<size_t>(c - n)];
+    if (a->GetComponent(c, 0) != want)
+      differ("bond_failure of cell " + std::to_string(c) + " is " + std::to_string(a->GetComponent(c, 0)) +
+             ", bond_failures.csv says " + std::to_string(want));
+  }
+}
+
+/// Differences of the grid of one step against its table rows (and, for particles whose bonds
+/// can fail, against bond_failures.csv: \p failures non-null).
+void compareStep(const std::string& where, vtkUnstructuredGrid& grid, const std::string& name,
+                 long long step, const std::vector<TableRow>& rows, const std::vector<FailureRow>* failures,
+                 std::vector<std::string>& bad) {
+  auto differ = [&](const std::string& what) { bad.push_back(where + ": " + what); };
+  const long long n = static_cast<long long>(rows.size());
+  const bool lines = name == "nodes";
+  const long long vertices = lines ? 0 : n, joins = lines || failures ? n - 1 : 0;
+  if (grid.GetNumberOfPoints() != n) differ("points " + std::to_string(grid.GetNumberOfPoints()) + " != " + std::to_string(n));
+  if (grid.GetNumberOfCells() != vertices + joins)
+    differ("cells " + std::to_string(grid.GetNumberOfCells()) + " != " + std::to_string(vertices + joins));
+  if (!bad.empty()) return;
+  compareCells(grid, vertices, joins, differ);
+  if (failures) compareFailures(grid, n, step, *failures, differ);
+  else if (grid.GetCellData()->GetNumberOfArrays() != 0) differ("cell data without bond_failures.csv");
   const auto displacement = pointArray(grid, "displacement"), rotation = pointArray(grid, "rotation"),
              force = pointArray(grid, "force"), moment = pointArray(grid, "moment"),
              role = pointArray(grid, "role"), radius = pointArray(grid, "radius");
@@ -182,6 +251,9 @@ std::vector<std::string> compareSeriesWithTable(const std::string& directory, co
   try {
     const auto table = readTable(directory + "/" + name + ".csv");
     const auto series = readCollection(directory + "/" + name + ".pvd");
+    std::optional<std::vector<FailureRow>> failures;  // particles whose bonds can fail
+    if (name == "particles" && std::filesystem::exists(directory + "/bond_failures.csv"))
+      failures = readFailures(directory + "/bond_failures.csv");
     if (series.size() != table.size())
       bad.push_back(name + ".pvd lists " + std::to_string(series.size()) + " steps, " + name + ".csv has " +
                     std::to_string(table.size()));
@@ -191,7 +263,7 @@ std::vector<std::string> compareSeriesWithTable(const std::string& directory, co
       if (series[s].file != expectedFile(name, step)) bad.push_back(where + ": file " + series[s].file);
       if (series[s].time != rows.front().time) bad.push_back(where + ": timestep is not the table's time");
       auto grid = readGrid(directory + "/" + series[s].file);
-      compareStep(directory + "/" + series[s].file, *grid, name, step, rows, bad);
+      compareStep(directory + "/" + series[s].file, *grid, name, step, rows, failures ? &*failures : nullptr, bad);
     }
   } catch (const std::exception& e) {
     bad.push_back(e.what());

@@ -37,8 +37,11 @@ double fieldValue(vtkUnstructuredGrid& grid, const std::string& name);
 /// and files `vtk/<name>_NNNNNN.vtu`; each of those has one point per table row at (x0, 0, 0),
 /// one VTK_VERTEX per particle or one VTK_LINE per element (c, c+1), point data displacement,
 /// rotation, force, moment and role equal to the table's columns (to the last bit), a positive
-/// radius for particles and none for nodes, and field data TimeValue and step. Returns the
-/// differences found (empty: consistent).
+/// radius for particles and none for nodes, and field data TimeValue and step. For particles
+/// whose run wrote `bond_failures.csv` (breakable bonds), also one VTK_LINE per bond (c, c+1)
+/// after the vertices and cell data bond_failure: -1 on the vertices, on each bond the code of
+/// the mode with which the table says it failed at or before the step (1 tension, 2 bending,
+/// 3 shear, 4 unbonded), 0 if it did not. Returns the differences found (empty: consistent).
 std::vector<std::string> compareSeriesWithTable(const std::string& directory, const std::string& name);
 
 }  // namespace grainbridge::test

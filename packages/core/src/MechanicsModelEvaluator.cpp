@@ -761,12 +761,13 @@ ChainFields MechanicsModelEvaluator::evaluateFields(const Thyra::VectorBase<doub
   applyMass(*fields.v, *fields.inertia);
   fields.energies.kinetic = 0.5 * fields.v->dot(*fields.inertia);
   applyMass(*fields.a, *fields.inertia);
-  addHistoryTotals(fields.energies);
+  addHistoryTotals(fields);
   if (nonnull(jump_) && t == jumpTime_) fields.internalJump = rcp(new Vector(*jump_, Teuchos::Copy));
   return fields;
 }
 
-void MechanicsModelEvaluator::addHistoryTotals(ChainEnergies& energies) const {
+void MechanicsModelEvaluator::addHistoryTotals(ChainFields& fields) const {
+  ChainEnergies& energies = fields.energies;
   const std::vector<int> dissipation = kernel_->dissipationVariables();
   const int failure = kernel_->failureVariable();
   if (!state_ || (dissipation.empty() && failure < 0)) return;
@@ -777,7 +778,10 @@ void MechanicsModelEvaluator::addHistoryTotals(ChainEnergies& energies) const {
     if (!topo.ownsCell(c)) continue;
     const double* h = state_->trial(c);
     for (size_t i = 0; i < dissipation.size(); ++i) local[i] += h[dissipation[i]];
-    if (failure >= 0 && h[failure] > 0.0) local.back() += 1.0;
+    if (failure >= 0 && h[failure] > 0.0) {
+      local.back() += 1.0;
+      fields.failures.push_back({c, static_cast<int>(h[failure])});
+    }
   }
   std::vector<double> global(local.size(), 0.0);
   Teuchos::reduceAll<int, double>(*topo.comm(), Teuchos::REDUCE_SUM, static_cast<int>(local.size()),

@@ -90,7 +90,7 @@ void ChainOutputObserver::evaluateLast(const Thyra::VectorBase<double>& x, const
 
 void ChainOutputObserver::write(const ChainFields& f, double t) {
   lastWritten_ = step_;
-  points_.write(step_, t, *f.q, *f.internal);
+  points_.write(step_, t, f);
   for (const auto& body : bodies_) body->write(step_, t, *f.q, *f.v, *f.internal);
   onRankZero(*model_->topology().comm(), [&] {
     std::ostringstream row;

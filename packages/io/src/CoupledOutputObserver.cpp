@@ -201,8 +201,8 @@ std::vector<std::string> CoupledOutputObserver::cellColumns() const {
 
 void CoupledOutputObserver::write(const Step& s, double t) {
   lastWritten_ = step_;
-  particles_.write(step_, t, *s.particles.q, *s.particles.internal);
-  nodes_.write(step_, t, *s.nodes.q, *s.nodes.internal);
+  particles_.write(step_, t, s.particles);
+  nodes_.write(step_, t, s.nodes);
   for (const auto& body : bodies_) body->write(step_, t, *s.particles.q, *s.particles.v, *s.particles.internal);
   // Only written steps need the overlap parts (a gather each; collective, so before the rank test).
   const double overlapDE = overlapEnergy(model_->particleModule(), model_->layout().weights.bonds, *s.particles.q);

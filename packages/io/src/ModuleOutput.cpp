@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <Teuchos_CommHelpers.hpp>
+
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Vector.hpp>
 
@@ -49,15 +51,32 @@ ModuleOutput::ModuleOutput(const PhysicsModule& module, const std::string& direc
                            std::vector<std::string> roles, bool vtk)
     : topology_(module.topology()) {
   PointSet points = PointSet::of(module, std::move(roles));
+  cellsCanFail_ = points.cellsCanFail();
   writers_.push_back(std::make_unique<PointTableWriter>(directory, tableLayout(module.points()), points));
   if (vtk) writers_.push_back(std::make_unique<VtkPointSetWriter>(directory, std::move(points)));
 }
 
-void ModuleOutput::write(long long step, double t, const Vector& displacement, const Vector& force) {
-  const auto q = rootValues(topology_, displacement);
-  const auto f = rootValues(topology_, force);
+std::vector<int> ModuleOutput::rootCellFailures(const std::vector<CellFailure>& owned) const {
+  if (!cellsCanFail_) return {};
+  // One code per cell summed onto rank 0: each cell is owned by one rank, and a written step
+  // writes every point anyway.
+  const auto cells = static_cast<size_t>(topology_.numCells());
+  std::vector<int> local(cells, 0);
+  for (const CellFailure& failure : owned) local[static_cast<size_t>(failure.cell)] = failure.mode;
+  if (topology_.comm()->getSize() == 1) return local;
+  std::vector<int> root(cells, 0);
+  Teuchos::reduce<int, int>(local.data(), root.data(), static_cast<int>(cells), Teuchos::REDUCE_SUM, 0,
+                            *topology_.comm());
+  if (topology_.comm()->getRank() != 0) return {};
+  return root;
+}
+
+void ModuleOutput::write(long long step, double t, const ChainFields& fields) {
+  const auto q = rootValues(topology_, *fields.q);
+  const auto f = rootValues(topology_, *fields.internal);
+  const std::vector<int> failures = rootCellFailures(fields.failures);
   onRankZero(*topology_.comm(), [&] {
-    for (const auto& w : writers_) w->write(step, t, q(), f());
+    for (const auto& w : writers_) w->write(step, t, q(), f(), failures);
   });
 }
 

@@ -18,6 +18,11 @@ PointSet PointSet::of(const PhysicsModule& module, std::vector<std::string> role
   const long long n = module.numPoints();
   set.x0.resize(static_cast<size_t>(n));
   for (long long p = 0; p < n; ++p) module.referencePosition(p, &set.x0[static_cast<size_t>(p)]);
+  const CellKernel& kernel = module.kernel();
+  if (module.hasHistory() && kernel.failureVariable() >= 0) {
+    set.cellWord = kernel.cellWord();
+    for (int code = 1; code <= kernel.failureModeCount(); ++code) set.failureModes.push_back(kernel.failureModeName(code));
+  }
   return set;
 }
 

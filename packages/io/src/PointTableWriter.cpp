@@ -30,7 +30,7 @@ void appendInteger(std::string& s, long long v) {
 }  // namespace
 
 void PointTableWriter::write(long long step, double t, Teuchos::ArrayView<const double> q,
-                             Teuchos::ArrayView<const double> f) {
+                             Teuchos::ArrayView<const double> f, Teuchos::ArrayView<const int> /*cellFailures*/) {
   std::string rows;
   if (!file_.isOpen()) {
     file_ = OutputFile(directory_ + "/" + layout_.fileName);

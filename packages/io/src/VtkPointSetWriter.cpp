@@ -1,5 +1,6 @@
 #include "grainbridge/io/VtkPointSetWriter.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -66,31 +67,64 @@ void VtkPointSetWriter::prepareDirectory() const {
   }
 }
 
-void VtkPointSetWriter::write(long long step, double time, Teuchos::ArrayView<const double> q,
-                              Teuchos::ArrayView<const double> f) {
-  if (!started_) {
-    prepareDirectory();
-    started_ = true;
+namespace {
+
+/// \p count cells of one kind: VTK_VERTEX p (point p) or VTK_LINE c (points c and c + 1), for
+/// p, c = 0 .. count - 1.
+struct CellBlock {
+  long long count;
+  bool lines;
+};
+
+void writeCells(std::ostream& os, const std::vector<CellBlock>& blocks) {
+  os << "      <Cells>\n"
+        "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (const CellBlock& b : blocks)
+    for (long long c = 0; c < b.count; ++c) os << "          " << c << (b.lines ? " " + std::to_string(c + 1) : "") << '\n';
+  os << "        </DataArray>\n"
+        "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  long long offset = 0;
+  for (const CellBlock& b : blocks)
+    for (long long c = 0; c < b.count; ++c) os << "          " << (offset += b.lines ? 2 : 1) << '\n';
+  os << "        </DataArray>\n"
+        "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (const CellBlock& b : blocks)
+    for (long long c = 0; c < b.count; ++c)
+      os << "          " << (b.lines ? VtkPointSetWriter::kVtkLine : VtkPointSetWriter::kVtkVertex) << '\n';
+  os << "        </DataArray>\n"
+        "      </Cells>\n";
+}
+
+/// Cell data `<cell word>_failure`: -1 for each of \p vertices particle cells, then the code of
+/// every two-point cell.
+void writeFailures(std::ostream& os, const PointSet& points, long long vertices, Teuchos::ArrayView<const int> codes) {
+  os << "      <CellData Scalars=\"" << points.cellWord << "_failure\">\n"
+        "        <DataArray type=\"Int32\" Name=\"" << points.cellWord << "_failure\" format=\"ascii\">\n";
+  for (long long p = 0; p < vertices; ++p) os << "          -1\n";
+  for (int code : codes) os << "          " << code << '\n';
+  os << "        </DataArray>\n"
+        "      </CellData>\n";
+}
+
+/// The comment naming the codes of the integer arrays.
+std::string codeComment(const PointSet& points, long long step) {
+  std::string comment = "grainbridge " + points.name + ", step " + std::to_string(step) +
+                        "; role: 0 free, 1 prescribed, 2 ghost, 3 striker";
+  if (points.cellsCanFail()) {
+    comment += "; " + points.cellWord + "_failure: " +
+               (points.cells == PointSet::Cells::Vertices ? "-1 particle, " : "") + "0 intact";
+    for (size_t k = 0; k < points.failureModes.size(); ++k)
+      comment += ", " + std::to_string(k + 1) + " " + points.failureModes[k];
   }
+  return comment;
+}
+
+}  // namespace
+
+void VtkPointSetWriter::writePointData(std::ostream& os, Teuchos::ArrayView<const double> q,
+                                       Teuchos::ArrayView<const double> f) const {
   const long long n = points_.numPoints();
-  const bool lines = points_.cells == PointSet::Cells::Lines;
-  const long long cells = lines ? std::max(0LL, n - 1) : n;
-  const std::string file = stepFile(points_.name, step);
-  std::ostringstream os;  // the whole file, then one checked write
-  os << std::setprecision(17);
-  os << "<?xml version=\"1.0\"?>\n"
-        "<!-- grainbridge " << points_.name << ", step " << step
-     << "; role: 0 free, 1 prescribed, 2 ghost, 3 striker -->\n"
-        "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        "  <UnstructuredGrid>\n"
-        "    <FieldData>\n"
-        "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">"
-     << time << "</DataArray>\n"
-        "      <DataArray type=\"Int64\" Name=\"step\" NumberOfTuples=\"1\" format=\"ascii\">"
-     << step << "</DataArray>\n"
-        "    </FieldData>\n"
-        "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << cells << "\">\n"
-        "      <PointData Scalars=\"rotation\" Vectors=\"displacement\">\n";
+  os << "      <PointData Scalars=\"rotation\" Vectors=\"displacement\">\n";
   writeDofArray(os, "displacement", q, n, true);
   writeDofArray(os, "rotation", q, n, false);
   writeDofArray(os, "force", f, n, true);
@@ -103,24 +137,51 @@ void VtkPointSetWriter::write(long long step, double time, Teuchos::ArrayView<co
     for (double r : points_.radii) os << "          " << r << '\n';
     os << "        </DataArray>\n";
   }
-  os << "      </PointData>\n"
-        "      <Points>\n"
+  os << "      </PointData>\n";
+}
+
+void VtkPointSetWriter::write(long long step, double time, Teuchos::ArrayView<const double> q,
+                              Teuchos::ArrayView<const double> f, Teuchos::ArrayView<const int> cellFailures) {
+  const long long n = points_.numPoints();
+  const bool fail = points_.cellsCanFail();
+  if (static_cast<long long>(cellFailures.size()) != (fail ? std::max(0LL, n - 1) : 0))
+    throw std::logic_error("VtkPointSetWriter: " + std::to_string(cellFailures.size()) + " cell failure codes for " +
+                           std::to_string(n) + " " + points_.name);
+  if (!started_) {
+    prepareDirectory();
+    started_ = true;
+  }
+  // Particles are vertices, joined by their bonds' lines when bonds can fail; nodes are joined by
+  // the elements' lines.
+  std::vector<CellBlock> blocks;
+  const bool lines = points_.cells == PointSet::Cells::Lines;
+  if (!lines) blocks.push_back({n, false});
+  if (lines || fail) blocks.push_back({std::max(0LL, n - 1), true});
+  long long cells = 0;
+  for (const CellBlock& b : blocks) cells += b.count;
+  const std::string file = stepFile(points_.name, step);
+  std::ostringstream os;  // the whole file, then one checked write
+  os << std::setprecision(17);
+  os << "<?xml version=\"1.0\"?>\n"
+        "<!-- " << codeComment(points_, step) << " -->\n"
+        "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        "  <UnstructuredGrid>\n"
+        "    <FieldData>\n"
+        "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">"
+     << time << "</DataArray>\n"
+        "      <DataArray type=\"Int64\" Name=\"step\" NumberOfTuples=\"1\" format=\"ascii\">"
+     << step << "</DataArray>\n"
+        "    </FieldData>\n"
+        "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << cells << "\">\n";
+  writePointData(os, q, f);
+  if (fail) writeFailures(os, points_, lines ? 0 : n, cellFailures);
+  os << "      <Points>\n"
         "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (double x : points_.x0) os << "          " << x << " 0 0\n";
   os << "        </DataArray>\n"
-        "      </Points>\n"
-        "      <Cells>\n"
-        "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (long long c = 0; c < cells; ++c) os << "          " << c << (lines ? " " + std::to_string(c + 1) : "") << '\n';
-  os << "        </DataArray>\n"
-        "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (long long c = 0; c < cells; ++c) os << "          " << (c + 1) * (lines ? 2 : 1) << '\n';
-  os << "        </DataArray>\n"
-        "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (long long c = 0; c < cells; ++c) os << "          " << (lines ? kVtkLine : kVtkVertex) << '\n';
-  os << "        </DataArray>\n"
-        "      </Cells>\n"
-        "    </Piece>\n"
+        "      </Points>\n";
+  writeCells(os, blocks);
+  os << "    </Piece>\n"
         "  </UnstructuredGrid>\n"
         "</VTKFile>\n";
   OutputFile out(directory_ + "/" + file);

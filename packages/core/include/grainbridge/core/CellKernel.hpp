@@ -88,6 +88,8 @@ class CellKernel {
   virtual int failureVariable() const { return -1; }
   /// The word for failure mode \p code (> 0) of failureVariable(), e.g. "tension".
   virtual std::string failureModeName(int /*code*/) const { return "failed"; }
+  /// The largest failure mode code: codes 1 to failureModeCount() name the ways a cell fails.
+  virtual int failureModeCount() const { return 1; }
   /// The gradient (kCellDofs values) of cell \p cell at local state \p q on the branch of its
   /// \p committed history: the response it has if its failure variable keeps the committed
   /// value, i.e. a cell that fails at \p q still intact. It is the left limit f^- of the force

@@ -210,8 +210,8 @@ class MechanicsModelEvaluator : public PhysicsModule, public LumpedMass, public 
   std::string assembleCells(const Vector& qAll, Vector* fint, double* energy, CrsMatrix* W, double beta,
                             double massCoeff, bool skipCells) const;
   /// Sums the dissipation variables and counts the failed cells of the trial history over the
-  /// owned cells of all ranks (nothing without history).
-  void addHistoryTotals(ChainEnergies& energies) const;
+  /// owned cells of all ranks, and lists the owned failed cells (nothing without history).
+  void addHistoryTotals(ChainFields& fields) const;
   /// graph_, built on the first call. Collective.
   const RCP<const CrsGraph>& jacobianGraph() const;
   /// inertia = M a on owned dofs.

@@ -39,6 +39,13 @@ struct ChainEnergies {
   }
 };
 
+/// \brief A failed cell of a state: its global index and failure mode code (CellKernel::
+/// failureVariable(), > 0).
+struct CellFailure {
+  long long cell = 0;
+  int mode = 0;
+};
+
 /// \brief Point fields of a state on the owned all-dof map (free and prescribed dofs together).
 struct ChainFields {
   RCP<Vector> q, v, a;  ///< displacement, velocity, acceleration
@@ -50,6 +57,9 @@ struct ChainFields {
   /// here. Null at every other state.
   RCP<const Vector> internalJump;
   ChainEnergies energies;
+  /// The owned cells failed at this state (energies.failedCells of them over all ranks), in cell
+  /// order; empty if cells cannot fail. The outputs draw them (broken bonds in VTK).
+  std::vector<CellFailure> failures;
 };
 
 /// \brief The coupling-facing interface of a module: a Thyra::ModelEvaluator of its free dofs

@@ -50,6 +50,7 @@ class WeightedCellKernel final : public CellKernel {
                                double* energy, double* gradient, double* hessian) const override;
   int failureVariable() const override { return kernel_->failureVariable(); }
   std::string failureModeName(int code) const override { return kernel_->failureModeName(code); }
+  int failureModeCount() const override { return kernel_->failureModeCount(); }
   /// The law's committed-branch gradient times w_c.
   void committedBranchGradient(long long cell, const double* q, const double* committed,
                                double* gradient) const override;

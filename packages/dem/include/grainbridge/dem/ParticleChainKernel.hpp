@@ -73,6 +73,7 @@ class ParticleChainKernel final : public CellKernel {
                                double* energy, double* gradient, double* hessian) const override;
   int failureVariable() const override { return chain_->failure() ? kState : -1; }
   std::string failureModeName(int code) const override { return BondFailureModel::modeName(code); }
+  int failureModeCount() const override { return kUnbonded; }
   /// A bond intact in \p committed responds with its glued law, whatever its strength (the
   /// force just before it breaks at \p q); a broken bond and the striker's contact as they do in
   /// evaluateCellWithHistory().

@@ -30,9 +30,11 @@ class ModuleOutput {
   /// The point table's file name and columns for \p points.
   static PointTableLayout tableLayout(const PointDescription& points);
 
-  /// Collective: \p displacement and \p force are on the module's owned all-dof map. A writer
-  /// that fails on rank 0 throws RunError on every rank (onRankZero()), naming the file.
-  void write(long long step, double t, const Vector& displacement, const Vector& force);
+  /// Collective: writes \p fields' displacement q and internal force (on the module's owned
+  /// all-dof map) and, if the module's cells can fail, which cells failed (ChainFields::failures,
+  /// gathered to rank 0 as one code per cell). A writer that fails on rank 0 throws RunError on
+  /// every rank (onRankZero()), naming the file.
+  void write(long long step, double t, const ChainFields& fields);
   /// Collective: rank 0 finishes every writer (see PointSetWriter::finish()); a failure there
   /// throws on every rank.
   void finish(const std::string& stopMessage);
@@ -43,7 +45,12 @@ class ModuleOutput {
   void resume(const Checkpoint& checkpoint, const std::string& name, long long lastWritten);
 
  private:
+  /// Collective: the failure code of every cell on rank 0 (empty elsewhere and if cells cannot
+  /// fail).
+  std::vector<int> rootCellFailures(const std::vector<CellFailure>& owned) const;
+
   const ChainTopology& topology_;
+  bool cellsCanFail_ = false;
   std::vector<std::unique_ptr<PointSetWriter>> writers_;
 };
 

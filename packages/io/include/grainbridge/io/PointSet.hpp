@@ -24,11 +24,19 @@ struct PointSet {
   std::vector<std::string> roles;   ///< free, prescribed or ghost, per point
   std::vector<double> radii;        ///< per particle (m); empty for FE nodes
   Cells cells = Cells::Vertices;
+  /// For a module whose cells can fail (CellKernel::failureVariable() >= 0): the cell word
+  /// ("bond") and the names of failure modes 1, 2, ... (failureModes[k - 1] names code k).
+  /// Empty names: the cells cannot fail.
+  std::string cellWord;
+  std::vector<std::string> failureModes;
 
   long long numPoints() const { return static_cast<long long>(x0.size()); }
+  /// Whether a written step says which cells failed (PointSetWriter::write()).
+  bool cellsCanFail() const { return !failureModes.empty(); }
 
   /// The points of \p module with \p roles: name, radii and cells from its description
-  /// (PhysicsModule::points()), positions from PhysicsModule::referencePosition().
+  /// (PhysicsModule::points()), positions from PhysicsModule::referencePosition(), failure
+  /// modes from its kernel if it has history and a failure variable.
   static PointSet of(const PhysicsModule& module, std::vector<std::string> roles);
 };
 

@@ -24,9 +24,11 @@ class PointSetWriter {
 
   /// One step: \p displacement and \p force hold kDofsPerPoint values per point, point after
   /// point (x, y, rotation); views of ModuleOutput's gathered vectors, not copies (a std::vector
-  /// converts). Throws RunError if the files cannot be written.
+  /// converts). \p cellFailures is, for a set whose cells can fail (PointSet::cellsCanFail()),
+  /// the failure mode code of every cell c (points c and c + 1; 0 intact), else empty. Throws
+  /// RunError if the files cannot be written.
   virtual void write(long long step, double time, Teuchos::ArrayView<const double> displacement,
-                     Teuchos::ArrayView<const double> force) = 0;
+                     Teuchos::ArrayView<const double> force, Teuchos::ArrayView<const int> cellFailures) = 0;
 
   /// The run is over (completed if \p stopMessage is empty, else stopped for that reason):
   /// flush and close what the format needs closing.

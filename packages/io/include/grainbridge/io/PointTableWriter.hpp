@@ -29,8 +29,10 @@ class PointTableWriter final : public PointSetWriter {
  public:
   PointTableWriter(std::string directory, PointTableLayout layout, PointSet points);
 
+  /// The failed cells are not columns of the point table: `<cell word>_failures.csv`
+  /// (CellFailureTable) lists them.
   void write(long long step, double time, Teuchos::ArrayView<const double> displacement,
-             Teuchos::ArrayView<const double> force) override;
+             Teuchos::ArrayView<const double> force, Teuchos::ArrayView<const int> cellFailures) override;
   /// Flushes the table (it is the same for a stopped run: the steps up to the last good state).
   void finish(const std::string& stopMessage) override;
   /// Reopens the table, cut after the rows of \p lastWritten (OutputFile::resume()).

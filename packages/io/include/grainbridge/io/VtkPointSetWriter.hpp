@@ -3,6 +3,7 @@
 /// \brief VTK XML files of one module for ParaView: an unstructured grid per written step and
 /// their time series.
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,11 @@ namespace grainbridge::io {
 /// Each `.vtu` is an ASCII VTK XML UnstructuredGrid (hand-written, 17 significant digits):
 ///  - points at the reference positions (x0, 0, 0);
 ///  - cells: one VTK_VERTEX (1) per particle, or one VTK_LINE (3) per FE element (nodes c, c+1);
+///    for particles whose bonds can fail (PointSet::cellsCanFail()) also one VTK_LINE per bond
+///    (particles c, c+1) after the vertices, and cell data `<cell word>_failure` (Int32,
+///    `bond_failure`): -1 on a particle's vertex, else the bond's failure mode code (0 intact,
+///    then the modes the file's comment names: 1 tension, 2 bending, 3 shear, 4 unbonded), so
+///    that a Threshold on it shows the broken bonds;
 ///  - point data `displacement` (x, y, 0; m), `rotation` (rad), `force` (the internal forces
 ///    f_x, f_y, 0; N), `moment` (the internal generalized force of the rotation; N m), `role`
 ///    (Int32: 0 free, 1 prescribed, 2 ghost, 3 striker, see roleCode()) and, for particles, `radius` (m):
@@ -32,7 +38,7 @@ class VtkPointSetWriter final : public PointSetWriter {
   VtkPointSetWriter(std::string directory, PointSet points);
 
   void write(long long step, double time, Teuchos::ArrayView<const double> displacement,
-             Teuchos::ArrayView<const double> force) override;
+             Teuchos::ArrayView<const double> force, Teuchos::ArrayView<const int> cellFailures) override;
   /// Writes `<name>.pvd` if any step was written.
   void finish(const std::string& stopMessage) override;
   /// The series so far: records NAME.times and NAME.steps.
@@ -49,6 +55,8 @@ class VtkPointSetWriter final : public PointSetWriter {
   static constexpr int kVtkVertex = 1, kVtkLine = 3;
 
  private:
+  /// The PointData block: the dof arrays of \p q and \p f, role, radius.
+  void writePointData(std::ostream& os, Teuchos::ArrayView<const double> q, Teuchos::ArrayView<const double> f) const;
   /// Removes the files an earlier run left under this set's names, creates `vtk/`.
   void prepareDirectory() const;
 
