@@ -440,6 +440,23 @@ set_property(TEST driver_restart_sigterm_dem_chain_breaks_at_weakest_bond_np2
              scene_coupled_transverse_bridging_scale_partitioned_np4
              APPEND PROPERTY LABELS extended)
 
+# Issue 14: energy balance <= 1e-6 of max(T + U) in every breaking scene, at the steps where the
+# scheme reaches it (dt^2 convergence, docs/verification.md "Breakable bonds"): each scene run
+# with a finer Critical Step Fraction through run_scene.py --refined, which applies the scene's
+# own checks as well. Labelled long (Release only, not under the sanitizers); the two longest
+# (57 s and 29 s of a core) extended, out of CI.
+foreach(case "dem_heterogeneous_chain_breaks;0.0051" "coupled_axial_tension_pulse_breaks;0.0084"
+             "coupled_striker_breaks_bonds;0.0027" "dem_chain_breaks_at_weakest_bond;0.005")
+  list(GET case 0 scene)
+  list(GET case 1 fraction)
+  add_test(NAME balance_refined_${scene}
+    COMMAND ${Python3_EXECUTABLE} ${GB_RUN_SCENE} $<TARGET_FILE:grainbridge> ${PROJECT_SOURCE_DIR}/input/${scene}.xml
+            ${GB_OUT}/balance_refined_${scene} --refined "Piro/Central Difference/Critical Step Fraction=${fraction}" 1e-6)
+  set_tests_properties(balance_refined_${scene} PROPERTIES LABELS "regression;long")
+endforeach()
+set_property(TEST balance_refined_coupled_striker_breaks_bonds balance_refined_dem_chain_breaks_at_weakest_bond
+             APPEND PROPERTY LABELS extended)
+
 # Issue 17, point 6: seeded fuzzing of the shipped scenes (fuzz_scenes.py; docs/verification.md,
 # "Fuzzing"): seed 1, 20 cases, 8 s per run before SIGTERM; the outcome of each case is checked,
 # not its time (the budget only stops new cases from starting).

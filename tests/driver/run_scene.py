@@ -23,6 +23,12 @@
                                            max_overlap, or rebound_velocity (the last row's)
   run_scene.py EXE SCENE OUTDIR --on-ranks N MPIEXEC
                                            the same checks with the scene run on N ranks
+  run_scene.py EXE SCENE OUTDIR --refined NAME=VALUE BOUND
+                                           the same checks with the scene run with --set NAME=VALUE
+                                           (a finer step: the scene's physics expectations hold
+                                           there too, but for first_failure, whose time is a
+                                           reference computed at the scene's own step), and
+                                           max_relative_energy_error < BOUND
   run_scene.py EXE SCENE OUTDIR --bad      the scene is refused: exit 2, a message containing
                                            every '<!-- expect: TEXT -->' of the scene, no outputs
   run_scene.py EXE SCENE OUTDIR --stops     the run starts and stops: exit 3, a message containing
@@ -81,10 +87,10 @@ def point_tables(outdir):
     return found
 
 
-def run_expecting(exe, scene, outdir, expected_code, launcher=()):
-    """Runs the scene (under launcher, e.g. mpiexec -np 3), prints what it said, fails unless it
-    exits with expected_code."""
-    code, out = run([*launcher, exe, scene, "--output", outdir])
+def run_expecting(exe, scene, outdir, expected_code, launcher=(), extra=()):
+    """Runs the scene (under launcher, e.g. mpiexec -np 3; with the driver's extra arguments, e.g.
+    --set NAME=VALUE), prints what it said, fails unless it exits with expected_code."""
+    code, out = run([*launcher, exe, scene, "--output", outdir, *extra])
     print(out)
     if code != expected_code:
         fail(f"exit code {code}, expected {expected_code}")
@@ -396,13 +402,20 @@ def main():
                     fail("realized_chain.csv differs between 1 and 2 ranks")
             print("  realized_chain.csv: byte-identical on 1 and 2 ranks")
     else:
-        launcher = ()
+        launcher, extra, balance = (), (), None
         if mode == "--on-ranks":
             launcher = (sys.argv[6], "-np", sys.argv[5], "--oversubscribe")
+        elif mode == "--refined":
+            extra, balance = ("--set", sys.argv[5]), float(sys.argv[6])
         elif mode:
             fail(f"unknown mode {mode!r}")
-        run_expecting(exe, scene, outdir, 0, launcher)
+        run_expecting(exe, scene, outdir, 0, launcher, extra)
         summary = check_outputs(outdir)
+        if balance is not None:
+            value = summary["max_relative_energy_error"]
+            print(f"  check max_relative_energy_error = {value} < {balance} (refined: {sys.argv[5]})")
+            if not value < balance:
+                fail(f"max_relative_energy_error = {value} is not below {balance} with {sys.argv[5]}")
         # A scene of the repository carries no value its run ignores (issue 17, point 6).
         if summary.get("unused_parameters") != []:
             fail(f"summary.json unused_parameters = {summary.get('unused_parameters')!r}, expected []")
@@ -430,7 +443,8 @@ def main():
             number = r"([0-9.eE+-]+)"
             for cell, time, rel in re.findall(r"<!--\s*check:\s*first_failure\s+bond\s*=\s*(\d+)\s+at\s+time\s*=\s*" +
                                               number + r"\s+within\s+" + number + r"\s*-->", text):
-                check_first_failure(outdir, int(cell), float(time), float(rel))
+                if balance is None:  # refined: the time is a reference at the scene's own step
+                    check_first_failure(outdir, int(cell), float(time), float(rel))
             for quantity, expected, rel in re.findall(r"<!--\s*check:\s*striker\s+(\w+)\s*=\s*" + number +
                                                       r"\s+within\s+" + number + r"\s*-->", text):
                 check_striker(outdir, quantity, float(expected), float(rel))
