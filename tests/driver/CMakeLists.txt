@@ -418,9 +418,10 @@ set_property(TEST striker_trade_quick APPEND PROPERTY LABELS agreement)
 gb_check_script(driver_hostile_inputs 200 ${CMAKE_CURRENT_SOURCE_DIR}/check_hostile_inputs.py)
 # Label long: the slowest checks whose code paths shorter tests run too (a wave study, the
 # speed-accuracy study, the largest extreme scenes, the restarts of the 58,780-step breaking
-# chain). The Release suite runs them; the sanitizer pass (tools/dev sanitize, 2-4x slower per
+# chain, the heterogeneous implicit indenter, whose Newmark-NOX path the 30-grain one runs).
+# The Release suite runs them; the sanitizer pass (tools/dev sanitize, 2-4x slower per
 # test) leaves them out to keep CI under 45 minutes (docs/verification.md, "Sanitizers").
-set_property(TEST waves_quick study_quick extreme_scene_coupled_critical_step_consistent_mass_099
+set_property(TEST waves_quick study_quick scene_dem_indenter_heterogeneous_implicit extreme_scene_coupled_critical_step_consistent_mass_099
              extreme_scene_coupled_critical_step_099 extreme_scene_dem_explicit_chain_1e5
              driver_restart_sigkill_dem_chain_breaks_at_weakest_bond_np1
              driver_restart_sigterm_dem_chain_breaks_at_weakest_bond_np2

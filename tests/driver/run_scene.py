@@ -298,32 +298,46 @@ def scene_parameters(scene, path):
 
 
 def check_static_indentation(scene, outdir, rel):
-    """A slow indenter on a homogeneous glued Hertz chain clamped at particle 0, against the static
-    solution computed here from the scene's inputs alone: the contact and the N - 1 bonds are
-    springs in series carrying the same force F, so the indenter has travelled
-      s(F) = g0 + (F / (4/3 C_c))^(2/3) + (N - 1) [((F_H(delta0) + F) / (4/3 C_b))^(2/3) - delta0],
-    F_H(d) = 4/3 C d^(3/2), C = E* sqrt(R*) of the contact (grain and indenter) and of a bond (two
-    grains), delta0 the glued overlap. Each row of striker.csv gives s (its displacement) and F;
-    the largest |F - F_static(s)| over the largest F must be within \p rel (what inertia and the
-    time step leave of a quasi-static push)."""
+    """A slow indenter on a glued Hertz chain clamped at particle 0, against the static solution
+    computed here from the scene's inputs alone: the contact and the N - 1 bonds are springs in
+    series carrying the same force F, so the indenter has travelled
+      s(F) = g0 + (F / (4/3 C_c))^(2/3) + sum_i [((F_H,i(delta0) + F) / (4/3 C_i))^(2/3) - delta0],
+    F_H,i(d) = 4/3 C_i d^(3/2), C = E* sqrt(R*) of the contact (last grain and indenter) and of
+    bond i (grains i, i + 1), delta0 the glued overlap. A homogeneous chain takes its grain from
+    the scene; a heterogeneous one (distributions) each grain's radius, modulus and Poisson's
+    ratio from realized_chain.csv. Each row of striker.csv gives s (its displacement) and F; the
+    largest |F - F_static(s)| over the largest F must be within \p rel (what inertia and the time
+    step leave of a quasi-static push)."""
     de = scene_parameters(scene, ["Discrete Elements"])
     bond = scene_parameters(scene, ["Discrete Elements", "Bond"])
     body = scene_parameters(scene, ["Discrete Elements", "Striker"])
     if bond.get("Law") != "Hertz-Mindlin" or "Radii" in de:
-        fail("static_indentation: needs a homogeneous Hertz-Mindlin chain")
-    n, R, E, nu = int(de["Number of Particles"]), float(de["Radius"]), float(de["Young's Modulus"]), float(de["Poisson's Ratio"])
+        fail("static_indentation: needs a Hertz-Mindlin chain, homogeneous or from distributions")
+    n = int(de["Number of Particles"])
+    if "Radius" in de:
+        grains = [(float(de["Radius"]), float(de["Young's Modulus"]), float(de["Poisson's Ratio"]))] * n
+    else:
+        header, rows = table(os.path.join(outdir, "realized_chain.csv"))
+        columns = [header.index(c) for c in ("radius", "youngs_modulus", "poissons_ratio")]
+        grains = [tuple(float(r[c]) for c in columns) for r in rows]
+        if len(grains) != n:
+            fail(f"static_indentation: realized_chain.csv has {len(grains)} grains, the scene {n}")
     Rs, Es, nus = float(body["Radius"]), float(body["Young's Modulus"]), float(body["Poisson's Ratio"])
     g0, delta0 = float(body["Initial Gap"]), float(bond["Initial Overlap"])
 
     def modulus(e1, n1, e2, n2):
         return 1.0 / ((1 - n1 * n1) / e1 + (1 - n2 * n2) / e2)
 
-    cb = modulus(E, nu, E, nu) * math.sqrt(0.5 * R)
-    cc = modulus(E, nu, Es, nus) * math.sqrt(R * Rs / (R + Rs))
-    preload = 4.0 / 3.0 * cb * delta0 ** 1.5
+    def stiffness(a, b):  # C = E* sqrt(R*) of two spheres (radius, E, nu)
+        return modulus(a[1], a[2], b[1], b[2]) * math.sqrt(a[0] * b[0] / (a[0] + b[0]))
+
+    cbs = [stiffness(grains[i], grains[i + 1]) for i in range(n - 1)]
+    cc = stiffness(grains[-1], (Rs, Es, nus))
+    preloads = [4.0 / 3.0 * cb * delta0 ** 1.5 for cb in cbs]
 
     def travel(F):
-        return g0 + (F / (4.0 / 3.0 * cc)) ** (2.0 / 3.0) + (n - 1) * (((preload + F) / (4.0 / 3.0 * cb)) ** (2.0 / 3.0) - delta0)
+        return g0 + (F / (4.0 / 3.0 * cc)) ** (2.0 / 3.0) + sum(
+            ((p + F) / (4.0 / 3.0 * cb)) ** (2.0 / 3.0) - delta0 for p, cb in zip(preloads, cbs))
 
     def static_force(s):
         if s <= g0:
