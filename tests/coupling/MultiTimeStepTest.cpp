@@ -60,10 +60,13 @@ struct Sample {
 
 double kFineStep = 6.0e-7;  // the scene's dt (Time Step / Time Step Ratio); the order test changes it
 
-/// Runs the scene's Multi-Time-Step with ratio \p m, dt = kFineStep, to \p finalTime.
+/// Runs the scene's Multi-Time-Step with ratio \p m, dt = kFineStep, to \p finalTime (the scene
+/// changed by \p edit, if given).
 std::vector<Sample> run(int m, double finalTime, const std::string& scene = "coupled_axial_pulse_multirate.xml",
-                        bool keepX = false, const std::string& scheme = "Gravouil-Combescure") {
+                        bool keepX = false, const std::string& scheme = "Gravouil-Combescure",
+                        const std::function<void(Teuchos::ParameterList&)>& edit = {}) {
   auto sc = readScene(scene);
+  if (edit) edit(*sc);
   auto model = buildModel(*sc);
   const auto& entry = solvers::stepperRegistry().at("Multi-Time-Step", "Solver Type");
   Teuchos::ParameterList p(*entry.validParameters());
@@ -116,7 +119,8 @@ std::vector<Sample> run(int m, double finalTime, const std::string& scene = "cou
     smp.mechanical = T + U;
     smp.modified = T + U - kFineStep * kFineStep / 8.0 * all[0] - Dt * Dt / 8.0 * all[1];
     smp.external = work;
-    smp.dissipation = model->integratorDissipation();
+    // The interface's dissipation and what broken bonds released (zero without breakable bonds).
+    smp.dissipation = model->integratorDissipation() + pf.energies.totalDissipated() + nf.energies.totalDissipated();
     if (keepX) smp.x = test::gatherAll(*s.x);
     samples.push_back(smp);
   });
@@ -337,6 +341,42 @@ TEST(MultiTimeStep, ConvergesAtItsOrder) {
     Teuchos::ParameterList p(*entry.validParameters());
     p.set("Interface Scheme", scheme);
     EXPECT_NEAR(std::log2(e1 / e2), entry.create(p)->order(), 0.15) << scheme;
+  }
+}
+
+// A bond that breaks at a particle step: the step's closing half kick takes the force's left
+// limit (the bond still glued) and the next its right limit (ForceJump, as central differences
+// do; docs/theory/dem-bonds.md 6.4), so the modified-energy balance E~ + D - W_ext, D the
+// interface dissipation and the released break energy, keeps the scheme's O(dt^2) (without the
+// left limit each break costs 1/2 (F_bond - F_contact) . dq = O(dt): measured orders about 1).
+// The scene's pulse turned into a tension of 1e-3 N against bonds of 1e6 Pa (F* = 3.9e-4 N):
+// bond 4 breaks, at every step, in both schemes at m = 2.
+TEST(MultiTimeStep, EnergyBalanceAcrossABreakIsSecondOrderInTheStep) {
+  if (Tpetra::getDefaultComm()->getSize() > 1) GTEST_SKIP() << "one rank";
+  const auto breakable = [](Teuchos::ParameterList& scene) {
+    Teuchos::ParameterList& bond = scene.sublist("Discrete Elements").sublist("Bond");
+    bond.set("Breakable", true);
+    bond.set("Tensile Strength", 1.0e6);
+    bond.set("Shear Strength", 1.0e9);
+    scene.sublist("Micropolar Continuum").sublist("Boundary Conditions").sublist("Push right end")
+        .sublist("Function").set("Value", 1.0e-3);
+  };
+  const double saved = kFineStep;
+  for (const std::string scheme : {"Gravouil-Combescure", "Energy Conserving"}) {
+    std::vector<double> errors;
+    for (double dt : {6.0e-7, 3.0e-7, 1.5e-7}) {
+      kFineStep = dt;
+      const auto s = run(2, 2.4e-4, "coupled_axial_pulse_multirate.xml", false, scheme, breakable);
+      EXPECT_GT(s.back().dissipation, 0.0) << scheme << ": no bond broke at dt = " << dt;
+      errors.push_back(balanceError(s));
+    }
+    kFineStep = saved;
+    const double order0 = std::log2(errors[0] / errors[1]), order1 = std::log2(errors[1] / errors[2]);
+    if (rankZero())
+      std::cout << "[verification] Multi-Time-Step " << scheme << ", m = 2, a bond breaks: modified-energy balance "
+                << errors[0] << ", " << errors[1] << ", " << errors[2] << ", observed orders " << order0 << ", "
+                << order1 << "\n";
+    EXPECT_GT(order1, 1.8) << scheme;
   }
 }
 

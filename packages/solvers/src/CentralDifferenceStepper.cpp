@@ -12,11 +12,11 @@
 #include <Thyra_VectorStdOps.hpp>
 #include <Tpetra_Vector.hpp>
 
-#include "grainbridge/core/BranchingResidual.hpp"
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/FirstNonFinite.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/solvers/CriticalTimeStep.hpp"
+#include "grainbridge/solvers/ForceJump.hpp"
 #include "grainbridge/solvers/MassMatrixInverse.hpp"
 #include "grainbridge/solvers/StepperRegistry.hpp"
 #include "grainbridge/solvers/TimeStepControl.hpp"
@@ -117,7 +117,7 @@ class CentralDifferenceStepper : public Stepper {
              nonnull(tpetraBehind(state.a)) && nonnull(tpetraBehind(r_)) &&
              nonnull(Teuchos::rcp_dynamic_cast<const TpetraThyraVector>(massInverse_->inverseDiagonal()));
     if (fused_) in_.set_x_dot_dot(Teuchos::null);
-    branching_ = dynamic_cast<const BranchingResidual*>(model_.get());
+    jump_ = std::make_unique<ForceJump>(*model_);
     // a_0 = -M^-1 f(x_0)
     model_->evalModel(in_, out_);
     accelerationFromResidual(*state.a);
@@ -159,26 +159,16 @@ class CentralDifferenceStepper : public Stepper {
     model_->evalModel(in_, out_);
     accelerationFromResidual(*state.a);
     Thyra::Vp_StV(state.v.ptr(), 0.5 * dt, *state.a);
-    if (branched()) {
+    if (jump_->branched()) {
       // v_{n+1} += dt/2 (a^- - a^+), a^- - a^+ = -M^-1 (f^- - f^+)
-      massInverse_->apply(*jump_, *jumpRate_);
+      if (is_null(jumpRate_)) jumpRate_ = Thyra::createMember(model_->get_x_space());
+      massInverse_->apply(jump_->jump(), *jumpRate_);
       Thyra::Vp_StV(state.v.ptr(), -0.5 * dt, *jumpRate_);
     }
     return {};
   }
 
  private:
-  /// Did the last evaluation change a cell's branch? If so, jump_ = f^- - f^+ there.
-  bool branched() {
-    if (!branching_ || !branching_->lastEvaluationBranched()) return false;
-    if (is_null(jump_)) {
-      jump_ = Thyra::createMember(model_->get_f_space());
-      jumpRate_ = Thyra::createMember(model_->get_x_space());
-    }
-    branching_->residualJump(*jump_);
-    return true;
-  }
-
   /// a = -M^-1 r
   void accelerationFromResidual(Thyra::VectorBase<double>& a) const {
     massInverse_->apply(*r_, a);
@@ -229,10 +219,10 @@ class CentralDifferenceStepper : public Stepper {
       result.rates.velocity = bad ? FirstNonFinite::firstIn(vp, n) : FirstNonFinite::kNone;
       result.rates.acceleration = bad ? FirstNonFinite::firstIn(ap, n) : FirstNonFinite::kNone;
     }
-    if (branched()) {
+    if (jump_->branched()) {
       // The same arithmetic as the Thyra path: v_{n+1} += dt/2 (-(M^-1 (f^- - f^+))).
       const auto minv = Extract::getConstTpetraVector(massInverse_->inverseDiagonal())->getLocalViewHost(Tpetra::Access::ReadOnly);
-      auto J = Extract::getConstTpetraVector(jump_.getConst())->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto J = jump_->tpetraJump()->getLocalViewHost(Tpetra::Access::ReadOnly);
       auto v = tpetraBehind(state.v)->getLocalViewHost(Tpetra::Access::ReadWrite);
       for (std::size_t i = 0; i < v.extent(0); ++i) v(i, 0) += -h * (minv(i, 0) * J(i, 0));
     }
@@ -247,8 +237,8 @@ class CentralDifferenceStepper : public Stepper {
   Thyra::ModelEvaluatorBase::InArgs<double> in_;
   Thyra::ModelEvaluatorBase::OutArgs<double> out_;
   Teuchos::RCP<Thyra::VectorBase<double>> r_, zero_;
-  const BranchingResidual* branching_ = nullptr;  ///< the model's, if it has one
-  Teuchos::RCP<Thyra::VectorBase<double>> jump_, jumpRate_;  ///< f^- - f^+ and M^-1 of it
+  std::unique_ptr<ForceJump> jump_;                 ///< f^- - f^+ where a bond broke
+  Teuchos::RCP<Thyra::VectorBase<double>> jumpRate_;  ///< M^-1 (f^- - f^+)
   std::unique_ptr<MassMatrixInverse> massInverse_;
   CriticalStepEstimate crit_;
   bool estimated_ = false;

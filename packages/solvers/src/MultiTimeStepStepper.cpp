@@ -21,6 +21,7 @@
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/solvers/AbsoluteRowProduct.hpp"
 #include "grainbridge/solvers/CriticalTimeStep.hpp"
+#include "grainbridge/solvers/ForceJump.hpp"
 #include "grainbridge/solvers/MultiplierCondensation.hpp"
 #include "grainbridge/solvers/PiroStyleSolver.hpp"
 #include "grainbridge/solvers/StepperRegistry.hpp"
@@ -123,6 +124,7 @@ class MultiTimeStepStepper : public Stepper {
     fineModel_ = blocks[0].model;
     coarseModel_ = blocks[1].model;
     history_ = dynamic_cast<HistoryDependentModel*>(model_.get());
+    jump_ = std::make_unique<ForceJump>(*model_);
     account_ = dynamic_cast<IntegratorEnergyAccount*>(model_.get());
 
     x_ = Extract::getTpetraVector(state.x);
@@ -294,6 +296,7 @@ class MultiTimeStepStepper : public Stepper {
       condensation_->gap(*increment_, *gapF_);
       freeAcceleration(*fineModel_, fine_, *minvF_, tj, *a_);  // b^free_j
       axpyBlock(fine_, 0.5 * dt, *a_, *v_);                    // w^-_j
+      closeOnLeftLimit(dt);
     }
     // lambda_m and Lambda_{n+1} together: the next half-step velocities continuous,
     //   dt H_F lambda_m + Dt H_C Lambda = G_F (w^-_m + dt/2 b^free_m) + G_C (v_{n+1/2} + Dt a^free),
@@ -358,6 +361,7 @@ class MultiTimeStepStepper : public Stepper {
       condensation_->gap(*increment_, *gapF_);  // G_F (q_j - q_{j-1})
       freeAcceleration(*fineModel_, fine_, *minvF_, tj, *a_);
       axpyBlock(fine_, 0.5 * dt, *a_, *v_);  // w^free
+      closeOnLeftLimit(dt);
       // y = [w^free; (1 - j/m) v_C,n + (j/m) v_C^free; 0]
       y_->putScalar(0.0);
       copyBlock(fine_, *v_, *y_);
@@ -481,6 +485,18 @@ class MultiTimeStepStepper : public Stepper {
     return w2 > 0.0 ? 2.0 / std::sqrt(w2) : std::numeric_limits<double>::infinity();
   }
 
+  /// A bond that broke at this particle step's state (ForceJump): its closing half kick takes the
+  /// force's left limit, w -= dt/2 M_F^-1 (f^- - f^+) on the fine rows, while b keeps the right
+  /// limit for the next step's opening kick, as CentralDifferenceStepper does (the particles are
+  /// the only block whose cells can fail; the jump's other rows are zero).
+  void closeOnLeftLimit(double dt) {
+    if (!jump_->branched()) return;
+    const auto J = jump_->tpetraJump()->getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto v = v_->getLocalViewHost(Tpetra::Access::ReadWrite);
+    const auto mf = minvF_->getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (LO i : fine_) v(i, 0) -= 0.5 * dt * (mf(i, 0) * J(i, 0));
+  }
+
   /// a (block rows) = -M^-1 f of \p blockModel at the current x, t (multipliers zero in x).
   void freeAcceleration(const Thyra::ModelEvaluator<double>& blockModel, const std::vector<LO>& block,
                         const Vector& minv, double t, Vector& a) {
@@ -561,6 +577,7 @@ class MultiTimeStepStepper : public Stepper {
   RCP<const Thyra::VectorSpaceBase<double>> space_;
   std::vector<LO> fine_, coarse_, multipliers_;
   HistoryDependentModel* history_ = nullptr;
+  std::unique_ptr<ForceJump> jump_;  ///< f^- - f^+ where a bond broke at a particle step
   IntegratorEnergyAccount* account_ = nullptr;
   RCP<Vector> x_, v_, a_;
   RCP<Vector> f_, zero_, y_, g_, lambda_, lambdaLast_, lambdaStart_, sum_, lastFine_, prevFine_, freeStart_, gapF_, gapC_, force_, vStart_, vFree_, aFree_, minvF_, minvC_, increment_;
