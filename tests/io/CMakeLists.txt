@@ -28,3 +28,6 @@ gb_set_test_environment()
 # at them is the every-step one.
 gb_add_unit_test(NAME io_output_cost_test SOURCES OutputCostTest.cpp
                  DEPENDS grainbridge::io grainbridge::dem grainbridge::solvers MPI_RANKS 1 2)
+# A stop's checkpoint keeps the balance without the stop's extra sample (main 341d877).
+gb_add_unit_test(NAME io_stop_checkpoint_test SOURCES StopCheckpointTest.cpp
+                 DEPENDS grainbridge::io grainbridge::dem MPI_RANKS 1 2)
