@@ -33,9 +33,9 @@ class HertzMindlinBond final : public BondLaw {
   static double effectiveRadius(double Ra, double Rb) { return Ra * Rb / (Ra + Rb); }
 
   bool evaluate(double dn, double dt, double dw, Response& r) const override;
-  /// The gradient of evaluate(), computed by it (the same numbers), called directly.
+  /// The gradient of evaluate() (the same numbers) without its energy and Hessian.
   bool evaluateGradient(double dn, double dt, double dw, double gradient[3]) const override;
-  /// The bond loop compiled for HertzMindlinBond (evaluate() inlined).
+  /// The bond loop compiled for HertzMindlinBond (evaluateGradient() inlined).
   void sweep(BondSweep& sweep) const override;
   void referenceStiffness(double k[3]) const override;
   std::string name() const override { return "Hertz-Mindlin"; }
@@ -50,7 +50,17 @@ class HertzMindlinBond final : public BondLaw {
   double normalForce(double delta) const;
 
  private:
+  /// What the gradient needs at overlap delta = delta0 - dn: s = sqrt(delta), dn / (s + s0),
+  /// dU_n/d(dn), k_t, k_b and their derivatives in delta (the tangential and bending terms').
+  struct GradientTerms {
+    double delta, s, ratio, dUn, kt, kt1, kb, kb1;
+  };
+  /// false if the bond has separated (delta <= 0).
+  bool gradientTerms(double dn, GradientTerms& t) const;
+  static void gradientOf(const GradientTerms& t, double dt, double dw, double gradient[3]);
+
   double Estar_, Gstar_, Rstar_, delta0_, sqrtR_;
+  double s0_, C_, R32_;  ///< sqrt(delta0), E* sqrt(R*), R*^(3/2)
 };
 
 }  // namespace grainbridge::dem
