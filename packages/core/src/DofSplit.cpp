@@ -28,7 +28,13 @@ DofSplit::DofSplit(const RCP<const Map>& allMap, const RCP<const Map>& overlapMa
     splitLid_[i] = prescribed[i] ? iPresc++ : iFree++;
     (prescribed[i] ? prescribedToAll_ : freeToAll_).push_back(static_cast<LO>(i));
   }
-
+  for (size_t j = 0; j < freeToAll_.size(); ++j) {
+    const LO f = static_cast<LO>(j), a = freeToAll_[j];
+    if (!freeRuns_.empty() && freeRuns_.back().all + freeRuns_.back().length == a)
+      ++freeRuns_.back().length;
+    else
+      freeRuns_.push_back({f, a, 1});
+  }
 
   // Free global id of every overlap dof: owners fill an owned vector, the importer spreads it.
   // Global ids are below 2^53, so a double holds them exactly.
@@ -64,11 +70,15 @@ LO DofSplit::gatherFreeFindingNonFinite(const Vector& all, Vector& free) const {
   auto f = free.getLocalViewHost(Tpetra::Access::OverwriteAll);
   const double* ap = a.data();
   double* fp = f.data();
-  const LO* index = freeToAll_.data();
-  const std::size_t n = freeToAll_.size();
-  const std::uint64_t bad = FirstNonFinite::copyFlagging(
-      n, [&](std::size_t j) { return ap[index[j]]; }, [&](std::size_t j, double v) { fp[j] = v; });
-  return bad ? FirstNonFinite::firstIn(fp, n) : FirstNonFinite::kNone;
+  std::uint64_t bad = 0;
+  for (const Run& r : freeRuns_) {  // contiguous copies
+    const double* from = ap + r.all;
+    double* to = fp + r.free;
+    bad |= FirstNonFinite::copyFlagging(
+        static_cast<std::size_t>(r.length), [from](std::size_t j) { return from[j]; },
+        [to](std::size_t j, double v) { to[j] = v; });
+  }
+  return bad ? FirstNonFinite::firstIn(fp, freeToAll_.size()) : FirstNonFinite::kNone;
 }
 
 void DofSplit::gatherPrescribed(const Vector& all, Vector& prescribed) const {

@@ -43,6 +43,14 @@ class DofSplit {
 
   /// Owned all-dof local id of each free dof (in free local order), and of each prescribed dof.
   const std::vector<LO>& freeToAll() const { return freeToAll_; }
+  /// A run of free dofs with consecutive all-dof ids: free local ids [free, free + length) are
+  /// all-dof local ids [all, all + length).
+  struct Run {
+    LO free, all, length;
+  };
+  /// freeToAll() as runs, in free order. A chain held at a few dofs has a few runs, so the
+  /// explicit step's gathers and scatters are contiguous copies (issue 16).
+  const std::vector<Run>& freeRuns() const { return freeRuns_; }
   const std::vector<LO>& prescribedToAll() const { return prescribedToAll_; }
 
   /// all = [free; prescribed] in all-dof numbering (local, no communication).
@@ -59,6 +67,7 @@ class DofSplit {
   RCP<const Map> allMap_, freeMap_, prescribedMap_;
   std::vector<bool> prescribed_;
   std::vector<LO> splitLid_, freeToAll_, prescribedToAll_;
+  std::vector<Run> freeRuns_;
   std::vector<GO> overlapFreeGid_;
 };
 
