@@ -17,8 +17,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,6 +26,7 @@
 
 #include "../dem/ChainFixtures.hpp"
 #include "ModelTesting.hpp"
+#include "TemporaryDirectoryTest.hpp"
 #include "grainbridge/core/Checkpoint.hpp"
 #include "grainbridge/dem/ParticleChainModel.hpp"
 #include "grainbridge/io/ChainOutputObserver.hpp"
@@ -68,13 +67,6 @@ States makeStates(const Thyra::ModelEvaluator<double>& model) {
 }
 
 double timeOf(int k) { return 1e-7 * k; }
-
-std::string contents(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// A fresh directory, the same name on every rank (rank 0's process id).
 fs::path freshDirectory(const Teuchos::Comm<int>& comm, const std::string& what) {
@@ -123,8 +115,8 @@ TEST(StopCheckpoint, TheStopsExtraSampleDoesNotEnterTheSavedBalance) {
   EXPECT_EQ(continued.maxRelativeEnergyError(), uninterrupted.maxRelativeEnergyError());
   comm->barrier();
   if (comm->getRank() == 0) {
-    EXPECT_EQ(contents(stopped / "energy.csv"), contents(whole / "energy.csv"));
-    EXPECT_EQ(contents(stopped / "particles.csv"), contents(whole / "particles.csv"));
+    EXPECT_EQ(test::readFile(stopped / "energy.csv"), test::readFile(whole / "energy.csv"));
+    EXPECT_EQ(test::readFile(stopped / "particles.csv"), test::readFile(whole / "particles.csv"));
     if (!HasFailure()) {
       fs::remove_all(whole);
       fs::remove_all(stopped);

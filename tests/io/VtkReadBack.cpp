@@ -34,6 +34,14 @@ struct TableRow {
   std::string role;
 };
 
+/// The comma-separated cells of one table row.
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+  return cells;
+}
+
 /// The rows of `<name>.csv`, grouped by step in file order.
 std::vector<std::pair<long long, std::vector<TableRow>>> readTable(const std::string& path) {
   std::ifstream in(path);
@@ -42,9 +50,7 @@ std::vector<std::pair<long long, std::vector<TableRow>>> readTable(const std::st
   std::getline(in, line);  // header
   std::vector<std::pair<long long, std::vector<TableRow>>> steps;
   while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    const std::vector<std::string> cells = splitCsv(line);
     if (cells.size() != 11) throw std::runtime_error(path + ": row with " + std::to_string(cells.size()) + " columns");
     TableRow r;
     r.step = std::stoll(cells[0]);
@@ -89,9 +95,7 @@ std::vector<FailureRow> readFailures(const std::string& path) {
   std::getline(in, line);  // header
   std::vector<FailureRow> rows;
   while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    const std::vector<std::string> cells = splitCsv(line);
     if (cells.size() < 6) throw std::runtime_error(path + ": row with " + std::to_string(cells.size()) + " columns");
     rows.push_back({std::stoll(cells[0]), std::stoll(cells[2]), cells[5]});
   }

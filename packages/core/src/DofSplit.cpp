@@ -70,15 +70,20 @@ LO DofSplit::gatherFreeFindingNonFinite(const Vector& all, Vector& free) const {
   auto f = free.getLocalViewHost(Tpetra::Access::OverwriteAll);
   const double* ap = a.data();
   double* fp = f.data();
-  std::uint64_t bad = 0;
-  for (const Run& r : freeRuns_) {  // contiguous copies
-    const double* from = ap + r.all;
-    double* to = fp + r.free;
-    bad |= FirstNonFinite::copyFlagging(
-        static_cast<std::size_t>(r.length), [from](std::size_t j) { return from[j]; },
-        [to](std::size_t j, double v) { to[j] = v; });
-  }
+  const std::uint64_t bad = copyFreeFlagging(ap, fp, false);
   return bad ? FirstNonFinite::firstIn(fp, freeToAll_.size()) : FirstNonFinite::kNone;
+}
+
+std::uint64_t DofSplit::copyFreeFlagging(const double* from, double* to, bool toAll) const {
+  std::uint64_t flags = 0;
+  for (const Run& r : freeRuns_) {  // contiguous copies
+    const double* src = from + (toAll ? r.free : r.all);
+    double* dst = to + (toAll ? r.all : r.free);
+    flags |= FirstNonFinite::copyFlagging(
+        static_cast<std::size_t>(r.length), [src](std::size_t j) { return src[j]; },
+        [dst](std::size_t j, double v) { dst[j] = v; });
+  }
+  return flags;
 }
 
 void DofSplit::gatherPrescribed(const Vector& all, Vector& prescribed) const {

@@ -346,15 +346,7 @@ LO MechanicsModelEvaluator::assembleAllDofs(const Vector* free, double t, double
     auto f = free->getLocalViewHost(Tpetra::Access::ReadOnly);
     const double* fp = f.data();
     double* ap = a.data();
-    std::uint64_t flags = 0;
-    for (const DofSplit::Run& r : split_->freeRuns()) {  // contiguous copies
-      const double* from = fp + r.free;
-      double* to = ap + r.all;
-      flags |= FirstNonFinite::copyFlagging(
-          static_cast<std::size_t>(r.length), [from](std::size_t j) { return from[j]; },
-          [to](std::size_t j, double v) { to[j] = v; });
-    }
-    if (flags) bad = FirstNonFinite::firstIn(fp, freeToAll.size());
+    if (split_->copyFreeFlagging(fp, ap, true)) bad = FirstNonFinite::firstIn(fp, freeToAll.size());
   } else {
     for (size_t j = 0; j < freeToAll.size(); ++j) a(freeToAll[j], 0) = 0.0;
   }

@@ -3,6 +3,7 @@
 /// \brief The split of a module's dofs into free and prescribed ones (the seed's Q / Q-hat for
 /// particles and D / D-hat for FE nodes).
 
+#include <cstdint>
 #include <vector>
 
 #include "grainbridge/core/Types.hpp"
@@ -43,14 +44,12 @@ class DofSplit {
 
   /// Owned all-dof local id of each free dof (in free local order), and of each prescribed dof.
   const std::vector<LO>& freeToAll() const { return freeToAll_; }
-  /// A run of free dofs with consecutive all-dof ids: free local ids [free, free + length) are
-  /// all-dof local ids [all, all + length).
-  struct Run {
-    LO free, all, length;
-  };
-  /// freeToAll() as runs, in free order. A chain held at a few dofs has a few runs, so the
-  /// explicit step's gathers and scatters are contiguous copies (issue 16).
-  const std::vector<Run>& freeRuns() const { return freeRuns_; }
+  /// Copies the free entries of the free-ordered local array \p from into the all-ordered \p to
+  /// (\p toAll), or of the all-ordered \p from into the free-ordered \p to, and returns
+  /// FirstNonFinite's flags of the values copied. The free dofs are copied run by run of
+  /// consecutive all-dof ids: a chain held at a few dofs has a few runs, so the explicit step's
+  /// gathers and scatters are contiguous copies (issue 16).
+  std::uint64_t copyFreeFlagging(const double* from, double* to, bool toAll) const;
   const std::vector<LO>& prescribedToAll() const { return prescribedToAll_; }
 
   /// all = [free; prescribed] in all-dof numbering (local, no communication).
@@ -67,6 +66,11 @@ class DofSplit {
   RCP<const Map> allMap_, freeMap_, prescribedMap_;
   std::vector<bool> prescribed_;
   std::vector<LO> splitLid_, freeToAll_, prescribedToAll_;
+  /// A run of free dofs with consecutive all-dof ids: free local ids [free, free + length) are
+  /// all-dof local ids [all, all + length); freeToAll_ as runs, in free order.
+  struct Run {
+    LO free, all, length;
+  };
   std::vector<Run> freeRuns_;
   std::vector<GO> overlapFreeGid_;
 };
