@@ -16,7 +16,9 @@ its command line and output):
               summary.json valid JSON with status "completed" / "stopped";
   exit 2      fine if no output directory (or an empty one) is left;
   timeout     the fuzzer sends SIGTERM: a clean stop (exit 143, or the default action for Piro's
-              solvers) is "slow", not a failure; no exit 10 s later is a hang (failure);
+              solvers) is "slow", not a failure; so is exit 0 / 3 with whole outputs (the signal
+              came after the last step, while the run wrote its report); no exit 10 s later is a
+              hang (failure);
   anything else (exit 1, 130, 143 unasked, 134, a signal, "terminate called") is a failure.
 The same seed and count give the same cases (the budget only cuts the list short). Prints one
 line per case and the counts by outcome. docs/verification.md, "Fuzzing", tells how to run a
@@ -152,6 +154,14 @@ def run_case(exe, path, outdir, timeout):
         text = out.decode("utf-8", "replace")
         if p.returncode in (143, -signal.SIGTERM):
             return "slow", f"stopped by SIGTERM after {timeout} s (exit {p.returncode})", text
+        if p.returncode in (0, 3):
+            # The signal came after the last step, while the run wrote its report: nothing was left
+            # to stop, so the run ends as it would have (a race with the timeout, not a failure),
+            # provided its outputs are whole.
+            problem = check_outputs(outdir, p.returncode)
+            if problem:
+                return "fail", f"exit {p.returncode} after SIGTERM at the timeout: {problem}", text
+            return "slow", f"finished as SIGTERM came after {timeout} s (exit {p.returncode})", text
         return "fail", f"exit {p.returncode} after SIGTERM at the timeout", text
     text = out.decode("utf-8", "replace")
     code = p.returncode
