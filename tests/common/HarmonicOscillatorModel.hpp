@@ -110,6 +110,7 @@ class HarmonicOscillatorModel : public Thyra::StateFuncModelEvaluatorBase<double
     return out;
   }
 
+ protected:  // a test model may fail where it likes, then evaluate as this one
   void evalModelImpl(const MEB::InArgs<double>& in, const MEB::OutArgs<double>& out) const override {
     const double t = in.get_t();
     const double p = nonnull(in.get_p(0)) ? Thyra::get_ele(*in.get_p(0), 0) : 1.0;
@@ -136,6 +137,7 @@ class HarmonicOscillatorModel : public Thyra::StateFuncModelEvaluatorBase<double
     }
   }
 
+ private:
   std::vector<Oscillator> osc_;
   RCP<const Map> map_;
   RCP<CrsGraph> graph_;

@@ -1,9 +1,11 @@
 // Temporal order of accuracy of every registered stepper on independent oscillators (one free,
 // one forced from rest: the forced one catches a load evaluated at the wrong time in the step),
-// against their closed-form solutions; and the Integrator's retries.
+// against their closed-form solutions; and the Integrator's retries and its hand-over of the last
+// good state.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -252,4 +254,90 @@ TEST(Integrator, RetriesAFailedStepAsHalvesAndRestoresTheHistory) {
       EXPECT_EQ(model->commits, 0);
     }
   }
+}
+
+namespace {
+
+/// The oscillators, whose evaluation at \p failAt throws (a bond that separates, say).
+class FailsAtTime : public test::HarmonicOscillatorModel {
+ public:
+  FailsAtTime(const std::vector<test::Oscillator>& o, double failAt)
+      : test::HarmonicOscillatorModel(o, Tpetra::getDefaultComm()), failAt_(failAt) {}
+
+ private:
+  void evalModelImpl(const MEB::InArgs<double>& in, const MEB::OutArgs<double>& out) const override {
+    if (std::abs(in.get_t() - failAt_) < 1e-12) throw RunError("the model fails here");
+    test::HarmonicOscillatorModel::evalModelImpl(in, out);
+  }
+  double failAt_;
+};
+
+/// x, x', x'' and t of a state, gathered.
+struct Snapshot {
+  std::vector<double> x, v, a;
+  double t = 0.0;
+};
+Snapshot snapshot(const solvers::SolutionState& s) {
+  const auto all = [](const Teuchos::RCP<Thyra::VectorBase<double>>& v) {
+    return test::gatherAll(*test::Extract::getConstTpetraVector(v));
+  };
+  return {all(s.x), all(s.v), all(s.a), s.t};
+}
+
+/// Central differences over [0, 1] in steps of 0.01 on \p model; \p observe sees every state
+/// (it may throw), \p lastGood every state handed over at a failure.
+void runCentralDifference(const Teuchos::RCP<test::HarmonicOscillatorModel>& model,
+                          std::function<void(const Snapshot&)> observe, std::vector<Snapshot>& lastGood) {
+  const auto& entry = solvers::stepperRegistry().at("Central Difference", "test");
+  Teuchos::ParameterList p;
+  p.set("Final Time", 1.0);
+  p.set("Time Step", 0.01);
+  p.validateParametersAndSetDefaults(*entry.validParameters());
+  auto stepper = entry.create(p);
+  EXPECT_TRUE(stepper->keepsPreviousState());
+  solvers::Integrator integrator(std::move(stepper), solvers::TimeStepControl(p, true),
+                                 [&](const solvers::SolutionState& s) { observe(snapshot(s)); });
+  ASSERT_TRUE(integrator.handsOverLastGood());
+  integrator.setLastGoodHook([&](const solvers::SolutionState& s) { lastGood.push_back(snapshot(s)); });
+  test::integrateFromNominal(integrator, model, "Central Difference", 100);
+}
+
+void expectSameState(const Snapshot& got, const Snapshot& expected) {
+  EXPECT_EQ(got.t, expected.t);
+  EXPECT_EQ(got.x, expected.x);  // bit for bit: the vectors were only read since
+  EXPECT_EQ(got.v, expected.v);
+  EXPECT_EQ(got.a, expected.a);
+}
+
+}  // namespace
+
+// Central differences keep the state a step starts from (ping-pong vectors), and the integrator
+// hands it over when a step fails: in the stepper (the model throws at t_5; the state before it,
+// t_4, unchanged bit for bit) or in the observation of step 5 (the step's state, then the one
+// before it). The reference is an uninterrupted run's observed states.
+TEST(Integrator, HandsOverTheLastGoodStateWhenAStepFails) {
+  const auto osc = oscillators();
+  std::vector<Snapshot> reference, none;
+  runCentralDifference(Teuchos::rcp(new test::HarmonicOscillatorModel(osc, Tpetra::getDefaultComm())),
+                       [&](const Snapshot& s) { reference.push_back(s); }, none);
+  ASSERT_EQ(reference.size(), 101u);
+  EXPECT_TRUE(none.empty()) << "a run that does not fail hands nothing over";
+  ASSERT_NE(reference[5].x, reference[4].x);
+
+  std::vector<Snapshot> handed;
+  EXPECT_THROW(runCentralDifference(Teuchos::rcp(new FailsAtTime(osc, reference[5].t)), [](const Snapshot&) {}, handed),
+               RunError);
+  ASSERT_EQ(handed.size(), 1u) << "the stepper failed: only the state it started from";
+  expectSameState(handed[0], reference[4]);
+
+  handed.clear();
+  EXPECT_THROW(runCentralDifference(Teuchos::rcp(new test::HarmonicOscillatorModel(osc, Tpetra::getDefaultComm())),
+                                    [&](const Snapshot& s) {
+                                      if (s.t == reference[5].t) throw RunError("the observer refuses step 5");
+                                    },
+                                    handed),
+               RunError);
+  ASSERT_EQ(handed.size(), 2u) << "the observation failed: the step's state, then the one before";
+  expectSameState(handed[0], reference[5]);
+  expectSameState(handed[1], reference[4]);
 }

@@ -80,6 +80,12 @@ void ChainOutputObserver::prepareStop(const Thyra::VectorBase<double>& x, const 
   evaluateLast(x, xDot, xDotDot, t);
 }
 
+void ChainOutputObserver::evaluateLastGood(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                                           const Thyra::VectorBase<double>& xDotDot, double t) {
+  if (step_ < 0 || schedule_.lastEvaluated() || t != lastTime()) return;  // not the state observed last
+  evaluateLast(x, xDot, xDotDot, t);
+}
+
 void ChainOutputObserver::evaluateLast(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                                        const Thyra::VectorBase<double>& xDotDot, double t) {
   ChainFields f = model_->evaluateFields(x, &xDot, &xDotDot, t);

@@ -142,6 +142,12 @@ void CoupledOutputObserver::recordBalance(const Step& s, double externalWork) {
   balance_.record(externalWork, s.kinetic + s.potential, where(s), s.interfaceDissipation + s.cellDissipation);
 }
 
+void CoupledOutputObserver::evaluateLastGood(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                                             const Thyra::VectorBase<double>& xDotDot, double t) {
+  if (step_ < 0 || schedule_.lastEvaluated() || t != lastTime()) return;  // not the state observed last
+  evaluateLast(x, xDot, xDotDot, t);
+}
+
 void CoupledOutputObserver::evaluateLast(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                                          const Thyra::VectorBase<double>& xDotDot, double t) {
   const Step s = evaluate(x, xDot, xDotDot, t);

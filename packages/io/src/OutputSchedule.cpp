@@ -22,6 +22,10 @@ void OutputSchedule::skipped(const Thyra::VectorBase<double>& x, const Thyra::Ve
   heldT_ = t;
   held_ = true;
   lastEvaluated_ = false;
+  if (!copies_) {
+    held_ = false;
+    return;
+  }
   const std::pair<RCP<Thyra::VectorBase<double>>*, const Thyra::VectorBase<double>*> copies[] = {
       {&heldX_, &x}, {&heldV_, &xDot}, {&heldA_, &xDotDot}};
   for (const auto& [held, from] : copies) {

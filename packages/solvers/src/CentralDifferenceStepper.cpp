@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
@@ -75,6 +76,12 @@ Teuchos::RCP<const Teuchos::ParameterList> validParameters() {
 /// the Thyra path operation by operation, so both give the same states (to the sign of a zero).
 /// Anything else (a factored mass, vectors of another kind) takes the Thyra path.
 ///
+/// *Two sets of vectors* (Stepper::keepsPreviousState): each step reads (x_n, v_n, a_n) and
+/// writes (x_{n+1}, v_{n+1}, a_{n+1}) into the stepper's second set, which it then swaps into
+/// the state. A step moves the same bytes as one in place, and the last good state survives a
+/// step that fails, so no observer copies the states it skips (at 1e5 grains those copies were
+/// 13 % of a run; docs/performance.md, section 9).
+///
 /// *A force that jumps* (a bond breaks at x_{n+1}, BranchingResidual): the closing half kick
 /// takes the left limit of the force, v_{n+1} = v_{n+1/2} + dt/2 a^-_{n+1} with
 /// a^- = a^+ - M^-1 (f^- - f^+), and a_{n+1} = a^+ (the broken bond's) opens the next step. The
@@ -95,6 +102,8 @@ class CentralDifferenceStepper : public Stepper {
   int order() const override { return 2; }
   bool choosesTimeStep() const override { return true; }
   bool canFail() const override { return false; }
+  bool keepsPreviousState() const override { return true; }
+  SolutionState previousState() const override { return {next_.x, next_.v, next_.a}; }
 
   void initialize(const StepperContext& context, SolutionState& state) override {
     model_ = context.model;
@@ -106,6 +115,7 @@ class CentralDifferenceStepper : public Stepper {
     in_.set_x_dot(state.v);
     in_.set_x_dot_dot(state.a);  // zero: f then holds f_int - f_ext (+ prescribed inertia)
     in_.set_t(state.t);
+    next_ = SolutionState{state.x->clone_v(), state.v->clone_v(), state.a->clone_v()};
     r_ = Thyra::createMember(model_->get_f_space());
     out_ = model_->createOutArgs();
     out_.set_f(r_);
@@ -114,7 +124,8 @@ class CentralDifferenceStepper : public Stepper {
     Thyra::assign(zero_.ptr(), 0.0);
     in_.set_x_dot_dot(zero_);
     fused_ = massInverse_->isDiagonal() && nonnull(tpetraBehind(state.x)) && nonnull(tpetraBehind(state.v)) &&
-             nonnull(tpetraBehind(state.a)) && nonnull(tpetraBehind(r_)) &&
+             nonnull(tpetraBehind(state.a)) && nonnull(tpetraBehind(next_.x)) && nonnull(tpetraBehind(next_.v)) &&
+             nonnull(tpetraBehind(next_.a)) && nonnull(tpetraBehind(r_)) &&
              nonnull(Teuchos::rcp_dynamic_cast<const TpetraThyraVector>(massInverse_->inverseDiagonal()));
     if (fused_) in_.set_x_dot_dot(Teuchos::null);
     jump_ = std::make_unique<ForceJump>(*model_);
@@ -150,22 +161,12 @@ class CentralDifferenceStepper : public Stepper {
   }
 
   StepResult takeStep(SolutionState& state, double dt, double tNext) override {
-    if (fused_) return fusedStep(state, dt, tNext);
-    Thyra::Vp_StV(state.v.ptr(), 0.5 * dt, *state.a);
-    Thyra::Vp_StV(state.x.ptr(), dt, *state.v);
-    in_.set_x(state.x);
-    in_.set_x_dot(state.v);
-    in_.set_t(tNext);
-    model_->evalModel(in_, out_);
-    accelerationFromResidual(*state.a);
-    Thyra::Vp_StV(state.v.ptr(), 0.5 * dt, *state.a);
-    if (jump_->branched()) {
-      // v_{n+1} += dt/2 (a^- - a^+), a^- - a^+ = -M^-1 (f^- - f^+)
-      if (is_null(jumpRate_)) jumpRate_ = Thyra::createMember(model_->get_x_space());
-      massInverse_->apply(jump_->jump(), *jumpRate_);
-      Thyra::Vp_StV(state.v.ptr(), -0.5 * dt, *jumpRate_);
-    }
-    return {};
+    StepResult result = fused_ ? fusedStep(state, dt, tNext) : thyraStep(state, dt, tNext);
+    // The new state was written into next_; the one it came from becomes the second set.
+    std::swap(state.x, next_.x);
+    std::swap(state.v, next_.v);
+    std::swap(state.a, next_.a);
+    return result;
   }
 
  private:
@@ -175,25 +176,49 @@ class CentralDifferenceStepper : public Stepper {
     Thyra::scale(-1.0, Teuchos::ptrFromRef(a));
   }
 
-  /// The fused step (see the class): two passes over the local entries, the rates checked in the
-  /// second.
-  StepResult fusedStep(SolutionState& state, double dt, double tNext) {
+  /// The step with Thyra operations, from \p state into next_.
+  StepResult thyraStep(const SolutionState& state, double dt, double tNext) {
+    Thyra::V_VpStV(next_.v.ptr(), *state.v, 0.5 * dt, *state.a);
+    Thyra::V_VpStV(next_.x.ptr(), *state.x, dt, *next_.v);
+    in_.set_x(next_.x);
+    in_.set_x_dot(next_.v);
+    in_.set_t(tNext);
+    model_->evalModel(in_, out_);
+    accelerationFromResidual(*next_.a);
+    Thyra::Vp_StV(next_.v.ptr(), 0.5 * dt, *next_.a);
+    if (jump_->branched()) {
+      // v_{n+1} += dt/2 (a^- - a^+), a^- - a^+ = -M^-1 (f^- - f^+)
+      if (is_null(jumpRate_)) jumpRate_ = Thyra::createMember(model_->get_x_space());
+      massInverse_->apply(jump_->jump(), *jumpRate_);
+      Thyra::Vp_StV(next_.v.ptr(), -0.5 * dt, *jumpRate_);
+    }
+    return {};
+  }
+
+  /// The fused step (see the class), from \p state into next_: two passes over the local entries,
+  /// the rates checked in the second.
+  StepResult fusedStep(const SolutionState& state, double dt, double tNext) {
     const double h = 0.5 * dt;
     {
-      auto x = tpetraBehind(state.x)->getLocalViewHost(Tpetra::Access::ReadWrite);
-      auto v = tpetraBehind(state.v)->getLocalViewHost(Tpetra::Access::ReadWrite);
-      auto a = tpetraBehind(state.a)->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto x0 = tpetraBehind(state.x)->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto v0 = tpetraBehind(state.v)->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto a0 = tpetraBehind(state.a)->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto x = tpetraBehind(next_.x)->getLocalViewHost(Tpetra::Access::OverwriteAll);
+      auto v = tpetraBehind(next_.v)->getLocalViewHost(Tpetra::Access::OverwriteAll);
       const std::size_t n = x.extent(0);
+      const double* x0p = x0.data();
+      const double* v0p = v0.data();
+      const double* a0p = a0.data();
       double* xp = x.data();
       double* vp = v.data();
-      const double* ap = a.data();
       for (std::size_t i = 0; i < n; ++i) {
-        vp[i] += h * ap[i];
-        xp[i] += dt * vp[i];
+        const double vi = v0p[i] + h * a0p[i];
+        vp[i] = vi;
+        xp[i] = x0p[i] + dt * vi;
       }
     }
-    in_.set_x(state.x);
-    in_.set_x_dot(state.v);
+    in_.set_x(next_.x);
+    in_.set_x_dot(next_.v);
     in_.set_t(tNext);
     model_->evalModel(in_, out_);
     StepResult result;
@@ -201,8 +226,8 @@ class CentralDifferenceStepper : public Stepper {
     {
       const auto minv = Extract::getConstTpetraVector(massInverse_->inverseDiagonal())->getLocalViewHost(Tpetra::Access::ReadOnly);
       auto r = Extract::getConstTpetraVector(r_.getConst())->getLocalViewHost(Tpetra::Access::ReadOnly);
-      auto v = tpetraBehind(state.v)->getLocalViewHost(Tpetra::Access::ReadWrite);
-      auto a = tpetraBehind(state.a)->getLocalViewHost(Tpetra::Access::OverwriteAll);
+      auto v = tpetraBehind(next_.v)->getLocalViewHost(Tpetra::Access::ReadWrite);
+      auto a = tpetraBehind(next_.a)->getLocalViewHost(Tpetra::Access::OverwriteAll);
       const std::size_t n = v.extent(0);
       const double* mp = minv.data();
       const double* rp = r.data();
@@ -223,7 +248,7 @@ class CentralDifferenceStepper : public Stepper {
       // The same arithmetic as the Thyra path: v_{n+1} += dt/2 (-(M^-1 (f^- - f^+))).
       const auto minv = Extract::getConstTpetraVector(massInverse_->inverseDiagonal())->getLocalViewHost(Tpetra::Access::ReadOnly);
       auto J = jump_->tpetraJump()->getLocalViewHost(Tpetra::Access::ReadOnly);
-      auto v = tpetraBehind(state.v)->getLocalViewHost(Tpetra::Access::ReadWrite);
+      auto v = tpetraBehind(next_.v)->getLocalViewHost(Tpetra::Access::ReadWrite);
       for (std::size_t i = 0; i < v.extent(0); ++i) v(i, 0) += -h * (minv(i, 0) * J(i, 0));
     }
     return result;
@@ -237,6 +262,7 @@ class CentralDifferenceStepper : public Stepper {
   Thyra::ModelEvaluatorBase::InArgs<double> in_;
   Thyra::ModelEvaluatorBase::OutArgs<double> out_;
   Teuchos::RCP<Thyra::VectorBase<double>> r_, zero_;
+  SolutionState next_;  ///< the second set of vectors: the new state is written here, then swapped
   std::unique_ptr<ForceJump> jump_;                 ///< f^- - f^+ where a bond broke
   Teuchos::RCP<Thyra::VectorBase<double>> jumpRate_;  ///< M^-1 (f^- - f^+)
   std::unique_ptr<MassMatrixInverse> massInverse_;

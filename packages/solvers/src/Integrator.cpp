@@ -12,7 +12,10 @@
 namespace grainbridge::solvers {
 
 Integrator::Integrator(std::unique_ptr<Stepper> stepper, TimeStepControl control, Observe observe)
-    : stepper_(std::move(stepper)), control_(std::move(control)), observe_(std::move(observe)) {}
+    : stepper_(std::move(stepper)), control_(std::move(control)), observe_(std::move(observe)) {
+  if (stepper_->keepsPreviousState() && stepper_->canFail())
+    throw std::logic_error("a stepper that keeps its previous state cannot be retried (canFail)");
+}
 
 Integrator::Integrator(std::unique_ptr<Stepper> stepper, TimeStepControl control,
                        std::function<void(const SolutionState&)> observe)
@@ -49,14 +52,44 @@ void Integrator::integrate(const StepperContext& context, SolutionState& state, 
 
   for (long long k = first; k <= n; ++k) {
     const long long newtonBefore = stats.newtonIterations;
-    advance(state, dt, t0 + static_cast<double>(k) * dt, 0, stats);
-    state.step = k;
-    stats.steps = k;
-    stats.finalTime = state.t;
-    stats.maxNewtonIterations = std::max(stats.maxNewtonIterations, stats.newtonIterations - newtonBefore);
-    observe_(state, lastCheck_);
+    const double tBefore = state.t;
+    bool stepped = false;
+    try {
+      advance(state, dt, t0 + static_cast<double>(k) * dt, 0, stats);
+      stepped = true;
+      state.step = k;
+      stats.steps = k;
+      stats.finalTime = state.t;
+      stats.maxNewtonIterations = std::max(stats.maxNewtonIterations, stats.newtonIterations - newtonBefore);
+      observe_(state, lastCheck_);
+    } catch (const Interrupted&) {
+      throw;  // a stop after a whole step
+    } catch (...) {
+      handOverLastGood(state, stepped, tBefore, k - 1);
+      throw;
+    }
     if (changeLayout_ && k < n) changeTo(changeLayout_(state), current, state, dt);
   }
+}
+
+void Integrator::handOverLastGood(const SolutionState& state, bool stepped, double t, long long step) const {
+  if (!lastGood_ || !stepper_->keepsPreviousState()) return;
+  // The failure is what the run reports; a hook that fails too must not replace it.
+  const auto give = [this](SolutionState s, double time, long long n) {
+    s.t = time;
+    s.step = n;
+    try {
+      lastGood_(s);
+    } catch (...) {
+    }
+  };
+  if (!stepped) {  // the stepper failed: it wrote nothing into the state it started from
+    give(SolutionState{state.x, state.v, state.a}, t, step);
+    return;
+  }
+  // The step was taken; its observation failed, before or after the observer took it.
+  give(SolutionState{state.x, state.v, state.a}, state.t, step + 1);
+  give(stepper_->previousState(), t, step);
 }
 
 long long Integrator::resumeFrom(const ResumePoint& resume, double dt, long long n, SolutionState& state,

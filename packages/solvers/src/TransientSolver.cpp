@@ -43,6 +43,9 @@ TransientSolver::TransientSolver(const std::string& solverType, Teuchos::Paramet
   integrator_ = std::make_unique<Integrator>(std::move(stepper), std::move(control), [this](const SolutionState& s, const RateCheck& check) {
     observe(*s.x, *s.v, *s.a, s.t, check.made ? &check : nullptr);
   });
+  integrator_->setLastGoodHook([this](const SolutionState& s) {
+    if (lastGood_) lastGood_(*s.x, *s.v, *s.a, s.t);
+  });
 }
 
 std::string TransientSolver::resumeLimitation() const { return integrator_->stepper().checkpointLimitation(); }
@@ -59,6 +62,9 @@ void TransientSolver::evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<doub
   context.loadFactor = loadFactor(inArgs);
   SolutionState state = SolutionState::nominal(*model_);
   integrator_->integrate(context, state, stats_);
+  // The last state is whole: an observer that skipped it evaluates it (it is usually the last
+  // step, which it evaluated as it saw it).
+  if (lastGood_ && handsOverLastGood()) lastGood_(*state.x, *state.v, *state.a, state.t);
   returnFinalState(outArgs, *state.x);
 }
 

@@ -58,7 +58,8 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
   /// The time of the run's last step (the solver's Final Time): that step is evaluated as it is
   /// observed. Without it (the default) the last step is evaluated at finish() from its kept
   /// copy. Every state that is not evaluated is copied either way, so that a run that fails
-  /// within a step writes its last good state at finish().
+  /// within a step writes its last good state at finish(), unless the solver hands that state over
+  /// (takeLastGoodFromSolver()).
   void setFinalTime(double t) { schedule_.setFinalTime(t); }
   /// Evaluates (and checks the energies of) every step, as before issue 16: for a run expected to
   /// blow up (an unstable time step the scene allows), so that it stops at the first non-finite
@@ -67,6 +68,9 @@ class ChainOutputObserver : public SecondOrderObserver, public ResumableOutput {
 
   void prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                    const Thyra::VectorBase<double>& xDotDot, double t) override;
+  void takeLastGoodFromSolver() override { schedule_.setCopiesSkipped(false); }
+  void evaluateLastGood(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                        const Thyra::VectorBase<double>& xDotDot, double t) override;
   void saveCheckpoint(Checkpoint& checkpoint) const override;
   void resume(const Checkpoint& checkpoint, const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
               const Thyra::VectorBase<double>& xDotDot, double t) override;

@@ -68,6 +68,9 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
 
   void prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                    const Thyra::VectorBase<double>& xDotDot, double t) override;
+  void takeLastGoodFromSolver() override { schedule_.setCopiesSkipped(false); }
+  void evaluateLastGood(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                        const Thyra::VectorBase<double>& xDotDot, double t) override;
   void saveCheckpoint(Checkpoint& checkpoint) const override;
   void resume(const Checkpoint& checkpoint, const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
               const Thyra::VectorBase<double>& xDotDot, double t) override;

@@ -23,7 +23,8 @@ namespace grainbridge::io {
 ///    non-finite energy).
 /// Every other state is kept as a copy (three vector copies, no evaluation) in case it is the last
 /// good one: a run that fails within the next step writes it at its finish (exit 3 writes the
-/// last good state).
+/// last good state). Not if the solver hands that state over itself (setCopiesSkipped(false):
+/// ResumableOutput::takeLastGoodFromSolver, a stepper that keeps its previous state).
 class OutputSchedule {
  public:
   explicit OutputSchedule(int interval) : interval_(interval < 1 ? 1 : interval) {}
@@ -32,6 +33,8 @@ class OutputSchedule {
   void setFinalTime(double t) { finalTime_ = t; }
   void setEvaluateEveryStep(bool every) { everyStep_ = every; }
   bool evaluatesEveryStep() const { return everyStep_; }
+  /// Are skipped states copied (the default)? false: the solver hands the last good one over.
+  void setCopiesSkipped(bool copies) { copies_ = copies; }
 
   /// Is \p step a written step (a multiple of the interval)?
   bool writes(long long step) const { return step % interval_ == 0; }
@@ -47,7 +50,7 @@ class OutputSchedule {
     held_ = false;
   }
   /// The state (\p x, \p xDot, \p xDotDot, \p t) of the step just observed was not evaluated:
-  /// it is kept (the vectors allocated once, then copied into).
+  /// it is kept (the vectors allocated once, then copied into), unless setCopiesSkipped(false).
   void skipped(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                const Thyra::VectorBase<double>& xDotDot, double t);
   /// Was the last observed state evaluated?
@@ -63,6 +66,7 @@ class OutputSchedule {
   int interval_;
   double finalTime_ = std::numeric_limits<double>::quiet_NaN();
   bool everyStep_ = false;
+  bool copies_ = true;
   bool lastEvaluated_ = false, held_ = false;
   RCP<Thyra::VectorBase<double>> heldX_, heldV_, heldA_;
   double heldT_ = 0.0;

@@ -20,6 +20,14 @@ class ResumableOutput {
   /// StopRequest): an output that evaluates only some steps evaluates it now, for its last rows.
   virtual void prepareStop(const Thyra::VectorBase<double>& /*x*/, const Thyra::VectorBase<double>& /*xDot*/,
                            const Thyra::VectorBase<double>& /*xDotDot*/, double /*t*/) {}
+  /// The solver hands over the last state observed whole when a run ends, also when a step fails
+  /// (evaluateLastGood()): the output need not copy each state it skips in case it is that one.
+  virtual void takeLastGoodFromSolver() {}
+  /// Collective: (\p x, \p xDot, \p xDotDot, \p t) may be the state the output observed last (it
+  /// compares \p t with that state's time); if it is, and the output skipped it, it evaluates it
+  /// now, for the last rows finish() writes. Called when the run ends, by a failing step too.
+  virtual void evaluateLastGood(const Thyra::VectorBase<double>& /*x*/, const Thyra::VectorBase<double>& /*xDot*/,
+                                const Thyra::VectorBase<double>& /*xDotDot*/, double /*t*/) {}
   /// Collective: its state at the end of the step just observed, into records output.* of
   /// \p checkpoint (set on rank 0).
   virtual void saveCheckpoint(Checkpoint& checkpoint) const = 0;

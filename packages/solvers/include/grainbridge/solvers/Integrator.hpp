@@ -42,6 +42,8 @@ class Integrator {
   /// Called after every accepted (and observed) step; returns a LayoutChange to continue on
   /// another model, nothing to go on as before.
   using ChangeLayout = std::function<std::optional<LayoutChange>(const SolutionState&)>;
+  /// Given the candidates for the last good state when a step fails (Stepper::keepsPreviousState).
+  using LastGood = std::function<void(const SolutionState&)>;
 
   Integrator(std::unique_ptr<Stepper> stepper, TimeStepControl control, Observe observe);
   /// An observer that needs no rates check (tests, tools).
@@ -67,6 +69,14 @@ class Integrator {
   void setResume(ResumePoint resume) { resume_ = std::move(resume); }
   /// Layout changes made by the last integrate().
   int layoutChanges() const { return layoutChanges_; }
+  /// Does a failing step hand over the last good state (the stepper keeps its previous state)?
+  bool handsOverLastGood() const { return stepper_->keepsPreviousState(); }
+  /// Installs the hook that is given, before the failure of a step goes on, the states that may
+  /// be the last one observed whole: if the stepper failed, the state before the step; if the
+  /// step's observation failed (a non-finite rate, an energy the balance refuses, a hook after
+  /// the observer), the step's state, then the one before it. The observer tells them apart by
+  /// their time. Only if handsOverLastGood(); not at a stop (Interrupted), after a whole step.
+  void setLastGoodHook(LastGood hook) { lastGood_ = std::move(hook); }
 
  private:
   /// One step of size dt from \p state to \p tNext, retried as halves on failure (\p depth
@@ -78,12 +88,16 @@ class Integrator {
                        SolverStatistics& stats);
   /// Continues on \p change's model and state, if there is a change.
   void changeTo(std::optional<LayoutChange> change, StepperContext& current, SolutionState& state, double dt);
+  /// A step failed: gives the hook the candidates (setLastGoodHook; \p t and \p step those of
+  /// the state before the step, \p stepped whether the stepper had taken it).
+  void handOverLastGood(const SolutionState& state, bool stepped, double t, long long step) const;
 
   std::unique_ptr<Stepper> stepper_;
   TimeStepControl control_;
   Observe observe_;
   RateCheck lastCheck_;  ///< the rates check of the last step taken
   ChangeLayout changeLayout_;
+  LastGood lastGood_;
   int layoutChanges_ = 0;
   std::optional<ResumePoint> resume_;
   HistoryDependentModel* history_ = nullptr;  ///< the model's, if it has history

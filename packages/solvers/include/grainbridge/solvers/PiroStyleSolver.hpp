@@ -2,6 +2,8 @@
 /// \file PiroStyleSolver.hpp
 /// \brief Common base of grainbridge's own solvers, shaped like Piro's.
 
+#include <functional>
+
 #include <Piro_ObserverBase.hpp>
 #include <Teuchos_ParameterList.hpp>
 #include <Thyra_ResponseOnlyModelEvaluatorBase.hpp>
@@ -32,6 +34,16 @@ class PiroStyleSolver : public Thyra::ResponseOnlyModelEvaluatorBase<double> {
   /// requested stop (a checkpoint is written there). Only transient solvers pass a step end that
   /// can be resumed (acceptsResume()).
   void setStepEndHook(StepEndHook hook) { stepEnd_ = std::move(hook); }
+  /// Given (x, x', x'', t) of a state that may be the last one observed whole: the final state of
+  /// a run, or, when a step fails, the candidates of Integrator::setLastGoodHook (the observer
+  /// picks the one it observed last by its time).
+  using LastGoodHook = std::function<void(const Thyra::VectorBase<double>&, const Thyra::VectorBase<double>&,
+                                          const Thyra::VectorBase<double>&, double)>;
+  /// Installs it; called only if handsOverLastGood().
+  void setLastGoodHook(LastGoodHook hook) { lastGood_ = std::move(hook); }
+  /// Does a failing step hand over the last good state, so that an observer need not keep a copy
+  /// of each state it skips? Default: no (the solver updates its state in place).
+  virtual bool handsOverLastGood() const { return false; }
   /// Can a run of this solver continue from a checkpoint (setResume())?
   bool acceptsResume() const { return resumeLimitation().empty(); }
   /// Why it cannot, or empty. Default: only the transient steppers can.
@@ -67,6 +79,7 @@ class PiroStyleSolver : public Thyra::ResponseOnlyModelEvaluatorBase<double> {
   Teuchos::RCP<Piro::ObserverBase<double>> observer_;
   mutable SolverStatistics stats_;
   StepEndHook stepEnd_;
+  LastGoodHook lastGood_;
 
  private:
   void checkedObserve(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,

@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -91,11 +92,29 @@ class Stepper {
   /// the solver factory chooses the scene's linear solver for W's structure (a saddle point).
   virtual bool solvesWithJacobian() const { return false; }
 
-  /// Advances \p state's x, x', x'' from t_n = state.t to \p tNext = t_n + dt in place (tNext is
-  /// the integrator's grid time, so that a step ends on the grid without round-off drift; the
-  /// integrator advances state.t and the step counter). A step that fails returns
-  /// converged = false; its state is then discarded by the integrator.
+  /// Advances \p state's x, x', x'' from t_n = state.t to \p tNext = t_n + dt (tNext is the
+  /// integrator's grid time, so that a step ends on the grid without round-off drift; the
+  /// integrator advances state.t and the step counter): in place, or, if keepsPreviousState(),
+  /// into vectors of the stepper's own that are then swapped into \p state. A step that fails
+  /// returns converged = false; its state is then discarded by the integrator.
   virtual StepResult takeStep(SolutionState& state, double dt, double tNext) = 0;
+
+  /// \name The state before the last step
+  /// A stepper that keeps it writes each new state into a second set of vectors and swaps the
+  /// two sets (ping-pong): a step costs no copy, the vectors a step starts from are only read,
+  /// and the last state observed before a failing step is still whole, whether the step fails in
+  /// takeStep (\p state is then untouched) or after it (previousState()). The Integrator hands
+  /// that state to whoever asked (Integrator::setLastGoodHook), so an output that skips states
+  /// need not copy each one in case it is the last good one (io::OutputSchedule). Such a stepper
+  /// cannot fail (canFail() false): a retried step would swap the sets twice.
+  //@{
+  virtual bool keepsPreviousState() const { return false; }
+  /// x, x', x'' before the last takeStep() (t and step are the integrator's); only if
+  /// keepsPreviousState(). Default: std::logic_error.
+  virtual SolutionState previousState() const {
+    throw std::logic_error("previousState() of a stepper that does not keep its previous state");
+  }
+  //@}
 
   /// \name Checkpoints
   /// A one-step method's state is the SolutionState; a stepper that carries more from step to

@@ -37,6 +37,7 @@ class TransientSolver : public PiroStyleSolver {
  public:
   /// The stepper's limitation (a partitioned solve that reuses earlier steps), or empty.
   std::string resumeLimitation() const override;
+  bool handsOverLastGood() const override { return integrator_->handsOverLastGood(); }
   /// The stepper's own state (Stepper::saveState).
   void saveSolverState(Checkpoint& checkpoint) const override;
   void setResume(ResumePoint resume) override;
