@@ -24,6 +24,7 @@
 
 #include "grainbridge/dem/ParticleChainModel.hpp"
 #include "grainbridge/io/ChainOutputObserver.hpp"
+#include "grainbridge/solvers/PiroStyleSolver.hpp"
 #include "grainbridge/solvers/SolverFactory.hpp"
 
 using namespace grainbridge;
@@ -55,6 +56,9 @@ Timing solve(const Teuchos::ParameterList& scene, int interval, const RCP<const 
   }
   auto piro = Teuchos::rcp(new Teuchos::ParameterList(scene.sublist("Piro")));
   auto solver = solvers::SolverFactory().createSolver(piro, model, observer);
+  // As the driver does: a stepper that keeps its previous state hands over the last good one.
+  if (nonnull(observer))
+    if (auto* own = dynamic_cast<solvers::PiroStyleSolver*>(solver.get())) solvers::connectLastGood(*own, *observer);
   auto in = solver->createInArgs();
   auto out = solver->createOutArgs();
   Timing t;

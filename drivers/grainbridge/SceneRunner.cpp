@@ -540,16 +540,6 @@ void buildSingle(const Scene& scene, const Arguments& args, const Teuchos::RCP<c
   scheduleOutputs(scene, *run.observer);
 }
 
-/// A solver that keeps the state before each step (a ping-pong stepper) gives the outputs the last
-/// state observed whole when the run ends or a step fails, so they copy none of the states they
-/// skip (io::OutputSchedule).
-void handOverLastGood(solvers::PiroStyleSolver& solver, io::ResumableOutput& outputs) {
-  if (!solver.handsOverLastGood()) return;
-  outputs.takeLastGoodFromSolver();
-  solver.setLastGoodHook([&outputs](const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
-                                    const Thyra::VectorBase<double>& a, double t) { outputs.evaluateLastGood(x, v, a, t); });
-}
-
 /// Builds everything \p scene asks for, then prepares the output directory: every input error
 /// (InputError, or a library's exception) comes before anything is written.
 Run buildRun(const Scene& scene, const Arguments& args, const Teuchos::RCP<const Comm>& comm) {
@@ -562,7 +552,7 @@ Run buildRun(const Scene& scene, const Arguments& args, const Teuchos::RCP<const
   run.checkpoint = std::make_shared<RunCheckpoint>(scene.sublist("Output"), *scene.list, scene.outDir, comm);
   if (auto* solver = run.ownMutable()) {
     run.checkpoint->install(*solver, run.outputs());
-    handOverLastGood(*solver, run.outputs());
+    solvers::connectLastGood(*solver, run.outputs());
   }
   // A restart reads and checks its checkpoint before the directory is touched.
   std::optional<Checkpoint> resume;

@@ -94,4 +94,16 @@ Teuchos::RCP<Thyra::LinearOpBase<double>> evaluateW(
     const Thyra::ModelEvaluator<double>& model, const Thyra::ModelEvaluatorBase::InArgs<double>& point,
     double alpha, double beta, double xddCoeff);
 
+/// A solver that keeps the state before each step (a ping-pong stepper) gives \p outputs (an
+/// io::ResumableOutput: takeLastGoodFromSolver(), evaluateLastGood()) the last state observed
+/// whole when the run ends or a step fails, so that they copy none of the states they skip
+/// (io::OutputSchedule). Nothing for any other solver. \p outputs must outlive the solve.
+template <class Outputs>
+void connectLastGood(PiroStyleSolver& solver, Outputs& outputs) {
+  if (!solver.handsOverLastGood()) return;
+  outputs.takeLastGoodFromSolver();
+  solver.setLastGoodHook([&outputs](const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& v,
+                                    const Thyra::VectorBase<double>& a, double t) { outputs.evaluateLastGood(x, v, a, t); });
+}
+
 }  // namespace grainbridge::solvers
