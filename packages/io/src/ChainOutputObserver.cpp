@@ -20,8 +20,8 @@ using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>;
 
 ChainOutputObserver::ChainOutputObserver(Teuchos::RCP<const PhysicsModule> model,
                                          const std::string& directory, int interval, bool vtk)
-    : model_(std::move(model)),
-      schedule_(interval),
+    : ScheduledOutput(interval),
+      model_(std::move(model)),
       directory_(directory),
       points_(*model_, directory, model_->pointRoles(), vtk),
       work_(*model_) {
@@ -73,19 +73,6 @@ void ChainOutputObserver::recordBalance(const ChainFields& f, double externalWor
                   f.energies.totalDissipated());
 }
 
-void ChainOutputObserver::prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                                      const Thyra::VectorBase<double>& xDotDot, double t) {
-  if (schedule_.lastEvaluated() || step_ < 0) return;
-  resumeBalance_ = balance_;
-  evaluateLast(x, xDot, xDotDot, t);
-}
-
-void ChainOutputObserver::evaluateLastGood(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                                           const Thyra::VectorBase<double>& xDotDot, double t) {
-  if (step_ < 0 || schedule_.lastEvaluated() || t != lastTime()) return;  // not the state observed last
-  evaluateLast(x, xDot, xDotDot, t);
-}
-
 void ChainOutputObserver::evaluateLast(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                                        const Thyra::VectorBase<double>& xDotDot, double t) {
   ChainFields f = model_->evaluateFields(x, &xDot, &xDotDot, t);
@@ -123,7 +110,7 @@ void ChainOutputObserver::write(const ChainFields& f, double t) {
 
 void ChainOutputObserver::saveCheckpoint(Checkpoint& checkpoint) const {
   checkpoint.setIntegers("output.steps", {step_, lastWritten_});
-  (resumeBalance_ ? *resumeBalance_ : balance_).save(checkpoint, "output.energy");
+  balanceToSave().save(checkpoint, "output.energy");
   work_.save(checkpoint, "output.energy.external_work");
   points_.save(checkpoint, "output." + model_->points().setName);
 }
@@ -151,12 +138,7 @@ void ChainOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Vect
   });
 }
 
-void ChainOutputObserver::finish(const std::string& stopMessage) {
-  if (step_ >= 0 && lastWritten_ != step_) {
-    if (!schedule_.lastEvaluated() && schedule_.holds())
-      evaluateLast(schedule_.heldX(), schedule_.heldXDot(), schedule_.heldXDotDot(), schedule_.heldTime());
-    if (schedule_.lastEvaluated()) write(last_, lastTime());
-  }
+void ChainOutputObserver::finishFiles(const std::string& stopMessage) {
   points_.finish(stopMessage);
   if (failures_) failures_->finish();
   for (const auto& body : bodies_) body->finish();

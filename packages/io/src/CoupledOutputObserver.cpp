@@ -35,8 +35,8 @@ RCP<const Vector> environmentForce(const ChainFields& f, Held held) {
 
 CoupledOutputObserver::CoupledOutputObserver(Teuchos::RCP<const coupling::CoupledModelEvaluator> model,
                                              const std::string& directory, int interval, bool vtk)
-    : model_(std::move(model)),
-      schedule_(interval),
+    : ScheduledOutput(interval),
+      model_(std::move(model)),
       directory_(directory),
       particles_(model_->particleModule(), directory, model_->particleRoles(), vtk),
       nodes_(model_->continuumModule(), directory, model_->nodeRoles(), vtk),
@@ -142,25 +142,12 @@ void CoupledOutputObserver::recordBalance(const Step& s, double externalWork) {
   balance_.record(externalWork, s.kinetic + s.potential, where(s), s.interfaceDissipation + s.cellDissipation);
 }
 
-void CoupledOutputObserver::evaluateLastGood(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                                             const Thyra::VectorBase<double>& xDotDot, double t) {
-  if (step_ < 0 || schedule_.lastEvaluated() || t != lastTime()) return;  // not the state observed last
-  evaluateLast(x, xDot, xDotDot, t);
-}
-
 void CoupledOutputObserver::evaluateLast(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                                          const Thyra::VectorBase<double>& xDotDot, double t) {
   const Step s = evaluate(x, xDot, xDotDot, t);
   recordBalance(s, particleWork_.total(particleWork_.localSum()) + nodeWork_.total(nodeWork_.localSum()));
   last_ = s;
   schedule_.evaluated();
-}
-
-void CoupledOutputObserver::prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                                        const Thyra::VectorBase<double>& xDotDot, double t) {
-  if (schedule_.lastEvaluated() || step_ < 0) return;
-  resumeBalance_ = balance_;
-  evaluateLast(x, xDot, xDotDot, t);
 }
 
 double CoupledOutputObserver::overlapEnergy(const PhysicsModule& module, const std::vector<double>& cellWeights,
@@ -240,7 +227,7 @@ void CoupledOutputObserver::write(const Step& s, double t) {
 
 void CoupledOutputObserver::saveCheckpoint(Checkpoint& checkpoint) const {
   checkpoint.setIntegers("output.steps", {step_, lastWritten_});
-  (resumeBalance_ ? *resumeBalance_ : balance_).save(checkpoint, "output.energy");
+  balanceToSave().save(checkpoint, "output.energy");
   particleWork_.save(checkpoint, "output.energy.external_work.particles");
   nodeWork_.save(checkpoint, "output.energy.external_work.nodes");
   particles_.save(checkpoint, "output." + model_->particleModule().points().setName);
@@ -274,12 +261,7 @@ void CoupledOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Ve
   });
 }
 
-void CoupledOutputObserver::finish(const std::string& stopMessage) {
-  if (step_ >= 0 && lastWritten_ != step_) {
-    if (!schedule_.lastEvaluated() && schedule_.holds())
-      evaluateLast(schedule_.heldX(), schedule_.heldXDot(), schedule_.heldXDotDot(), schedule_.heldTime());
-    if (schedule_.lastEvaluated()) write(last_, lastTime());
-  }
+void CoupledOutputObserver::finishFiles(const std::string& stopMessage) {
   particles_.finish(stopMessage);
   nodes_.finish(stopMessage);
   for (const auto& table : failures_) table->finish();

@@ -4,7 +4,6 @@
 
 #include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,13 +11,10 @@
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
 #include "grainbridge/io/BodyTable.hpp"
 #include "grainbridge/io/CellFailureTable.hpp"
-#include "grainbridge/io/EnergyBalance.hpp"
 #include "grainbridge/io/ExternalWork.hpp"
 #include "grainbridge/io/ModuleOutput.hpp"
 #include "grainbridge/io/OutputFile.hpp"
-#include "grainbridge/io/OutputSchedule.hpp"
-#include "grainbridge/io/ResumableOutput.hpp"
-#include "grainbridge/io/SecondOrderObserver.hpp"
+#include "grainbridge/io/ScheduledOutput.hpp"
 
 namespace grainbridge::io {
 
@@ -51,34 +47,20 @@ namespace grainbridge::io {
 /// displacements alone; with the handshake damping every step is evaluated (its work needs the
 /// damping force at every step). A file that rank 0 cannot write throws
 /// RunError naming it on every rank (onRankZero()), so the run stops on all ranks together.
-class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput {
+class CoupledOutputObserver : public ScheduledOutput {
  public:
   CoupledOutputObserver(Teuchos::RCP<const coupling::CoupledModelEvaluator> model,
                         const std::string& directory, int interval, bool vtk = false);
 
-  /// Collective: writes the last observed step if the interval skipped it, and flushes the files; \p
-  /// stopMessage is empty for a completed run, else why it stopped (see PointSetWriter::finish()).
-  void finish(const std::string& stopMessage = {});
-
-  /// The time of the run's last step (the solver's Final Time), evaluated as it is observed;
-  /// see ChainOutputObserver::setFinalTime().
-  void setFinalTime(double t) { schedule_.setFinalTime(t); }
   /// Evaluates every step (a run expected to blow up); always so with the handshake damping.
   void setEvaluateEveryStep(bool every) { schedule_.setEvaluateEveryStep(every || model_->handshakeDamping()); }
 
-  void prepareStop(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                   const Thyra::VectorBase<double>& xDotDot, double t) override;
-  void takeLastGoodFromSolver() override { schedule_.setCopiesSkipped(false); }
-  void evaluateLastGood(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                        const Thyra::VectorBase<double>& xDotDot, double t) override;
   void saveCheckpoint(Checkpoint& checkpoint) const override;
   void resume(const Checkpoint& checkpoint, const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
               const Thyra::VectorBase<double>& xDotDot, double t) override;
 
-  long long stepsObserved() const { return step_ + 1; }
   double kineticEnergy() const { return last_.kinetic; }
   double potentialEnergy() const { return last_.potential; }
-  double externalWork() const { return balance_.externalWork(); }
   double dampingWork() const { return balance_.dampingWork(); }
   /// Energy dissipated by the modules' cells (friction, breaks) at the last step, and whether any
   /// module's cells dissipate at all.
@@ -87,7 +69,6 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
   /// The energies of each module at the last step (their failedCells count broken DE bonds).
   const ChainEnergies& particleEnergies() const { return last_.particles.energies; }
   const ChainEnergies& nodeEnergies() const { return last_.nodes.energies; }
-  double maxRelativeEnergyError() const { return balance_.maxRelativeError(); }
 
  private:
   void observeState(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
@@ -108,10 +89,10 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
   std::function<std::string()> where(const Step& s) const;
   /// The balance at an evaluated state whose W_ext is \p externalWork (RunError if non-finite).
   void recordBalance(const Step& s, double externalWork);
-  /// Collective: evaluates the last observed state, not evaluated when observed, into last_ and
-  /// the balance (its W_ext is already accumulated).
   void evaluateLast(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
-                    const Thyra::VectorBase<double>& xDotDot, double t);
+                    const Thyra::VectorBase<double>& xDotDot, double t) override;
+  void writeLast() override { write(last_, lastTime()); }
+  void finishFiles(const std::string& stopMessage) override;
   /// The fields and energies of both modules at a state.
   Step evaluate(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                 const Thyra::VectorBase<double>& xDotDot, double t) const;
@@ -126,18 +107,11 @@ class CoupledOutputObserver : public SecondOrderObserver, public ResumableOutput
                               const Vector& q);
 
   Teuchos::RCP<const coupling::CoupledModelEvaluator> model_;
-  OutputSchedule schedule_;
   std::string directory_;
   ModuleOutput particles_, nodes_;
   OutputFile energy_;
-  EnergyBalance balance_;
-  /// The balance as it stood before prepareStop() recorded the stop's state (a step the schedule
-  /// does not evaluate): what a checkpoint of that stop saves, so that the continued run's
-  /// maxima are the uninterrupted run's.
-  std::optional<EnergyBalance> resumeBalance_;
   ExternalWork particleWork_, nodeWork_;  ///< W_ext of each module (not with the handshake damping)
   Vector qParticles_, qNodes_;            ///< the modules' displacements at a step not evaluated
-  long long step_ = -1, lastWritten_ = -1;
   Step last_;
   std::vector<std::unique_ptr<CellFailureTable>> failures_;  ///< one per module whose cells can fail
   std::vector<std::unique_ptr<BodyTable>> bodies_;          ///< one per striking body of the particles
