@@ -95,7 +95,8 @@ bool HertzMindlinBond::evaluateGradient(double dn, double dt, double dw, double 
   return true;
 }
 
-void HertzMindlinBond::sweep(BondSweep& sweep) const { sweep.run(*this); }
+// flatten: the loop inlines the law (GCC keeps evaluateGradient out of line otherwise, a call per bond).
+[[gnu::flatten]] void HertzMindlinBond::sweep(BondSweep& sweep) const { sweep.run(*this); }
 
 void registerHertzMindlinBond(BondLawRegistry& registry) {
   registry.add(

@@ -19,7 +19,7 @@ bool LinearBond::evaluate(double dn, double dt, double dw, Response& r) const {
   return true;
 }
 
-void LinearBond::sweep(BondSweep& sweep) const { sweep.run(*this); }
+[[gnu::flatten]] void LinearBond::sweep(BondSweep& sweep) const { sweep.run(*this); }  // the law inlined in the loop
 
 void registerLinearBond(BondLawRegistry& registry) {
   registry.add(

@@ -47,9 +47,11 @@ inline void bondGradient(const Law& law, const ParticleChain& chain, long long c
   const BondKinematics kin = bondKinematics(chain, cell);
   double d[3];
   kin.displacements(q, d);
-  BondLaw::Response r;
-  evaluateBondLaw(law, chain, cell, d, false, r);
-  kin.forces(r.gradient, gradient);
+  // The gradient alone, not a whole Response: its energy and Hessian would be zeroed per bond
+  // for nothing (13 stores the compiler must keep, the law not being inlined).
+  double g[3];
+  if (!law.evaluateGradient(d[0], d[1], d[2], g)) throwSeparatedBond(chain, cell, d[0]);
+  kin.forces(g, gradient);
 }
 
 /// A breakable bond from its \p committed history (ParticleChainKernel's four variables) to its
