@@ -137,6 +137,17 @@ def check_outputs(outdir, code):
     return None
 
 
+def finished(outdir, code, text, slow=None):
+    """The outcome of a run that exited 0 or 3: "fail" if its outputs are not whole, else
+    "exitN", or "slow" with the detail \p slow when the timeout's SIGTERM had come."""
+    problem = check_outputs(outdir, code)
+    if problem:
+        return "fail", f"exit {code}{' after SIGTERM at the timeout' if slow else ''}: {problem}", text
+    if slow:
+        return "slow", f"{slow} (exit {code})", text
+    return f"exit{code}", "", text
+
+
 def run_case(exe, path, outdir, timeout):
     """(outcome, detail, output text) of one run."""
     cmd = [exe, path, "--output", outdir]
@@ -158,10 +169,7 @@ def run_case(exe, path, outdir, timeout):
             # The signal came after the last step, while the run wrote its report: nothing was left
             # to stop, so the run ends as it would have (a race with the timeout, not a failure),
             # provided its outputs are whole.
-            problem = check_outputs(outdir, p.returncode)
-            if problem:
-                return "fail", f"exit {p.returncode} after SIGTERM at the timeout: {problem}", text
-            return "slow", f"finished as SIGTERM came after {timeout} s (exit {p.returncode})", text
+            return finished(outdir, p.returncode, text, f"finished as SIGTERM came after {timeout} s")
         return "fail", f"exit {p.returncode} after SIGTERM at the timeout", text
     text = out.decode("utf-8", "replace")
     code = p.returncode
@@ -172,10 +180,7 @@ def run_case(exe, path, outdir, timeout):
             return "fail", f"exit 2 left output: {sorted(os.listdir(outdir))[:5]}", text
         return "exit2", "", text
     if code in (0, 3):
-        problem = check_outputs(outdir, code)
-        if problem:
-            return "fail", f"exit {code}: {problem}", text
-        return f"exit{code}", "", text
+        return finished(outdir, code, text)
     if code < 0:
         return "fail", f"killed by signal {-code} ({signal.Signals(-code).name})", text
     return "fail", f"exit {code}", text

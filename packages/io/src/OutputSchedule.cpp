@@ -20,12 +20,9 @@ bool OutputSchedule::mustEvaluate(long long step, double t, double previous,
 void OutputSchedule::skipped(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                              const Thyra::VectorBase<double>& xDotDot, double t) {
   heldT_ = t;
-  held_ = true;
+  held_ = copies_;
   lastEvaluated_ = false;
-  if (!copies_) {
-    held_ = false;
-    return;
-  }
+  if (!copies_) return;
   const std::pair<RCP<Thyra::VectorBase<double>>*, const Thyra::VectorBase<double>*> copies[] = {
       {&heldX_, &x}, {&heldV_, &xDot}, {&heldA_, &xDotDot}};
   for (const auto& [held, from] : copies) {

@@ -47,8 +47,8 @@ inline void bondGradient(const Law& law, const ParticleChain& chain, long long c
   const BondKinematics kin = bondKinematics(chain, cell);
   double d[3];
   kin.displacements(q, d);
-  // The gradient alone, not a whole Response: its energy and Hessian would be zeroed per bond
-  // for nothing (13 stores the compiler must keep, the law not being inlined).
+  // The gradient alone, not a whole Response, whose energy and Hessian would be zeroed per bond
+  // for nothing (13 stores the compiler keeps wherever the law is not inlined).
   double g[3];
   if (!law.evaluateGradient(d[0], d[1], d[2], g)) throwSeparatedBond(chain, cell, d[0]);
   kin.forces(g, gradient);
