@@ -8,7 +8,9 @@
 ///   MODE: 0 for bare, else the observer's Output Interval (default: 0 1000 1). Prints one row
 ///   per repetition and mode: CPU seconds of the setup (model, observer, solver) and of the
 ///   solve, wall seconds of the solve, and the solve's CPU ratio to the bare solve of the same
-///   repetition (when bare is among the modes and comes first). With the single mode 0 the
+///   repetition (when bare is among the modes and comes first), then the CPU seconds spent in
+///   the observer's calls and finish() and their share of the rest of the same solve (the
+///   stepping), a ratio the VM's drift between solves does not enter. With the single mode 0 the
 ///   process is "the bare run" whose whole CPU time drivers/bench/output_cost.sh compares
 ///   with that of `grainbridge` itself.
 #include <chrono>
@@ -33,9 +35,40 @@ namespace {
 
 struct Timing {
   double setup = 0.0, cpu = 0.0, wall = 0.0;
+  double observer = 0.0;  ///< CPU seconds inside the observer's calls and finish()
 };
 
 double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+/// Passes every observation on to \p inner and adds the CPU time of each call: the observer's
+/// own share of one solve, measured within it, so that the VM's drift between solves (up to
+/// ~25 % within minutes) does not enter the ratio observer / (solve - observer).
+class TimedObserver : public Piro::ObserverBase<double> {
+ public:
+  TimedObserver(Teuchos::RCP<Piro::ObserverBase<double>> inner, double& seconds)
+      : inner_(std::move(inner)), seconds_(seconds) {}
+  void observeSolution(const Thyra::VectorBase<double>& x) override { time([&] { inner_->observeSolution(x); }); }
+  void observeSolution(const Thyra::VectorBase<double>& x, double t) override {
+    time([&] { inner_->observeSolution(x, t); });
+  }
+  void observeSolution(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot, double t) override {
+    time([&] { inner_->observeSolution(x, xDot, t); });
+  }
+  void observeSolution(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                       const Thyra::VectorBase<double>& xDotDot, double t) override {
+    time([&] { inner_->observeSolution(x, xDot, xDotDot, t); });
+  }
+
+ private:
+  template <class F>
+  void time(F&& call) {
+    const double c0 = cpuSeconds();
+    call();
+    seconds_ += cpuSeconds() - c0;
+  }
+  Teuchos::RCP<Piro::ObserverBase<double>> inner_;
+  double& seconds_;
+};
 
 /// One solve of the scene's chain; \p interval 0: no observer.
 Timing solve(const Teuchos::ParameterList& scene, int interval, const RCP<const Comm>& comm) {
@@ -55,19 +88,25 @@ Timing solve(const Teuchos::ParameterList& scene, int interval, const RCP<const 
     observer->setFinalTime(scene.sublist("Piro").sublist("Central Difference").get<double>("Final Time"));
   }
   auto piro = Teuchos::rcp(new Teuchos::ParameterList(scene.sublist("Piro")));
-  auto solver = solvers::SolverFactory().createSolver(piro, model, observer);
+  Timing t;
+  Teuchos::RCP<Piro::ObserverBase<double>> timed;
+  if (nonnull(observer)) timed = Teuchos::rcp(new TimedObserver(observer, t.observer));
+  auto solver = solvers::SolverFactory().createSolver(piro, model, timed);
   // As the driver does: a stepper that keeps its previous state hands over the last good one.
   if (nonnull(observer))
     if (auto* own = dynamic_cast<solvers::PiroStyleSolver*>(solver.get())) solvers::connectLastGood(*own, *observer);
   auto in = solver->createInArgs();
   auto out = solver->createOutArgs();
-  Timing t;
   t.setup = cpuSeconds() - s0;
   comm->barrier();
   const double c0 = cpuSeconds();
   const auto w0 = std::chrono::steady_clock::now();
   solver->evalModel(in, out);
-  if (nonnull(observer)) observer->finish();
+  if (nonnull(observer)) {
+    const double f0 = cpuSeconds();
+    observer->finish();
+    t.observer += cpuSeconds() - f0;
+  }
   t.cpu = cpuSeconds() - c0;
   t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   return t;
@@ -95,8 +134,8 @@ int main(int argc, char** argv) {
   cd.set("Check Time Step", false);
   const bool root = comm->getRank() == 0;
   if (root)
-    std::printf("N = %d, %d steps of %g s, %d rank(s)\nrep mode setup_cpu_s solve_cpu_s solve_wall_s cpu_ratio_to_bare\n", n,
-                steps, dt, comm->getSize());
+    std::printf("N = %d, %d steps of %g s, %d rank(s)\nrep mode setup_cpu_s solve_cpu_s solve_wall_s cpu_ratio_to_bare "
+                "observer_cpu_s observer_share\n", n, steps, dt, comm->getSize());
   for (int r = 0; r < reps; ++r) {
     double bare = 0.0;
     for (int mode : modes) {
@@ -105,7 +144,11 @@ int main(int argc, char** argv) {
       const std::string name = mode == 0 ? std::string("bare") : "interval_" + std::to_string(mode);
       if (root) {
         std::printf("%d %s %.3f %.3f %.3f ", r, name.c_str(), t.setup, t.cpu, t.wall);
-        if (bare > 0.0) std::printf("%.4f\n", t.cpu / bare); else std::printf("-\n");
+        if (bare > 0.0) std::printf("%.4f", t.cpu / bare); else std::printf("-");
+        // The observer against the stepping of the same solve: 1 + share is the observed run's
+        // cost relative to its own bare stepping.
+        if (mode == 0) std::printf(" - -\n");
+        else std::printf(" %.3f %.4f\n", t.observer, t.observer / (t.cpu - t.observer));
       }
       std::fflush(stdout);
     }

@@ -161,6 +161,61 @@ TEST(BreakingChain, PulledChainBreaksAtItsWeakestBondAloneOnAnyNumberOfRanks) {
   EXPECT_EQ(a.history, b.history);
 }
 
+// The observers evaluate into kept vectors (PhysicsModule::evaluateFieldsInto): fields evaluated
+// into the vectors of an earlier state must be those of a fresh evaluation, bit for bit, with
+// no failure or force jump left over from the earlier state. The pulled chain of the test above
+// passes through intact states, the break (a jump) and broken ones.
+TEST(BreakingChain, FieldsEvaluatedIntoKeptVectorsAreThoseOfAFreshEvaluation) {
+  const double Estar = dem::HertzMindlinBond::effectiveModulus(E, nu, E, nu);
+  const double Rs5 = 0.25 * R;
+  const double Fstar = 0.3 * 4.0 / 3.0 * Estar * std::sqrt(Rs5) * std::pow(kDelta0, 1.5);
+  const double kn = 2.0 * Estar * std::sqrt(0.5 * R * kDelta0);
+  const double m = rho * 4.0 / 3.0 * kPi * R * R * R;
+  const double period = 2.0 * kPi * std::sqrt(m / kn) * 11.0;
+  const double dt = 0.2 * std::sqrt(m / kn);
+  auto de = pulledChain(Fstar / (kPi * Rs5 * kDelta0), 2.0 * 11.0 * Fstar / kn, 100.0 * period);
+  auto model = rcp(new dem::ParticleChainModel(de, Tpetra::getDefaultComm()));
+  ChainFields kept;
+  int states = 0, jumps = 0, withFailures = 0, afterFailures = 0;
+  bool earlierFailed = false;
+  const auto same = [](const RCP<Vector>& a, const RCP<Vector>& b) { return test::gatherAll(*a) == test::gatherAll(*b); };
+  run(model, static_cast<int>(70.0 * period / dt), dt, [&](const solvers::SolutionState& s) {
+    const RCP<Vector> before = kept.q;
+    model->evaluateFieldsInto(kept, *s.x, s.v.get(), s.a.get(), s.t);
+    if (nonnull(before)) {
+      EXPECT_EQ(kept.q.get(), before.get()) << "the kept vectors are reused";
+    }
+    const ChainFields fresh = model->evaluateFields(*s.x, s.v.get(), s.a.get(), s.t);
+    EXPECT_TRUE(same(kept.q, fresh.q) && same(kept.v, fresh.v) && same(kept.a, fresh.a)) << "t = " << s.t;
+    EXPECT_TRUE(same(kept.internal, fresh.internal) && same(kept.external, fresh.external) &&
+                same(kept.inertia, fresh.inertia)) << "t = " << s.t;
+    EXPECT_EQ(kept.energies.kinetic, fresh.energies.kinetic);
+    EXPECT_EQ(kept.energies.potential, fresh.energies.potential);
+    EXPECT_EQ(kept.energies.dissipated, fresh.energies.dissipated);
+    EXPECT_EQ(kept.energies.failedCells, fresh.energies.failedCells);
+    ASSERT_EQ(kept.failures.size(), fresh.failures.size()) << "t = " << s.t;
+    for (size_t i = 0; i < kept.failures.size(); ++i) {
+      EXPECT_EQ(kept.failures[i].cell, fresh.failures[i].cell);
+      EXPECT_EQ(kept.failures[i].mode, fresh.failures[i].mode);
+    }
+    EXPECT_EQ(nonnull(kept.internalJump), nonnull(fresh.internalJump)) << "t = " << s.t;
+    if (nonnull(kept.internalJump) && nonnull(fresh.internalJump)) {
+      EXPECT_EQ(test::gatherAll(*kept.internalJump), test::gatherAll(*fresh.internalJump));
+      ++jumps;
+    }
+    const bool failed = fresh.energies.failedCells > 0;
+    withFailures += failed;
+    afterFailures += earlierFailed;
+    earlierFailed = earlierFailed || failed;
+    ++states;
+  });
+  // The run passed through every kind of state: intact, the break's jump, broken.
+  EXPECT_GT(states - withFailures, 10);
+  EXPECT_GE(jumps, 1);
+  EXPECT_GT(withFailures, 10);
+  EXPECT_GT(afterFailures, 10);
+}
+
 TEST(BreakingChain, TwoSphereHertzImpactHasHertzsDurationAndRestitutionOne) {
   // Two unbonded spheres touching at t = 0 (delta0 = 0), approaching at v0. Hertz: the contact
   // lasts t_c = 2 Int_0^1 (1 - x^(5/2))^(-1/2) dx  delta_max / v0, delta_max =

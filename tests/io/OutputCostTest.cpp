@@ -39,11 +39,11 @@ class CountingChain : public MechanicsModelEvaluator {
   explicit CountingChain(const dem::ParticleChainModel& chain)
       : MechanicsModelEvaluator(chain.topologyPointer(), chain.kernelPointer(), chain.conditions(),
                                 chain.moduleName(), chain.points()) {}
-  ChainFields evaluateFields(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>* xDot,
-                             const Thyra::VectorBase<double>* xDotDot, double t,
-                             double loadFactor = 1.0) const override {
+  void evaluateFieldsInto(ChainFields& fields, const Thyra::VectorBase<double>& x,
+                          const Thyra::VectorBase<double>* xDot, const Thyra::VectorBase<double>* xDotDot, double t,
+                          double loadFactor = 1.0) const override {
     ++evaluations;
-    return MechanicsModelEvaluator::evaluateFields(x, xDot, xDotDot, t, loadFactor);
+    MechanicsModelEvaluator::evaluateFieldsInto(fields, x, xDot, xDotDot, t, loadFactor);
   }
   mutable long long evaluations = 0;
 };

@@ -733,18 +733,18 @@ void MechanicsModelEvaluator::addInertia(const Vector* xdd, double t, double lam
   r.update(1.0, inertia, 1.0);
 }
 
-ChainFields MechanicsModelEvaluator::evaluateFields(const Thyra::VectorBase<double>& x,
-                                                    const Thyra::VectorBase<double>* xDot,
-                                                    const Thyra::VectorBase<double>* xDotDot,
-                                                    double t, double lambda) const {
+void MechanicsModelEvaluator::evaluateFieldsInto(ChainFields& fields, const Thyra::VectorBase<double>& x,
+                                                 const Thyra::VectorBase<double>* xDot,
+                                                 const Thyra::VectorBase<double>* xDotDot, double t,
+                                                 double lambda) const {
   const auto allMap = topology_->ownedDofMap();
-  ChainFields fields;
-  fields.q = rcp(new Vector(allMap));
-  fields.v = rcp(new Vector(allMap));
-  fields.a = rcp(new Vector(allMap));
-  fields.internal = rcp(new Vector(allMap));
-  fields.external = rcp(new Vector(allMap));
-  fields.inertia = rcp(new Vector(allMap));
+  // Every entry of each vector is written below (assembleAllDofs, the sweep, applyMass and
+  // assembleExternal overwrite), so a kept vector needs no zeroing.
+  for (RCP<Vector>* v : {&fields.q, &fields.v, &fields.a, &fields.internal, &fields.external, &fields.inertia})
+    if (v->is_null() || (*v)->getMap().get() != allMap.get()) *v = rcp(new Vector(allMap));
+  fields.internalJump = Teuchos::null;
+  fields.energies = ChainEnergies();
+  fields.failures.clear();
   assembleAllDofs(tpetraOf(x).get(), t, lambda, 0, *fields.q);
   assembleAllDofs(xDot ? tpetraOf(*xDot).get() : nullptr, t, lambda, 1, *fields.v);
   assembleAllDofs(xDotDot ? tpetraOf(*xDotDot).get() : nullptr, t, lambda, 2, *fields.a);
@@ -759,7 +759,6 @@ ChainFields MechanicsModelEvaluator::evaluateFields(const Thyra::VectorBase<doub
   applyMass(*fields.a, *fields.inertia);
   addHistoryTotals(fields);
   if (nonnull(jump_) && t == jumpTime_) fields.internalJump = rcp(new Vector(*jump_, Teuchos::Copy));
-  return fields;
 }
 
 void MechanicsModelEvaluator::addHistoryTotals(ChainFields& fields) const {

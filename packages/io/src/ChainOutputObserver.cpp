@@ -45,7 +45,7 @@ void ChainOutputObserver::observeState(const Thyra::VectorBase<double>& x,
     if (failures_) failures_->observe(step_, t);
     return;
   }
-  ChainFields f = model_->evaluateFields(x, &xDot, &xDotDot, t);
+  const ChainFields& f = evaluateNext(x, xDot, xDotDot, t);
   // A state the balance refuses (non-finite energy) is not a step: step_ and last_ stay at the
   // last good one, which finish() writes under its own number.
   // Dissipated energy (friction, breaks) has left T + U for good: the balance counts it.
@@ -56,15 +56,29 @@ void ChainOutputObserver::observeState(const Thyra::VectorBase<double>& x,
   schedule_.evaluated();
   if (failures_) failures_->observe(step_, t);
   if (schedule_.writes(step_)) write(f, t);
-  keepLast(std::move(f));
+  keepLast();
 }
 
-void ChainOutputObserver::keepLast(ChainFields f) {
+ChainFields& ChainOutputObserver::evaluateNext(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                                               const Thyra::VectorBase<double>& xDotDot, double t) {
+  model_->evaluateFieldsInto(next_, x, &xDot, &xDotDot, t);
+  return next_;
+}
+
+void ChainOutputObserver::keepLast() {
+  std::swap(last_, next_);
   // A written state's vectors are not needed again (finish() writes only a state that was not
-  // written): its energies are kept, its vectors freed, so that the next evaluation does not hold
-  // two states' fields (at 1e6 particles 144 MB).
-  if (lastWritten_ == step_) f.q = f.v = f.a = f.internal = f.external = f.inertia = Teuchos::null;
-  last_ = std::move(f);
+  // written): its energies stay in last_, its vectors go to next_ for the next evaluation, or are
+  // freed if next_ still holds the previous unwritten state's, so that between evaluations no
+  // more than one state's fields are held after a written step (at 1e6 particles 144 MB each).
+  if (lastWritten_ != step_) return;
+  const bool spare = nonnull(next_.q);
+  for (auto [kept, reused] : {std::pair{&last_.q, &next_.q}, {&last_.v, &next_.v}, {&last_.a, &next_.a},
+                              {&last_.internal, &next_.internal}, {&last_.external, &next_.external},
+                              {&last_.inertia, &next_.inertia}}) {
+    if (!spare) *reused = *kept;
+    *kept = Teuchos::null;
+  }
 }
 
 void ChainOutputObserver::recordBalance(const ChainFields& f, double externalWork) {
@@ -75,9 +89,8 @@ void ChainOutputObserver::recordBalance(const ChainFields& f, double externalWor
 
 void ChainOutputObserver::evaluateLast(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                                        const Thyra::VectorBase<double>& xDotDot, double t) {
-  ChainFields f = model_->evaluateFields(x, &xDot, &xDotDot, t);
-  recordBalance(f, work_.total(work_.localSum()));
-  last_ = f;
+  recordBalance(evaluateNext(x, xDot, xDotDot, t), work_.total(work_.localSum()));
+  keepLast();
   schedule_.evaluated();
 }
 
@@ -120,13 +133,13 @@ void ChainOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Vect
                                  double t) {
   const auto& steps = checkpoint.integers("output.steps");
   if (steps.size() != 2) throw InputError("checkpoint " + checkpoint.source() + ": record output.steps is not 2 integers");
-  ChainFields f = model_->evaluateFields(x, &xDot, &xDotDot, t);
+  const ChainFields& f = evaluateNext(x, xDot, xDotDot, t);
   balance_.resume(checkpoint, "output.energy", {}, {});  // record() integrates nothing itself
   work_.resume(checkpoint, "output.energy.external_work", *Extract::getConstTpetraVector(Teuchos::rcpFromRef(x)), t,
                f, balance_.externalWork());
   step_ = steps[0];
   lastWritten_ = steps[1];
-  keepLast(std::move(f));
+  keepLast();
   schedule_.evaluated();
   setLastTime(t);
   points_.resume(checkpoint, "output." + model_->points().setName, lastWritten_);

@@ -120,10 +120,9 @@ class MechanicsModelEvaluator : public PhysicsModule, public LumpedMass, public 
   /// energies and the failed cells of the trial history this evaluation computed. If a stepper
   /// asked for residualJump() at the state of time t (the state just stepped to), the fields
   /// carry that jump (ChainFields::internalJump).
-  ChainFields evaluateFields(const Thyra::VectorBase<double>& x,
-                             const Thyra::VectorBase<double>* xDot,
-                             const Thyra::VectorBase<double>* xDotDot, double t,
-                             double loadFactor = 1.0) const override;
+  void evaluateFieldsInto(ChainFields& fields, const Thyra::VectorBase<double>& x,
+                          const Thyra::VectorBase<double>* xDot, const Thyra::VectorBase<double>* xDotDot, double t,
+                          double loadFactor = 1.0) const override;
 
   /// \name PhysicsModule
   //@{

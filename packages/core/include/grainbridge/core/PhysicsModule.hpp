@@ -110,10 +110,19 @@ class PhysicsModule : public Thyra::StateFuncModelEvaluatorBase<double>,
   virtual std::vector<std::string> pointRoles() const = 0;
 
   /// Fields and energies of the state (x, x', x'') at time t; null x' or x'' count as zero.
-  virtual ChainFields evaluateFields(const Thyra::VectorBase<double>& x,
-                                     const Thyra::VectorBase<double>* xDot,
-                                     const Thyra::VectorBase<double>* xDotDot, double t,
-                                     double loadFactor = 1.0) const = 0;
+  ChainFields evaluateFields(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>* xDot,
+                             const Thyra::VectorBase<double>* xDotDot, double t, double loadFactor = 1.0) const {
+    ChainFields fields;
+    evaluateFieldsInto(fields, x, xDot, xDotDot, t, loadFactor);
+    return fields;
+  }
+  /// The same into \p fields, whose vectors are overwritten where they are set on this module's
+  /// owned all-dof map (and allocated where not): an observer that evaluates every Interval-th
+  /// step keeps one set instead of allocating, faulting in and zeroing six vectors each time
+  /// (docs/performance.md, "Output cost"). Nothing else may hold those vectors.
+  virtual void evaluateFieldsInto(ChainFields& fields, const Thyra::VectorBase<double>& x,
+                                  const Thyra::VectorBase<double>* xDot, const Thyra::VectorBase<double>* xDotDot,
+                                  double t, double loadFactor = 1.0) const = 0;
   /// "<module>: dof <component> of <point word> <index>" for the owned all-dof \p allDofGid.
   virtual std::string describeDof(GO allDofGid) const = 0;
 

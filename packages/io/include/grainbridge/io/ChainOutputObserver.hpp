@@ -76,9 +76,15 @@ class ChainOutputObserver : public ScheduledOutput {
   ExternalWork work_;
   std::unique_ptr<CellFailureTable> failures_;  ///< null unless the cells can fail
   std::vector<std::unique_ptr<BodyTable>> bodies_;  ///< one per PointDescription::Body
-  /// last_ = \p f, without its vectors if it is the last written state.
-  void keepLast(ChainFields f);
+  /// The fields of (x, x', x'') at \p t, evaluated into next_ (its vectors reused).
+  ChainFields& evaluateNext(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                            const Thyra::VectorBase<double>& xDotDot, double t);
+  /// next_ becomes last_; the vectors of a written state are kept for the next evaluation only.
+  void keepLast();
   ChainFields last_;  ///< the fields of the last evaluated state (energies only once it is written)
+  /// The fields being evaluated, and between evaluations the vectors they will reuse: last_ is
+  /// untouched until a state is accepted, so a refused state leaves the last good one as it was.
+  ChainFields next_;
 };
 
 }  // namespace grainbridge::io
