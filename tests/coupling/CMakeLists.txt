@@ -35,3 +35,6 @@ gb_add_unit_test(NAME coupling_multi_time_step_test SOURCES MultiTimeStepTest.cp
              MultiTimeStep.ConvergesAtItsOrder)
 target_compile_definitions(coupling_multi_time_step_test PRIVATE GB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gb_set_test_environment()
+# Issue 15: the DE window grown by whole elements (state, energy, a continued run).
+gb_add_unit_test(NAME coupling_window_refinement_test SOURCES WindowRefinementTest.cpp
+  DEPENDS grainbridge::coupling grainbridge::solvers MPI_RANKS 1 2)

@@ -285,12 +285,15 @@ RCP<MechanicsModelEvaluator> MechanicsModelEvaluator::withTopology(const Topolog
   auto topology = rcp(new ChainTopology(change.newNumPoints(), topology_->comm()));
   auto model = rcp(new MechanicsModelEvaluator(topology, std::move(kernel), conditions, moduleName_,
                                                std::move(points)));
-  if (model->state_) {
-    // The Imports are collective: every rank builds the transfer, also one that holds no cells.
-    const TopologyTransfer::History h = TopologyTransfer(*this, *model, change).history();
-    model->state_->assign(h.committed, h.trial);
-  }
+  model->takeHistory(*this, change);
   return model;
+}
+
+void MechanicsModelEvaluator::takeHistory(const MechanicsModelEvaluator& from, const TopologyChange& change) {
+  if (!state_) return;
+  // The Imports are collective: every rank builds the transfer, also one that holds no cells.
+  const TopologyTransfer::History h = TopologyTransfer(from, *this, change).history();
+  state_->assign(h.committed, h.trial);
 }
 
 RCP<MechanicsModelEvaluator> MechanicsModelEvaluator::withKernel(

@@ -793,6 +793,12 @@ void CoupledModelEvaluator::commitState() {
   fe_.model->commitState();
 }
 
+void CoupledModelEvaluator::takeHistory(const CoupledModelEvaluator& from, const TopologyChange& particles,
+                                        const TopologyChange& nodes) {
+  de_.model->takeHistory(*from.de_.model, particles);
+  fe_.model->takeHistory(*from.fe_.model, nodes);
+}
+
 void CoupledModelEvaluator::restoreState() {
   de_.model->restoreState();
   fe_.model->restoreState();

@@ -105,6 +105,11 @@ class MechanicsModelEvaluator : public PhysicsModule, public LumpedMass, public 
                                             std::shared_ptr<const CellKernel> kernel,
                                             const BoundaryConditionSet& conditions,
                                             PointDescription points = {}) const;
+  /// Collective: the committed and trial history of \p from's cells that \p change keeps, moved
+  /// by cell id onto this model's cells (TopologyTransfer::history()); new cells keep their
+  /// initial history. Nothing for a model without history. withTopology() does this; a model of
+  /// the new layout built otherwise (a coupled model rebuilt from its scene lists) calls it.
+  void takeHistory(const MechanicsModelEvaluator& from, const TopologyChange& change);
   /// PhysicsModule::withKernel: a new model (rest nominal state, initial history of \p kernel).
   RCP<MechanicsModelEvaluator> withKernel(std::shared_ptr<const CellKernel> kernel,
                                           const BoundaryConditionSet& conditions) const override;

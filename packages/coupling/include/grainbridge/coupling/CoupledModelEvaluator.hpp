@@ -19,6 +19,7 @@
 #include "grainbridge/core/PhysicsModule.hpp"
 #include "grainbridge/core/SaddlePointModel.hpp"
 #include "grainbridge/core/StiffeningModel.hpp"
+#include "grainbridge/core/TopologyChange.hpp"
 #include "grainbridge/coupling/ContinuumSide.hpp"
 #include "grainbridge/coupling/CouplingStrategy.hpp"
 #include "grainbridge/coupling/FineScaleDamping.hpp"
@@ -189,6 +190,11 @@ class CoupledModelEvaluator : public Thyra::StateFuncModelEvaluatorBase<double>,
   /// Commits / restores the history of both modules (HistoryDependentModel).
   void commitState() override;
   void restoreState() override;
+  /// Collective: the committed and trial histories of \p from's modules moved onto this model's
+  /// (MechanicsModelEvaluator::takeHistory), the particles' cells by the point map \p particles,
+  /// the nodes' by \p nodes: the model of another window continues \p from's run
+  /// (WindowRefinement).
+  void takeHistory(const CoupledModelEvaluator& from, const TopologyChange& particles, const TopologyChange& nodes);
   /// Both modules' histories, as NAME.particles and NAME.continuum.
   void saveHistory(Checkpoint& checkpoint, const std::string& name) const override;
   void loadHistory(const Checkpoint& checkpoint, const std::string& name) override;
