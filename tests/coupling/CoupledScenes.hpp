@@ -36,6 +36,18 @@ struct CoupledSceneSpec {
   bool mirrored = false;
 };
 
+/// The seed's layout made longer (the window refinement tests): 21 particles, 10 elements of 2
+/// spacings from particle 14 on, ghosts from particle 16; \p mirrored as in the spec.
+inline CoupledSceneSpec longBar(bool mirrored) {
+  CoupledSceneSpec s;
+  s.particles = 21;
+  s.elements = 10;
+  s.meshStartParticle = 14;
+  s.ghostStartParticle = 16;
+  s.mirrored = mirrored;
+  return s;
+}
+
 /// Particle spacing of a spec.
 inline double spacingOf(const CoupledSceneSpec& s) { return 2.0 * s.radius - s.overlap; }
 

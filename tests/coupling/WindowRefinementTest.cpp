@@ -37,16 +37,11 @@ namespace {
 
 using Extract = Thyra::TpetraOperatorVectorExtraction<double, LO, GO, Node>;
 
-/// The seed's layout made longer: 21 particles, 10 elements of 2 spacings (Linear bonds, the
-/// continuum Homogenized, so that a uniform state has the same energy per length in both).
+/// The long bar of CoupledScenes.hpp with the continuum Homogenized (Linear bonds), so that a
+/// uniform state has the same energy per length in both.
 test::CoupledSceneSpec longBar(bool mirrored) {
-  test::CoupledSceneSpec s;
+  test::CoupledSceneSpec s = test::longBar(mirrored);
   s.calibration = "Homogenized";
-  s.particles = 21;
-  s.elements = 10;
-  s.meshStartParticle = 14;
-  s.ghostStartParticle = 16;
-  s.mirrored = mirrored;
   return s;
 }
 
@@ -137,13 +132,21 @@ double fieldError(const CoupledModelEvaluator& model, const Thyra::VectorBase<do
 // per length the grains'), stores the same energy per length as the chain. Growing the window
 // turns a strip of continuum into particles, so T + U must not change, and every new particle
 // (interpolated from the old continuum) and every kept point must carry the closed-form field.
-// Both orientations, 1 to 4 elements; 1 and 2 ranks.
+// Every strategy (Bridging Scale, Arlequin with a penalty and with multipliers, Interface), both
+// orientations, 1 and 4 elements; 1 and 2 ranks.
 TEST(WindowRefinement, StateTheContinuumCarriesExactlyKeepsItsFieldAndEnergy) {
   const Field field;
+  const std::pair<const char*, const char*> strategies[] = {
+      {"Bridging Scale", ""}, {"Arlequin", "Penalty"}, {"Arlequin", "Lagrange Multipliers"}, {"Interface", ""}};
+  for (const auto& [strategy, enforcement] : strategies)
   for (bool mirrored : {false, true})
     for (int k : {1, 4}) {
-      SCOPED_TRACE(std::string(mirrored ? "Left" : "Right") + ", k = " + std::to_string(k));
-      const auto all = test::coupledScene(longBar(mirrored));
+      const std::string name = std::string(strategy) + (*enforcement ? std::string(" ") + enforcement : "");
+      SCOPED_TRACE(name + ", " + (mirrored ? "Left" : "Right") + ", k = " + std::to_string(k));
+      test::CoupledSceneSpec spec = longBar(mirrored);
+      spec.strategy = strategy;
+      if (*enforcement) spec.enforcement = enforcement;
+      const auto all = test::coupledScene(spec);
       const WindowRefinement::Scene scene = sceneOf(*all);
       const WindowRefinement grow(scene, k);
       EXPECT_EQ(grow.newParticles(), 2 * k);
@@ -167,7 +170,7 @@ TEST(WindowRefinement, StateTheContinuumCarriesExactlyKeepsItsFieldAndEnergy) {
       // Round-off of sums of ~100 terms: 1e-12 of T + U (the bound is 1e-8).
       EXPECT_NEAR(after, before, 1e-12 * before) << "T + U " << before << " -> " << after;
       if (Tpetra::getDefaultComm()->getRank() == 0)
-        std::cout << (mirrored ? "Left" : "Right") << ", k = " << k << ": T + U " << before << " J, relative change "
+        std::cout << name << ", " << (mirrored ? "Left" : "Right") << ", k = " << k << ": T + U " << before << " J, relative change "
                   << (after - before) / before << "\n";
       EXPECT_GT(before, 0.0);
     }
