@@ -38,6 +38,7 @@ gb_set_test_environment()
 # Issue 15: the DE window grown by whole elements (state, energy, a continued run).
 gb_add_unit_test(NAME coupling_window_refinement_test SOURCES WindowRefinementTest.cpp
   DEPENDS grainbridge::coupling grainbridge::solvers MPI_RANKS 1 2)
+target_compile_definitions(coupling_window_refinement_test PRIVATE GB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gb_add_unit_test(NAME coupling_window_growth_rule_test SOURCES WindowGrowthRuleTest.cpp
   DEPENDS grainbridge::coupling MPI_RANKS 1 2)
 target_compile_definitions(coupling_window_growth_rule_test PRIVATE GB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,12 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <functional>
+#include <optional>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_XMLParameterListHelpers.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
 #include <Thyra_VectorStdOps.hpp>
 #include <Tpetra_Core.hpp>
@@ -125,6 +128,56 @@ double fieldError(const CoupledModelEvaluator& model, const Thyra::VectorBase<do
   return std::max(globalErr[0] / globalScale[0], globalErr[1] / globalScale[1]);
 }
 
+/// \p steps central-difference steps of \p dt on \p start, the window grown by \p grow (if
+/// given) at the end of step \p at; the particles' q and q' at the end, gathered.
+std::pair<std::vector<double>, std::vector<double>> runCoupled(const RCP<CoupledModelEvaluator>& start,
+                                                               const WindowRefinement* grow, double dt, int steps,
+                                                               int at) {
+  const auto& entry = solvers::stepperRegistry().at("Central Difference", "Solver Type");
+  Teuchos::ParameterList p;
+  p.set("Time Step", dt);
+  p.set("Final Time", steps * dt);
+  p.validateParametersAndSetDefaults(*entry.validParameters());
+  solvers::Integrator integrator(entry.create(p), solvers::TimeStepControl(p, true), [](const solvers::SolutionState&) {});
+  RCP<CoupledModelEvaluator> current = start;
+  if (grow)
+    integrator.setLayoutChange([&](const solvers::SolutionState& s) -> std::optional<solvers::LayoutChange> {
+      if (s.step != at) return std::nullopt;
+      auto next = build(grow->refined());
+      const WindowRefinement::State m = grow->transfer(*current, *next, *s.x, *s.v, *s.a, s.t);
+      solvers::SolutionState state{m.x, m.xDot, m.xDotDot, s.t, s.step};
+      current = next;
+      return solvers::LayoutChange{next, state};
+    });
+  // The coupled mass is not diagonal (the ghosts and driven nodes): the default linear solver.
+  solvers::StepperContext context;
+  context.model = start;
+  context.name = "window refinement";
+  const int ranks = Tpetra::getDefaultComm()->getSize();
+  Teuchos::ParameterList stratimikos = solvers::defaultStratimikosParameters(ranks);
+  context.linearSolver = solvers::createLinearSolveFactory(stratimikos, ranks);
+  solvers::SolutionState final = solvers::SolutionState::nominal(*start);
+  solvers::SolverStatistics stats;
+  integrator.integrate(context, final, stats);
+  EXPECT_EQ(stats.steps, steps);
+  EXPECT_EQ(integrator.layoutChanges(), grow ? 1 : 0);
+  CoupledModelEvaluator::ModuleState de, fe;
+  current->moduleStates(*final.x, final.v.get(), final.a.get(), final.t, 1.0, de, fe);
+  return {test::gatherAll(*de.q), test::gatherAll(*de.v)};
+}
+
+/// max |a - b| / max |b|.
+double relativeDifference(const std::vector<double>& a, const std::vector<double>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double scale = 0.0, diff = 0.0;
+  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    scale = std::max(scale, std::abs(b[i]));
+    diff = std::max(diff, std::abs(a[i] - b[i]));
+  }
+  EXPECT_GT(scale, 0.0);
+  return diff / scale;
+}
+
 }  // namespace
 
 // A uniform strain, an infinitesimal rigid rotation and uniform velocities: the continuum carries
@@ -200,53 +253,38 @@ TEST(WindowRefinement, RunGrownMidwayEqualsTheRunWithTheGrownWindowFromItsStart)
     const WindowRefinement grow(scene, 2);
     const double dt = 2.0e-8;
     const int steps = 400, at = 20;  // the ghosts are >= 30 particles from the pulse
-    auto integrate = [&](const RCP<CoupledModelEvaluator>& start, bool change) {
-      const auto& entry = solvers::stepperRegistry().at("Central Difference", "Solver Type");
-      Teuchos::ParameterList p;
-      p.set("Time Step", dt);
-      p.set("Final Time", steps * dt);
-      p.validateParametersAndSetDefaults(*entry.validParameters());
-      solvers::Integrator integrator(entry.create(p), solvers::TimeStepControl(p, true),
-                                     [](const solvers::SolutionState&) {});
-      RCP<CoupledModelEvaluator> current = start;
-      if (change)
-        integrator.setLayoutChange([&](const solvers::SolutionState& s) -> std::optional<solvers::LayoutChange> {
-          if (s.step != at) return std::nullopt;
-          auto next = build(grow.refined());
-          const WindowRefinement::State m = grow.transfer(*current, *next, *s.x, *s.v, *s.a, s.t);
-          solvers::SolutionState state{m.x, m.xDot, m.xDotDot, s.t, s.step};
-          current = next;
-          return solvers::LayoutChange{next, state};
-        });
-      // The coupled mass is not diagonal (the ghosts and driven nodes): the default linear solver.
-      solvers::StepperContext context;
-      context.model = start;
-      context.name = "window refinement";
-      Teuchos::ParameterList stratimikos = solvers::defaultStratimikosParameters(Tpetra::getDefaultComm()->getSize());
-      context.linearSolver = solvers::createLinearSolveFactory(stratimikos, Tpetra::getDefaultComm()->getSize());
-      solvers::SolutionState final = solvers::SolutionState::nominal(*start);
-      solvers::SolverStatistics stats;
-      integrator.integrate(context, final, stats);
-      EXPECT_EQ(stats.steps, steps);
-      CoupledModelEvaluator::ModuleState de, fe;
-      current->moduleStates(*final.x, final.v.get(), final.a.get(), final.t, 1.0, de, fe);
-      EXPECT_EQ(integrator.layoutChanges(), change ? 1 : 0);
-      return std::pair{test::gatherAll(*de.q), test::gatherAll(*de.v)};
+    const auto integrate = [&](const RCP<CoupledModelEvaluator>& start, bool change) {
+      return runCoupled(start, change ? &grow : nullptr, dt, steps, at);
     };
     const auto grown = integrate(build(scene), true);
     const auto reference = integrate(build(grow.refined()), false);
-    ASSERT_EQ(grown.first.size(), reference.first.size());
-    double scale = 0.0, diff = 0.0;
-    for (size_t i = 0; i < grown.first.size(); ++i) {
-      scale = std::max(scale, std::abs(reference.first[i]));
-      diff = std::max(diff, std::abs(grown.first[i] - reference.first[i]));
-    }
-    EXPECT_GT(scale, 0.0);
-    EXPECT_LE(diff, 1e-12 * scale) << "the pulse's largest displacement " << scale;
+    const double diff = relativeDifference(grown.first, reference.first);
+    EXPECT_LE(diff, 1e-12);
     if (Tpetra::getDefaultComm()->getRank() == 0)
       std::cout << (mirrored ? "Left" : "Right") << ": grown at step " << at << " against grown from the start: "
-                << diff / scale << " of the largest displacement\n";
+                << diff << " of the largest displacement\n";
   }
+}
+
+// The striker scene (input/coupled_striker_hits_chain.xml: Hertz-Mindlin, Continuum Side Left, a
+// striker beyond the last particle) grown by 2 elements at step 10, when the contact's wave has
+// crossed at most 10 of the 19 bonds between the struck grain and the ghosts: every particle id
+// and the striker's shift by 4, and the run must continue as the one that had the grown window
+// from its start (the striker's record included: it is the particle module's last point).
+TEST(WindowRefinement, StrikerRunGrownBeforeTheWaveArrivesEqualsTheGrownScene) {
+  auto all = Teuchos::getParametersFromXmlFile(std::string(GB_SOURCE_DIR) + "/input/coupled_striker_hits_chain.xml");
+  const WindowRefinement::Scene scene = sceneOf(*all);
+  const WindowRefinement grow(scene, 2);
+  EXPECT_EQ(grow.particleChange().newPoint(30), 34) << "the striker";
+  const double dt = 4.0e-8;  // the scene's step is 4.3e-8 s
+  const auto grown = runCoupled(build(scene), &grow, dt, 200, 10);
+  const auto reference = runCoupled(build(grow.refined()), nullptr, dt, 200, 10);
+  EXPECT_LE(relativeDifference(grown.first, reference.first), 1e-12);
+  EXPECT_LE(relativeDifference(grown.second, reference.second), 1e-12);
+  // The striker hit and left (its x velocity is the last point's first dof): by 8 us the contact
+  // (2.24 us) is over and it rebounds at about 0.757 m/s (the scene's Hertz estimate, within the
+  // scene's own 3e-2), so the compared runs include the whole contact.
+  EXPECT_NEAR(reference.second[reference.second.size() - 3], 0.757, 0.03);
 }
 
 /// Every cell's committed (or trial) history of a module, gathered on every rank (owner's copy).
