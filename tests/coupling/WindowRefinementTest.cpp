@@ -279,8 +279,11 @@ TEST(WindowRefinement, StrikerRunGrownBeforeTheWaveArrivesEqualsTheGrownScene) {
   const double dt = 4.0e-8;  // the scene's step is 4.3e-8 s
   const auto grown = runCoupled(build(scene), &grow, dt, 200, 10);
   const auto reference = runCoupled(build(grow.refined()), nullptr, dt, 200, 10);
-  EXPECT_LE(relativeDifference(grown.first, reference.first), 1e-12);
-  EXPECT_LE(relativeDifference(grown.second, reference.second), 1e-12);
+  const double dq = relativeDifference(grown.first, reference.first), dv = relativeDifference(grown.second, reference.second);
+  EXPECT_LE(dq, 1e-12);
+  EXPECT_LE(dv, 1e-12);
+  if (Tpetra::getDefaultComm()->getRank() == 0)
+    std::cout << "striker scene grown at step 10 against the grown scene: q " << dq << ", q' " << dv << " (relative)\n";
   // The striker hit and left (its x velocity is the last point's first dof): by 8 us the contact
   // (2.24 us) is over and it rebounds at about 0.757 m/s (the scene's Hertz estimate, within the
   // scene's own 3e-2), so the compared runs include the whole contact.
