@@ -11,7 +11,7 @@ gb_add_unit_test(NAME solvers_partitioned_test SOURCES PartitionedSolverTest.cpp
   DEPENDS grainbridge::dem grainbridge::solvers MPI_RANKS 1 2
   LONG_CASES PartitionedSolver.JacobiWithConstantRelaxationReachesTheMonolithicSolution)
 gb_add_unit_test(NAME solvers_linear_solver_factory_test SOURCES LinearSolverFactoryTest.cpp
-  DEPENDS grainbridge::solvers)
+  DEPENDS grainbridge::solvers MPI_RANKS 1 2)
 gb_add_unit_test(NAME solvers_generalized_alpha_spectrum_test SOURCES GeneralizedAlphaSpectrumTest.cpp
   DEPENDS grainbridge::solvers)
 gb_add_unit_test(NAME solvers_stepper_order_test SOURCES StepperOrderTest.cpp

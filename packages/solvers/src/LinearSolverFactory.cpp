@@ -2,11 +2,11 @@
 
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Teuchos_AbstractFactoryStd.hpp>
-#include <Thyra_Ifpack2PreconditionerFactory.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/Types.hpp"
+#include "grainbridge/solvers/ReusingIfpack2Factory.hpp"
 
 namespace grainbridge::solvers {
 
@@ -34,10 +34,9 @@ Teuchos::ParameterList defaultStratimikosParameters(int numRanks) {
 Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> createLinearSolveFactory(
     Teuchos::ParameterList& pl, int numRanks) {
   Stratimikos::DefaultLinearSolverBuilder builder;
-  using Ifpack2Factory = Thyra::Ifpack2PreconditionerFactory<CrsMatrix>;
+  // Thyra's Ifpack2 factory, keeping the symbolic set-up while W keeps its pattern.
   builder.setPreconditioningStrategyFactory(
-      Teuchos::abstractFactoryStd<Thyra::PreconditionerFactoryBase<double>, Ifpack2Factory>(),
-      "Ifpack2");
+      Teuchos::abstractFactoryStd<Thyra::PreconditionerFactoryBase<double>, ReusingIfpack2Factory>(), "Ifpack2");
   if (!pl.isParameter("Linear Solver Type")) {
     Teuchos::ParameterList defaults = defaultStratimikosParameters(numRanks);
     defaults.setParameters(pl);
