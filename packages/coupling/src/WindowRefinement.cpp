@@ -11,6 +11,7 @@
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/core/TopologyTransfer.hpp"
+#include "grainbridge/coupling/ContinuumSide.hpp"
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
 #include "grainbridge/coupling/GhostParticleInterpolation.hpp"
 #include "grainbridge/dem/HeterogeneousProperty.hpp"
@@ -110,8 +111,7 @@ RCP<Vector> replicated(const Vector& v) {
 }  // namespace
 
 WindowRefinement::WindowRefinement(const Scene& scene, int elements)
-    : side_(ContinuumSide::read(scene.coupling)),
-      elements_(elements),
+    : elements_(elements),
       refined_(scene),
       particleChange_(1, {0}),
       nodeChange_(1, {0}) {
@@ -122,23 +122,24 @@ WindowRefinement::WindowRefinement(const Scene& scene, int elements)
   }
   const double h = elementLength(scene.continuum), d = particleSpacing(scene.particles);
   const double ratio = h / d;
-  particlesPerElement_ = std::llround(ratio);
-  if (particlesPerElement_ < 1 || std::abs(ratio - static_cast<double>(particlesPerElement_)) > 1e-9 * ratio) {
+  const long long particlesPerElement = std::llround(ratio);
+  if (particlesPerElement < 1 || std::abs(ratio - static_cast<double>(particlesPerElement)) > 1e-9 * ratio) {
     std::ostringstream os;
     os.precision(12);
     os << parameterPath(scene.continuum, "Mesh") << ": " << kWhat << " needs elements of a whole number of particle spacings; h = "
        << h << " m is " << ratio << " spacings d = 2 R - delta0 = " << d << " m";
     throw InputError(os.str());
   }
-  const long long added = elements_ * particlesPerElement_;
-  const double shift = side_.sign() * elements_ * h;  // in x, toward the continuum
+  const ContinuumSide side = ContinuumSide::read(scene.coupling);
+  const long long added = elements_ * particlesPerElement;
+  const double shift = side.sign() * elements_ * h;  // in x, toward the continuum
 
   // The chain: k p particles more at its continuum end (on the Left its origin moves).
   Teuchos::ParameterList& de = refined_.particles;
   const Teuchos::ParameterList chain = withDefaults(de, *dem::ParticleChain::getValidParameters());
   const long long n = chain.get<int>("Number of Particles");
   de.set("Number of Particles", static_cast<int>(n + added));
-  const bool left = side_.side() == ContinuumSide::Side::Left;
+  const bool left = side.side() == ContinuumSide::Side::Left;
   if (left) de.set("Origin", chain.get<double>("Origin") + shift);
   const long long points = n + (de.isSublist("Striker") ? 1 : 0);
   // Bonds that start broken keep their bond: bond i joins particles i and i + 1.
@@ -148,14 +149,8 @@ WindowRefinement::WindowRefinement(const Scene& scene, int elements)
     de.sublist("Bond").set("Unbonded Pairs", pairs);
   }
   moveConditions(de, "Particles", left ? added : 0, n + added);
-  if (left) {
-    particleChange_ = shifted(points, points + added, added);
-  } else {
-    // New particles n .. n + kp - 1 follow the old last one (no striker on the Right).
-    std::vector<long long> map(static_cast<size_t>(points));
-    for (long long i = 0; i < points; ++i) map[static_cast<size_t>(i)] = i;
-    particleChange_ = TopologyChange(points + added, std::move(map));
-  }
+  // On the Right the new particles n .. n + kp - 1 follow the old last one (no striker there).
+  particleChange_ = left ? shifted(points, points + added, added) : TopologyChange::appended(points, added);
 
   // The mesh: k elements fewer at its particle end.
   Teuchos::ParameterList& mesh = refined_.continuum.sublist("Mesh");
@@ -223,13 +218,13 @@ WindowRefinement::State WindowRefinement::transfer(const CoupledModelEvaluator& 
       values[i] = sum;
     }
   });
-  const auto thyra = [](const RCP<Vector>& v) { return Thyra::createConstVector<double, LO, GO, Node>(v); };
+  const auto thyra = [](const RCP<const Vector>& v) { return Thyra::createConstVector<double, LO, GO, Node>(v); };
   const RCP<const Vector> deStates[3] = {de.q, de.v, de.a}, feStates[3] = {fe.q, fe.v, fe.a};
   State out;
   RCP<Thyra::VectorBase<double>>* targets[3] = {&out.x, &out.xDot, &out.xDotDot};
   for (int k = 0; k < 3; ++k) {
-    const auto q = particles.transfer(*thyra(Teuchos::rcp_const_cast<Vector>(deStates[k])), t, 1.0, k);
-    const auto dn = nodes.transfer(*thyra(Teuchos::rcp_const_cast<Vector>(feStates[k])), t, 1.0, k);
+    const auto q = particles.transfer(*thyra(deStates[k]), t, 1.0, k);
+    const auto dn = nodes.transfer(*thyra(feStates[k]), t, 1.0, k);
     *targets[k] = Thyra::createMember(to.get_x_space());
     to.restrictToUnknowns(*Extract::getConstTpetraVector(q), *Extract::getConstTpetraVector(dn), **targets[k]);
   }

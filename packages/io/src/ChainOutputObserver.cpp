@@ -68,15 +68,14 @@ ChainFields& ChainOutputObserver::evaluateNext(const Thyra::VectorBase<double>& 
 void ChainOutputObserver::keepLast() {
   std::swap(last_, next_);
   // A written state's vectors are not needed again (finish() writes only a state that was not
-  // written): its energies stay in last_, its vectors go to next_ for the next evaluation, or are
-  // freed if next_ still holds the previous unwritten state's, so that between evaluations no
+  // written): its energies stay in last_, its vectors move to next_ for the next evaluation (any
+  // next_ still held, the previous unwritten state's, are freed), so that between evaluations no
   // more than one state's fields are held after a written step (at 1e6 particles 144 MB each).
   if (lastWritten_ != step_) return;
-  const bool spare = nonnull(next_.q);
   for (auto [kept, reused] : {std::pair{&last_.q, &next_.q}, {&last_.v, &next_.v}, {&last_.a, &next_.a},
                               {&last_.internal, &next_.internal}, {&last_.external, &next_.external},
                               {&last_.inertia, &next_.inertia}}) {
-    if (!spare) *reused = *kept;
+    *reused = *kept;
     *kept = Teuchos::null;
   }
 }

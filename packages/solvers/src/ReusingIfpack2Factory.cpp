@@ -11,11 +11,10 @@ namespace {
 using ThyraTpetraOp = Thyra::TpetraLinearOp<double, LO, GO, Node>;
 using Ifpack2Prec = Ifpack2::Preconditioner<double, LO, GO, Node>;
 
-/// The CrsMatrix behind \p op, or null.
-RCP<const CrsMatrix> matrixOf(const Thyra::LinearOpBase<double>& op) {
-  const auto* tpetra = dynamic_cast<const ThyraTpetraOp*>(&op);
-  if (!tpetra) return Teuchos::null;
-  return Teuchos::rcp_dynamic_cast<const CrsMatrix>(tpetra->getConstTpetraOperator());
+/// The Tpetra operator behind \p op (a Thyra wrapper of one), or null.
+RCP<const Tpetra::Operator<double, LO, GO, Node>> tpetraOf(const RCP<const Thyra::LinearOpBase<double>>& op) {
+  const auto* tpetra = nonnull(op) ? dynamic_cast<const ThyraTpetraOp*>(op.get()) : nullptr;
+  return tpetra ? tpetra->getConstTpetraOperator() : Teuchos::null;
 }
 
 }  // namespace
@@ -24,12 +23,10 @@ void ReusingIfpack2Factory::initializePrec(const Teuchos::RCP<const Thyra::Linea
                                            Thyra::PreconditionerBase<double>* prec,
                                            const Thyra::ESupportSolveUse supportSolveUse) const {
   auto* held = dynamic_cast<Thyra::DefaultPreconditioner<double>*>(prec);
-  const RCP<const CrsMatrix> A = nonnull(fwdOp) && nonnull(fwdOp->getOp()) ? matrixOf(*fwdOp->getOp()) : Teuchos::null;
+  const RCP<const CrsMatrix> A =
+      nonnull(fwdOp) ? Teuchos::rcp_dynamic_cast<const CrsMatrix>(tpetraOf(fwdOp->getOp())) : Teuchos::null;
   if (held && nonnull(A) && A->isStaticGraph()) {
-    const RCP<const Thyra::LinearOpBase<double>> op = held->getUnspecifiedPrecOp();
-    const auto* tpetra = nonnull(op) ? dynamic_cast<const ThyraTpetraOp*>(op.get()) : nullptr;
-    const RCP<const Ifpack2Prec> ifpack2 =
-        tpetra ? Teuchos::rcp_dynamic_cast<const Ifpack2Prec>(tpetra->getConstTpetraOperator()) : Teuchos::null;
+    const RCP<const Ifpack2Prec> ifpack2 = Teuchos::rcp_dynamic_cast<const Ifpack2Prec>(tpetraOf(held->getUnspecifiedPrecOp()));
     if (nonnull(ifpack2) && ifpack2->isInitialized() &&
         ifpack2->getMatrix().get() == static_cast<const Tpetra::RowMatrix<double, LO, GO, Node>*>(A.get())) {
       // The same matrix, pattern fixed: the numeric phase alone, on its current values.

@@ -9,7 +9,6 @@
 
 #include "grainbridge/core/TopologyChange.hpp"
 #include "grainbridge/core/Types.hpp"
-#include "grainbridge/coupling/ContinuumSide.hpp"
 
 namespace grainbridge::coupling {
 
@@ -47,8 +46,8 @@ class CoupledModelEvaluator;
 ///
 /// Refused (InputError naming the entry): k < 1; a graded or explicit mesh; a chain with
 /// per-particle radii or a non-constant property distribution, of a particle or a bond (the new
-/// ones' values, and
-/// the redrawn ones of the shifted particles, would differ); h / d not an integer (to 1e-9); a
+/// ones' values, and the redrawn ones of the shifted particles, would differ); h / d not an
+/// integer (to 1e-9); a
 /// grown window that the new coupled model refuses (the overlap would leave the mesh), with its
 /// reason.
 class WindowRefinement {
@@ -83,9 +82,7 @@ class WindowRefinement {
                  const Thyra::VectorBase<double>& xDot, const Thyra::VectorBase<double>& xDotDot, double t) const;
 
  private:
-  ContinuumSide side_;
   int elements_ = 0;
-  long long particlesPerElement_ = 0;
   Scene refined_;
   TopologyChange particleChange_, nodeChange_;
 };
