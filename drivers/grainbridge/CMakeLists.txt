@@ -1,4 +1,4 @@
-add_executable(grainbridge main.cpp SceneRunner.cpp RunCheckpoint.cpp RunSizeEstimate.cpp)
+add_executable(grainbridge main.cpp SceneRunner.cpp RunCheckpoint.cpp RunSizeEstimate.cpp WindowAdaptation.cpp)
 target_link_libraries(grainbridge PRIVATE grainbridge::coupling grainbridge::io grainbridge::solvers)
 target_compile_options(grainbridge PRIVATE -Wall -Wextra -Wno-stringop-overflow)
 # A checkpoint names the version that wrote it; another version refuses it (RunCheckpoint).

@@ -80,10 +80,10 @@ RunCheckpoint::RunCheckpoint(const Teuchos::ParameterList& output, const Teuchos
   wallInterval_ = getNonNegative(c, "Wall Time Interval");
 }
 
-void RunCheckpoint::install(solvers::PiroStyleSolver& solver, io::ResumableOutput& outputs) {
-  const bool resumable = solver.acceptsResume();
+void RunCheckpoint::install(solvers::PiroStyleSolver& solver, io::ResumableOutput& outputs, const std::string& refusal) {
+  const bool resumable = solver.acceptsResume() && refusal.empty();
   if (!resumable && (interval_ > 0 || wallInterval_ > 0.0))
-    throw InputError("Output->Checkpoint: " + solver.resumeLimitation() +
+    throw InputError("Output->Checkpoint: " + (refusal.empty() ? solver.resumeLimitation() : refusal) +
                      " (docs/checkpoint.md); set Interval and Wall Time Interval to 0");
   solver.setStepEndHook([this, resumable, &solver, &outputs](const solvers::StepEnd& end) {
     // A stop: the outputs evaluate the last state (they may evaluate only the written steps).

@@ -40,8 +40,9 @@ class RunCheckpoint {
                 Teuchos::RCP<const Teuchos::Comm<int>> comm);
 
   /// Writes checkpoints at \p solver's step ends (its model's history and \p outputs with it).
-  /// InputError if the scene asks for checkpoints and the solver cannot resume (a static solve).
-  void install(solvers::PiroStyleSolver& solver, io::ResumableOutput& outputs);
+  /// InputError if the scene asks for checkpoints and the solver cannot resume (a static solve),
+  /// or \p refusal says why this run cannot be checkpointed; then none is written at a stop either.
+  void install(solvers::PiroStyleSolver& solver, io::ResumableOutput& outputs, const std::string& refusal = {});
 
   /// Collective: the newest checkpoint of the directory, read and checked: a checkpoint of this
   /// grainbridge version and of this scene. Nothing is written.

@@ -1,6 +1,7 @@
 #include "SceneRunner.hpp"
 #include "RunCheckpoint.hpp"
 #include "RunSizeEstimate.hpp"
+#include "WindowAdaptation.hpp"
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -30,6 +31,7 @@
 #include "grainbridge/core/StopRequest.hpp"
 #include "grainbridge/core/StrictXmlSceneReader.hpp"
 #include "grainbridge/core/UsedParameters.hpp"
+#include "grainbridge/coupling/AdaptiveWindow.hpp"
 #include "grainbridge/coupling/ContinuumCalibration.hpp"
 #include "grainbridge/coupling/CoupledModelEvaluator.hpp"
 #include "grainbridge/coupling/CouplingStrategyRegistry.hpp"
@@ -131,6 +133,7 @@ Teuchos::RCP<const Teuchos::ParameterList> SceneRunner::getAllValidParameters() 
     all->sublist(name).setParameters(*modules.at(name, name).validParameters());
   Teuchos::ParameterList& coupling = all->sublist("Coupling");
   coupling.setParameters(*coupling::CoupledModelEvaluator::getValidParameters());
+  coupling.sublist(coupling::AdaptiveWindow::listName()).setParameters(*coupling::WindowGrowthRule::getValidParameters());
   all->sublist("Piro").setParameters(*solvers::SolverFactory::getValidParameters());
   return all;
 }
@@ -420,6 +423,7 @@ struct Run {
   std::string solution = "Monolithic";  ///< coupled: Monolithic or Partitioned
   std::shared_ptr<io::OutputDirectory> outDir;  ///< rank 0: the output directory, locked for the run
   std::shared_ptr<RunCheckpoint> checkpoint;     ///< checkpoints and the restart (Output -> Checkpoint)
+  std::shared_ptr<WindowAdaptation> window;      ///< coupled, with Coupling -> Refinement: the moving window
   long long restartedFrom = -1;                  ///< --restart: the step continued from
 
   /// The solver if it is one of grainbridge's, else null (Piro's).
@@ -519,11 +523,33 @@ void buildCoupled(const Scene& scene, const Arguments& args, const Teuchos::RCP<
   const auto piro = Teuchos::sublist(scene.list, "Piro");
   run.solver = solvers::SolverFactory().createSolver(
       piro, run.coupled, withProgress(run, args, comm->getRank() == 0, run.coupledObserver));
+
   run.solution = piro->get<std::string>("Solution");
   run.tables = tableList({&run.coupled->particleModule(), &run.coupled->continuumModule()}, scene.vtk);
   // The DE striker (a point of B^DE with Coupling -> Continuum Side = Left) writes its record too.
   for (const auto& body : run.particlePoints().bodies) run.tables += ", " + io::BodyTable::fileName(body);
   scheduleOutputs(scene, *run.coupledObserver);
+  if (coupling::AdaptiveWindow::requested(couplingList)) {
+    // The lists the model was built from (validated; the continuum's as the scene gives it, the
+    // calibration being made on a copy), from which the window's growths are rewritten.
+    coupling::WindowRefinement::Scene lists{scene.sublist(CoupledModelEvaluator::particleModuleName()),
+                                            scene.sublist(CoupledModelEvaluator::continuumModuleName()), couplingList};
+    Teuchos::ParameterList& refinement = couplingList.sublist(coupling::AdaptiveWindow::listName());
+    auto window = std::make_unique<coupling::AdaptiveWindow>(std::move(lists), refinement, *run.coupled);
+    auto* solver = run.ownMutable();
+    if (!solver)
+      throw InputError(refinement.name() + ": Piro's solver \"" + scene.solverType +
+                       "\" cannot continue on a grown window; use one of grainbridge's transient steppers");
+    const bool announce = comm->getRank() == 0 && !args.quiet;
+    run.window = std::make_shared<WindowAdaptation>(std::move(window), run.coupled, run.coupledObserver, scene.outDir,
+                                                    announce ? &std::cout : nullptr);
+    run.tables += std::string(", ") + io::WindowChangeTable::kFileName;
+    try {
+      run.window->install(*solver);
+    } catch (const InputError& e) {
+      throw InputError(refinement.name() + ": " + e.what());
+    }
+  }
 }
 
 /// The scene's one module, built by the ModuleRegistry from its sublist, and its solver
@@ -551,13 +577,17 @@ Run buildRun(const Scene& scene, const Arguments& args, const Teuchos::RCP<const
   if (nonnull(run.progress)) run.progress->setFinalTime(validatedFinalTime(scene.sublist("Piro"), scene.solverType));
   run.checkpoint = std::make_shared<RunCheckpoint>(scene.sublist("Output"), *scene.list, scene.outDir, comm);
   if (auto* solver = run.ownMutable()) {
-    run.checkpoint->install(*solver, run.outputs());
+    // A checkpoint holds one layout: the window's changes would be lost (docs/adaptivity.md).
+    run.checkpoint->install(*solver, run.outputs(),
+                            run.window ? "a run whose DE window moves (Coupling->Refinement) cannot be checkpointed yet"
+                                       : std::string());
     solvers::connectLastGood(*solver, run.outputs());
   }
   // A restart reads and checks its checkpoint before the directory is touched.
   std::optional<Checkpoint> resume;
   if (!args.restart.empty()) {
     if (!run.ownMutable()) throw InputError("--restart: Piro's solver \"" + scene.solverType + "\" cannot continue from a checkpoint");
+    if (run.window) throw InputError("--restart: a run whose DE window moves (Coupling->Refinement) cannot continue from a checkpoint yet");
     resume = run.checkpoint->readLatest();
   }
   // Rank 0 makes, locks and clears the directory (a restart keeps the tables to continue them);
@@ -728,6 +758,7 @@ void finishOutputs(const Run& run, Outcome& outcome) {
       outcome.code == kExitSuccess ? std::string()
                                    : (outcome.message.empty() ? std::string("(see other ranks)") : outcome.message);
   try {  // collective: a failure on rank 0 is every rank's
+    if (run.window) run.window->finish();
     if (run.coupled)
       run.coupledObserver->finish(stopMessage);
     else
@@ -779,6 +810,10 @@ double addResults(const Run& run, io::RunSummary& summary) {
     for (const auto& [module, energies] : modules)
       if (module->kernel().failureVariable() >= 0)
         summary.set("failed_" + module->kernel().cellWord() + "s", energies->failedCells);
+  }
+  if (run.window) {
+    run.window->summarize(summary);
+    summary.set("window_energy", c->windowEnergy());
   }
   const double energyError = run.coupled ? c->maxRelativeEnergyError() : o->maxRelativeEnergyError();
   summary.set("max_relative_energy_error", energyError);
@@ -882,9 +917,10 @@ void printReport(const Scene& scene, const Run& run, const Outcome& outcome, con
   // The handshake damping: its work W_damp (FineScaleDamping).
   const bool dissipates = (!run.coupled && !run.model->kernel().dissipationVariables().empty()) ||
                           (run.coupled && (run.coupled->handshakeDamping() || run.coupledObserver->cellsDissipate()));
-  os << "\n  energy  |T + U " << (dissipates ? "+ D " : "") << "- W_ext - E_0| / max(T + U) = " << std::setprecision(3)
-     << lines.energyError << "\n"
-     << "  outputs " << scene.outDir << "/{" << run.tables << ", energy.csv, summary.json}\n";
+  os << "\n  energy  |T + U " << (dissipates ? "+ D " : "") << "- W_ext " << (run.window ? "- E_x " : "")
+     << "- E_0| / max(T + U) = " << std::setprecision(3) << lines.energyError << "\n";
+  if (run.window) os << run.window->describe();
+  os << "  outputs " << scene.outDir << "/{" << run.tables << ", energy.csv, summary.json}\n";
   if (scene.plot) os << "  plot    " << lines.plots.plot << "\n";
   if (scene.energyPlot) os << "  energy plot " << lines.plots.energyPlot << "\n";
   for (const auto& note : lines.plots.bodies)

@@ -147,7 +147,7 @@ std::pair<std::vector<double>, std::vector<double>> runCoupled(const RCP<Coupled
       const WindowRefinement::State m = grow->transfer(*current, *next, *s.x, *s.v, *s.a, s.t);
       solvers::SolutionState state{m.x, m.xDot, m.xDotDot, s.t, s.step};
       current = next;
-      return solvers::LayoutChange{next, state};
+      return solvers::LayoutChange{next, state, {}};
     });
   // The coupled mass is not diagonal (the ghosts and driven nodes): the default linear solver.
   solvers::StepperContext context;

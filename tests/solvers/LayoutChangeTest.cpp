@@ -87,7 +87,7 @@ Final run(const RCP<MechanicsModelEvaluator>& model, int steps, double dt, int c
                                    transfer.transfer(*s.a, s.t, 1.0, 2, &j[2]), s.t, s.step};
       if (jump) *jump = std::max({j[0], j[1], j[2]});
       current = next;
-      return solvers::LayoutChange{next, moved};
+      return solvers::LayoutChange{next, moved, {}};
     });
   }
   const solvers::SolutionState state = test::integrateFromNominal(integrator, model, "layout change test", steps);
@@ -227,7 +227,7 @@ TEST(LayoutChange, HistoryVariablesSurviveTheChange) {
         solvers::SolutionState moved{transfer.transfer(*s.x, s.t, 1.0, 0), transfer.transfer(*s.v, s.t, 1.0, 1),
                                      transfer.transfer(*s.a, s.t, 1.0, 2), s.t, s.step};
         current = next;
-        return solvers::LayoutChange{next, moved};
+        return solvers::LayoutChange{next, moved, {}};
       });
     solvers::StepperContext context;
     context.model = model;

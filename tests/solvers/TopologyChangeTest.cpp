@@ -93,7 +93,7 @@ Final run(const Model& model, int steps, double dt, const std::optional<Change>&
         moved.a = transfer.transfer(*s.a, s.t, 1.0, 2);
       }
       current = next;
-      return solvers::LayoutChange{next, moved};
+      return solvers::LayoutChange{next, moved, {}};
     });
   }
   const solvers::SolutionState state = test::integrateFromNominal(integrator, model, "topology change test", steps);

@@ -15,6 +15,7 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include "grainbridge/coupling/AdaptiveWindow.hpp"
 #include "grainbridge/core/Errors.hpp"
 #include "grainbridge/core/ModelArguments.hpp"
 #include "grainbridge/core/ModuleRegistry.hpp"
@@ -78,6 +79,11 @@ Teuchos::RCP<const Teuchos::ParameterList> CoupledModelEvaluator::getValidParame
   ContinuumCalibration::addValidParameter(*valid);
   ContinuumSide::addValidParameter(*valid);
   FineScaleDamping::addValidParameters(*valid);
+  // Validated by AdaptiveWindow (WindowGrowthRule) when the driver builds the run: an empty list,
+  // the default, asks for no adaptive window.
+  valid->sublist(AdaptiveWindow::listName(), false,
+                 "An adaptive DE window: grows toward the continuum where its criterion holds (docs/adaptivity.md)")
+      .disableRecursiveValidation();
   for (const auto& name : strategies.names())
     valid->setParametersNotAlreadySet(*strategies.at(name, "Strategy").validParameters());
   return valid;

@@ -21,6 +21,9 @@ Teuchos::RCP<const Teuchos::ParameterList> WindowGrowthRule::getValidParameters(
                                              Teuchos::Array<std::string>(registry.names())(), valid.get());
   for (const auto& name : registry.names()) valid->setParameters(*registry.at(name, "Criterion").validParameters());
   valid->set("Buffer Elements", 2, "Whole elements (>= 1) kept between the criterion's front and the continuum");
+  valid->set("Check Interval", 1,
+             "Steps (>= 1) between two checks of the criterion during a run (the front must not cross the "
+             "buffer in that many steps)");
   return valid;
 }
 
@@ -42,6 +45,7 @@ WindowGrowthRule::WindowGrowthRule(Teuchos::ParameterList& list, const CoupledMo
   }
   criterion_ = refinementCriterionRegistry().create(name, parameterPath(list, "Criterion"), list);
   buffer_ = getIntInRange(list, "Buffer Elements", 1, std::numeric_limits<int>::max());
+  checkInterval_ = getIntInRange(list, "Check Interval", 1, std::numeric_limits<int>::max());
   criterion_->requireApplicable(model);
 }
 

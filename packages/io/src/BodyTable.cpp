@@ -2,6 +2,7 @@
 
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Vector.hpp>
@@ -11,10 +12,10 @@
 namespace grainbridge::io {
 
 BodyTable::BodyTable(const PhysicsModule& model, PointDescription::Body body, const std::string& directory)
-    : model_(model), body_(std::move(body)), path_(directory + "/" + fileName(body_)) {}
+    : model_(&model), body_(std::move(body)), path_(directory + "/" + fileName(body_)) {}
 
 void BodyTable::write(long long step, double t, const Vector& q, const Vector& v, const Vector& fint) {
-  const ChainTopology& topo = model_.topology();
+  const ChainTopology& topo = model_->topology();
   // [q_x(body), v_x(body), f_int,x(body), q_x(target)] from their owners.
   double local[4] = {0, 0, 0, 0}, all[4] = {0, 0, 0, 0};
   if (topo.ownsPoint(body_.point)) {
@@ -42,12 +43,18 @@ void BodyTable::write(long long step, double t, const Vector& q, const Vector& v
 }
 
 void BodyTable::resume(long long written) {
-  onRankZero(*model_.topology().comm(),
+  onRankZero(*model_->topology().comm(),
              [&] { file_ = OutputFile::resume(path_, [written](long long s) { return s <= written; }); });
 }
 
+void BodyTable::changeModule(const PhysicsModule& model, PointDescription::Body body) {
+  if (body.name != body_.name) throw std::logic_error("BodyTable: body " + body_.name + " cannot become " + body.name);
+  model_ = &model;
+  body_ = std::move(body);
+}
+
 void BodyTable::finish() {
-  onRankZero(*model_.topology().comm(), [&] { file_.close(); });
+  onRankZero(*model_->topology().comm(), [&] { file_.close(); });
 }
 
 }  // namespace grainbridge::io

@@ -11,16 +11,16 @@
 namespace grainbridge::io {
 
 CellFailureTable::CellFailureTable(const PhysicsModule& model, const std::string& directory)
-    : model_(model), path_(directory + "/" + model.kernel().cellWord() + "_failures.csv") {
-  recorded_.assign(static_cast<size_t>(model_.topology().numLocalCells()), 0);
+    : model_(&model), path_(directory + "/" + model.kernel().cellWord() + "_failures.csv") {
+  recorded_.assign(static_cast<size_t>(model_->topology().numLocalCells()), 0);
 }
 
 void CellFailureTable::observe(long long step, double t) {
-  const ChainTopology& topo = model_.topology();
+  const ChainTopology& topo = model_->topology();
   if (!opened_) {  // at the first observed step: the output directory exists by then
     opened_ = true;
     onRankZero(*topo.comm(), [&] {
-      const CellKernel& k = model_.kernel();
+      const CellKernel& k = model_->kernel();
       file_ = OutputFile(path_);  // checked writes, links not followed (issue 17)
       std::ostringstream header;
       header << "step,time," << k.cellWord() << ',' << k.pointWord() << "_a," << k.pointWord() << "_b,mode";
@@ -30,8 +30,8 @@ void CellFailureTable::observe(long long step, double t) {
       file_.write(header.str());
     });
   }
-  const CellState& state = *model_.cellState();
-  const CellKernel& k = model_.kernel();
+  const CellState& state = *model_->cellState();
+  const CellKernel& k = model_->kernel();
   const int failure = k.failureVariable();
   const std::vector<int> dissipation = k.dissipationVariables();
   const size_t width = 1 + dissipation.size();  // mode, dissipation variables
@@ -71,18 +71,26 @@ void CellFailureTable::observe(long long step, double t) {
   });
 }
 
-void CellFailureTable::resume(long long step) {
-  const ChainTopology& topo = model_.topology();
-  const int failure = model_.kernel().failureVariable();
+void CellFailureTable::recordFailed(const PhysicsModule& model) {
+  model_ = &model;
+  const ChainTopology& topo = model_->topology();
+  const int failure = model_->kernel().failureVariable();
   const long long first = topo.firstCell();
+  recorded_.assign(static_cast<size_t>(topo.numLocalCells()), 0);
   for (long long c = first; c < first + topo.numLocalCells(); ++c)
-    recorded_[static_cast<size_t>(c - first)] = model_.cellState()->committed(c)[failure] > 0.0 ? 1 : 0;
+    recorded_[static_cast<size_t>(c - first)] = model_->cellState()->committed(c)[failure] > 0.0 ? 1 : 0;
+}
+
+void CellFailureTable::changeModule(const PhysicsModule& model) { recordFailed(model); }
+
+void CellFailureTable::resume(long long step) {
+  recordFailed(*model_);
   opened_ = true;
-  onRankZero(*topo.comm(), [&] { file_ = OutputFile::resume(path_, [step](long long s) { return s <= step; }); });
+  onRankZero(*model_->topology().comm(), [&] { file_ = OutputFile::resume(path_, [step](long long s) { return s <= step; }); });
 }
 
 void CellFailureTable::finish() {
-  onRankZero(*model_.topology().comm(), [&] { file_.close(); });
+  onRankZero(*model_->topology().comm(), [&] { file_.close(); });
 }
 
 }  // namespace grainbridge::io

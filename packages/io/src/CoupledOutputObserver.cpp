@@ -41,8 +41,8 @@ CoupledOutputObserver::CoupledOutputObserver(Teuchos::RCP<const coupling::Couple
       particles_(model_->particleModule(), directory, model_->particleRoles(), vtk),
       nodes_(model_->continuumModule(), directory, model_->nodeRoles(), vtk),
       // The Displacement conditions do work too: they are the coupled model's, not the modules'.
-      particleWork_(model_->particleModule(), model_->particleConditions()),
-      nodeWork_(model_->continuumModule(), model_->nodeConditions()),
+      particleWork_(std::in_place, model_->particleModule(), model_->particleConditions()),
+      nodeWork_(std::in_place, model_->continuumModule(), model_->nodeConditions()),
       qParticles_(model_->particleModule().dofSplit().freeMap()),
       qNodes_(model_->continuumModule().dofSplit().freeMap()) {
   // The handshake damping's work needs its force G(v) at every step (EnergyBalance::update()).
@@ -92,7 +92,7 @@ std::vector<RCP<const Vector>> CoupledOutputObserver::environmentForces(const St
 }
 
 bool CoupledOutputObserver::heldDofMoves(double t0, double t1) const {
-  return particleWork_.prescribedMotion(t0, t1) || nodeWork_.prescribedMotion(t0, t1);
+  return particleWork_->prescribedMotion(t0, t1) || nodeWork_->prescribedMotion(t0, t1);
 }
 
 void CoupledOutputObserver::observeState(const Thyra::VectorBase<double>& x,
@@ -102,10 +102,10 @@ void CoupledOutputObserver::observeState(const Thyra::VectorBase<double>& x,
     // A step nobody writes: W_ext of each module from its loads and held values alone, at the
     // modules' displacements (no field evaluation), and the state kept (OutputSchedule).
     model_->moduleDisplacements(x, t, qParticles_, qNodes_);
-    particleWork_.trial(qParticles_, t, nullptr);
-    nodeWork_.trial(qNodes_, t, nullptr);
-    particleWork_.accept();
-    nodeWork_.accept();
+    particleWork_->trial(qParticles_, t, nullptr);
+    nodeWork_->trial(qNodes_, t, nullptr);
+    particleWork_->accept();
+    nodeWork_->accept();
     ++step_;
     schedule_.skipped(x, xDot, xDotDot, t);
     for (const auto& table : failures_) table->observe(step_, t);
@@ -118,11 +118,11 @@ void CoupledOutputObserver::observeState(const Thyra::VectorBase<double>& x,
     balance_.update({s.particles.q, s.nodes.q}, environmentForces(s), s.kinetic + s.potential, where(s),
                     s.interfaceDissipation + s.cellDissipation, s.damping);
   } else {
-    const double work = particleWork_.total(particleWork_.trial(*s.freeParticles, t, &s.particles)) +
-                        nodeWork_.total(nodeWork_.trial(*s.freeNodes, t, &s.nodes));
+    const double work = particleWork_->total(particleWork_->trial(*s.freeParticles, t, &s.particles)) +
+                        nodeWork_->total(nodeWork_->trial(*s.freeNodes, t, &s.nodes));
     recordBalance(s, work);
-    particleWork_.accept();
-    nodeWork_.accept();
+    particleWork_->accept();
+    nodeWork_->accept();
   }
   ++step_;
   last_ = s;
@@ -145,7 +145,7 @@ void CoupledOutputObserver::recordBalance(const Step& s, double externalWork) {
 void CoupledOutputObserver::evaluateLast(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
                                          const Thyra::VectorBase<double>& xDotDot, double t) {
   const Step s = evaluate(x, xDot, xDotDot, t);
-  recordBalance(s, particleWork_.total(particleWork_.localSum()) + nodeWork_.total(nodeWork_.localSum()));
+  recordBalance(s, particleWork_->total(particleWork_->localSum()) + nodeWork_->total(nodeWork_->localSum()));
   last_ = s;
   schedule_.evaluated();
 }
@@ -207,12 +207,13 @@ void CoupledOutputObserver::write(const Step& s, double t) {
       row << "step,time,kinetic,potential,external_work,total,kinetic_de,potential_de,"
              "kinetic_fe,potential_fe,overlap_de,overlap_fe,constraint,damping_work,interface_dissipation";
       for (const std::string& name : cellColumns()) row << ',' << name;
+      if (windowMoves_) row << ",window_energy";
       row << '\n';
     }
     row << std::setprecision(17);
-    const double W = balance_.externalWork(), D = balance_.dampingWork();
+    const double W = balance_.externalWork(), D = balance_.dampingWork(), X = balance_.exchanged();
     row << step_ << ',' << t << ',' << s.kinetic << ',' << s.potential << ',' << W << ','
-        << s.kinetic + s.potential + D + s.interfaceDissipation + s.cellDissipation - W << ','
+        << s.kinetic + s.potential + D + s.interfaceDissipation + s.cellDissipation - W - X << ','
         << s.particles.energies.kinetic << ',' << s.particles.energies.potential << ',' << s.nodes.energies.kinetic
         << ',' << s.nodes.energies.potential << ',' << overlapDE << ',' << overlapFE << ',' << s.constraint << ','
         << D << ',' << s.interfaceDissipation;
@@ -220,16 +221,55 @@ void CoupledOutputObserver::write(const Step& s, double t) {
       for (double d : f->energies.dissipated) row << ',' << d;
     for (const auto& [module, f] : {std::pair{&model_->particleModule(), &s.particles}, {&model_->continuumModule(), &s.nodes}})
       if (module->kernel().failureVariable() >= 0) row << ',' << f->energies.failedCells;
+    if (windowMoves_) row << ',' << X;
     row << '\n';
     energy_.write(row.str());
   });
 }
 
+double CoupledOutputObserver::leaveModel(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                                         const Thyra::VectorBase<double>& xDotDot, double t) {
+  departing_ = mechanicalAndDissipated(evaluate(x, xDot, xDotDot, t));
+  return departing_;
+}
+
+double CoupledOutputObserver::enterModel(Teuchos::RCP<const coupling::CoupledModelEvaluator> to,
+                                         const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                                         const Thyra::VectorBase<double>& xDotDot, double t) {
+  // W_ext of each replaced module so far (collective), carried on by the new one from rank 0.
+  const double particleWork = particleWork_->total(particleWork_->localSum());
+  const double nodeWork = nodeWork_->total(nodeWork_->localSum());
+  particleWork_.reset();  // they refer to the replaced model's conditions
+  nodeWork_.reset();
+  model_ = std::move(to);
+  const PhysicsModule& particles = model_->particleModule();
+  const PhysicsModule& nodes = model_->continuumModule();
+  particles_.changeModule(particles, model_->particleRoles());
+  nodes_.changeModule(nodes, model_->nodeRoles());
+  size_t table = 0;  // the same modules' cells fail as before (the same laws)
+  for (const PhysicsModule* m : {&particles, &nodes})
+    if (m->hasHistory() && m->kernel().failureVariable() >= 0) failures_.at(table++)->changeModule(*m);
+  for (size_t b = 0; b < bodies_.size(); ++b) bodies_[b]->changeModule(particles, particles.points().bodies.at(b));
+  qParticles_ = Vector(particles.dofSplit().freeMap());
+  qNodes_ = Vector(nodes.dofSplit().freeMap());
+  const Step s = evaluate(x, xDot, xDotDot, t);
+  const bool root = particles.topology().comm()->getRank() == 0;
+  particleWork_.emplace(particles, model_->particleConditions());
+  nodeWork_.emplace(nodes, model_->nodeConditions());
+  particleWork_->continueFrom(root ? particleWork : 0.0, *s.freeParticles, t, s.particles);
+  nodeWork_->continueFrom(root ? nodeWork : 0.0, *s.freeNodes, t, s.nodes);
+  const double arriving = mechanicalAndDissipated(s);
+  balance_.exchange(arriving - departing_, {s.particles.q, s.nodes.q}, environmentForces(s), s.damping);
+  last_ = s;
+  schedule_.evaluated();
+  return arriving;
+}
+
 void CoupledOutputObserver::saveCheckpoint(Checkpoint& checkpoint) const {
   checkpoint.setIntegers("output.steps", {step_, lastWritten_});
   balanceToSave().save(checkpoint, "output.energy");
-  particleWork_.save(checkpoint, "output.energy.external_work.particles");
-  nodeWork_.save(checkpoint, "output.energy.external_work.nodes");
+  particleWork_->save(checkpoint, "output.energy.external_work.particles");
+  nodeWork_->save(checkpoint, "output.energy.external_work.nodes");
   particles_.save(checkpoint, "output." + model_->particleModule().points().setName);
   nodes_.save(checkpoint, "output." + model_->continuumModule().points().setName);
 }
@@ -243,9 +283,9 @@ void CoupledOutputObserver::resume(const Checkpoint& checkpoint, const Thyra::Ve
   balance_.resume(checkpoint, "output.energy", {s.particles.q, s.nodes.q}, environmentForces(s), s.damping);
   // W_ext per module and rank (a checkpoint without these records, written before they existed,
   // gives the particles' part the whole W_ext it saved).
-  particleWork_.resume(checkpoint, "output.energy.external_work.particles", *s.freeParticles, t, s.particles,
+  particleWork_->resume(checkpoint, "output.energy.external_work.particles", *s.freeParticles, t, s.particles,
                        balance_.externalWork());
-  nodeWork_.resume(checkpoint, "output.energy.external_work.nodes", *s.freeNodes, t, s.nodes, 0.0);
+  nodeWork_->resume(checkpoint, "output.energy.external_work.nodes", *s.freeNodes, t, s.nodes, 0.0);
   step_ = steps[0];
   lastWritten_ = steps[1];
   last_ = s;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <Tpetra_Vector.hpp>
 
@@ -54,7 +55,7 @@ void EnergyBalance::accept(double work, double dampingWork, double mechanical, d
     throw RunError("non-finite damping work W_damp = " + std::to_string(dampingWork) + blowingUp(where));
   work_ = work;
   dampingWork_ = dampingWork;
-  total_ = mechanical + dissipated + dampingWork_ - work_;
+  total_ = mechanical + dissipated + dampingWork_ - work_ - exchanged_;
   if (first_) total0_ = total_;
   first_ = false;
   maxMechanical_ = std::max(maxMechanical_, std::abs(mechanical));
@@ -75,7 +76,18 @@ double EnergyBalance::trapezoid(const std::vector<RCP<const Vector>>& q, const s
   return w;
 }
 
+void EnergyBalance::exchange(double change, const std::vector<RCP<const Vector>>& q,
+                             const std::vector<RCP<const Vector>>& F, const std::vector<RCP<const Vector>>& damping) {
+  if (!std::isfinite(change)) throw RunError("non-finite energy change " + std::to_string(change) + " of a changed system");
+  exchanged_ += change;
+  lastQ_ = q;
+  lastF_ = F;
+  lastDamping_ = damping;
+}
+
 void EnergyBalance::save(Checkpoint& checkpoint, const std::string& name) const {
+  // A run whose system changed cannot be checkpointed (the driver refuses it: docs/adaptivity.md).
+  if (exchanged_ != 0.0) throw std::logic_error("EnergyBalance: a balance with exchanged energy cannot be saved");
   checkpoint.setReals(name + ".balance", {work_, total_, total0_, maxError_, maxMechanical_, dampingWork_});
   checkpoint.setInteger(name + ".started", first_ ? 0 : 1);
 }

@@ -120,18 +120,24 @@ void ExternalWork::resume(const Checkpoint& checkpoint, const std::string& name,
                           const ChainFields& fields, double olderTotal) {
   const auto& comm = *module_.topology().comm();
   const int rank = comm.getRank();
+  double local = 0.0;
   if (!checkpoint.has(name)) {
-    local_ = rank == 0 ? olderTotal : 0.0;
+    local = rank == 0 ? olderTotal : 0.0;
   } else {
     const auto& all = checkpoint.reals(name);
     if (static_cast<int>(all.size()) == comm.getSize()) {
-      local_ = all[static_cast<size_t>(rank)];
+      local = all[static_cast<size_t>(rank)];
     } else {
       double sum = 0.0;
       for (double w : all) sum += w;
-      local_ = rank == 0 ? sum : 0.0;
+      local = rank == 0 ? sum : 0.0;
     }
   }
+  continueFrom(local, x, t, fields);
+}
+
+void ExternalWork::continueFrom(double local, const Vector& x, double t, const ChainFields& fields) {
+  local_ = local;
   first_ = true;
   trial(x, t, &fields);
   accept();

@@ -49,50 +49,57 @@ PointTableLayout ModuleOutput::tableLayout(const PointDescription& points) {
 
 ModuleOutput::ModuleOutput(const PhysicsModule& module, const std::string& directory,
                            std::vector<std::string> roles, bool vtk)
-    : topology_(module.topology()) {
+    : topology_(&module.topology()) {
   PointSet points = PointSet::of(module, std::move(roles));
   cellsCanFail_ = points.cellsCanFail();
   writers_.push_back(std::make_unique<PointTableWriter>(directory, tableLayout(module.points()), points));
   if (vtk) writers_.push_back(std::make_unique<VtkPointSetWriter>(directory, std::move(points)));
 }
 
+void ModuleOutput::changeModule(const PhysicsModule& module, std::vector<std::string> roles) {
+  topology_ = &module.topology();
+  PointSet points = PointSet::of(module, std::move(roles));
+  cellsCanFail_ = points.cellsCanFail();
+  for (const auto& w : writers_) w->setPoints(points);
+}
+
 std::vector<int> ModuleOutput::rootCellFailures(const std::vector<CellFailure>& owned) const {
   if (!cellsCanFail_) return {};
   // One code per cell summed onto rank 0: each cell is owned by one rank, and a written step
   // writes every point anyway.
-  const auto cells = static_cast<size_t>(topology_.numCells());
+  const auto cells = static_cast<size_t>(topology_->numCells());
   std::vector<int> local(cells, 0);
   for (const CellFailure& failure : owned) local[static_cast<size_t>(failure.cell)] = failure.mode;
-  if (topology_.comm()->getSize() == 1) return local;
+  if (topology_->comm()->getSize() == 1) return local;
   std::vector<int> root(cells, 0);
   Teuchos::reduce<int, int>(local.data(), root.data(), static_cast<int>(cells), Teuchos::REDUCE_SUM, 0,
-                            *topology_.comm());
-  if (topology_.comm()->getRank() != 0) return {};
+                            *topology_->comm());
+  if (topology_->comm()->getRank() != 0) return {};
   return root;
 }
 
 void ModuleOutput::write(long long step, double t, const ChainFields& fields) {
-  const auto q = rootValues(topology_, *fields.q);
-  const auto f = rootValues(topology_, *fields.internal);
+  const auto q = rootValues(*topology_, *fields.q);
+  const auto f = rootValues(*topology_, *fields.internal);
   const std::vector<int> failures = rootCellFailures(fields.failures);
-  onRankZero(*topology_.comm(), [&] {
+  onRankZero(*topology_->comm(), [&] {
     for (const auto& w : writers_) w->write(step, t, q(), f(), failures);
   });
 }
 
 void ModuleOutput::save(Checkpoint& checkpoint, const std::string& name) const {
-  if (topology_.comm()->getRank() != 0) return;
+  if (topology_->comm()->getRank() != 0) return;
   for (size_t k = 0; k < writers_.size(); ++k) writers_[k]->save(checkpoint, name + "." + std::to_string(k));
 }
 
 void ModuleOutput::resume(const Checkpoint& checkpoint, const std::string& name, long long lastWritten) {
-  onRankZero(*topology_.comm(), [&] {
+  onRankZero(*topology_->comm(), [&] {
     for (size_t k = 0; k < writers_.size(); ++k) writers_[k]->resume(checkpoint, name + "." + std::to_string(k), lastWritten);
   });
 }
 
 void ModuleOutput::finish(const std::string& stopMessage) {
-  onRankZero(*topology_.comm(), [&] {
+  onRankZero(*topology_->comm(), [&] {
     for (const auto& w : writers_) w->finish(stopMessage);
   });
 }

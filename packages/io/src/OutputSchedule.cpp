@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include <Thyra_VectorSpaceBase.hpp>
 #include <Thyra_VectorStdOps.hpp>
 
 namespace grainbridge::io {
@@ -26,7 +27,8 @@ void OutputSchedule::skipped(const Thyra::VectorBase<double>& x, const Thyra::Ve
   const std::pair<RCP<Thyra::VectorBase<double>>*, const Thyra::VectorBase<double>*> copies[] = {
       {&heldX_, &x}, {&heldV_, &xDot}, {&heldA_, &xDotDot}};
   for (const auto& [held, from] : copies) {
-    if (is_null(*held)) *held = from->clone_v();  // once; then copied into
+    // Once, then copied into; anew when the model changed (a DE window that grew).
+    if (is_null(*held) || !(*held)->space()->isCompatible(*from->space())) *held = from->clone_v();
     else Thyra::V_V(held->ptr(), *from);
   }
 }

@@ -121,6 +121,11 @@ long long Integrator::resumeFrom(const ResumePoint& resume, double dt, long long
   return state.step;
 }
 
+void Integrator::setLayoutChange(ChangeLayout change) {
+  if (change && !stepper_->layoutChangeLimitation().empty()) throw InputError(stepper_->layoutChangeLimitation());
+  changeLayout_ = std::move(change);
+}
+
 void Integrator::changeTo(std::optional<LayoutChange> change, StepperContext& current, SolutionState& state,
                           double dt) {
   if (!change) return;
@@ -139,6 +144,7 @@ void Integrator::changeTo(std::optional<LayoutChange> change, StepperContext& cu
   stepper_->proposeTimeStep(control_.requestedStep(), scratch);
   stepper_->checkTimeStep(dt);
   ++layoutChanges_;
+  if (change->started) change->started(state);
 }
 
 void Integrator::advance(SolutionState& state, double dt, double tNext, int depth, SolverStatistics& stats) {

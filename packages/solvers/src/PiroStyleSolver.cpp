@@ -128,6 +128,11 @@ void PiroStyleSolver::setResume(ResumePoint /*resume*/) {
   throw std::logic_error(resumeLimitation());
 }
 
+void PiroStyleSolver::setLayoutChange(Integrator::ChangeLayout /*change*/) {
+  throw InputError("solver \"" + stats_.solver + "\" cannot continue on another model during a run (only the "
+                   "transient steppers can)");
+}
+
 void PiroStyleSolver::recordNewtonStep(long long step, double t, const NewtonLog& log) const {
   stats_.steps = step;
   stats_.finalTime = t;

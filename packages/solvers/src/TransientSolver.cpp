@@ -1,5 +1,6 @@
 #include "grainbridge/solvers/TransientSolver.hpp"
 
+#include <stdexcept>
 #include <utility>
 
 #include "grainbridge/core/Errors.hpp"
@@ -65,6 +66,12 @@ void TransientSolver::evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<doub
   // The last state is whole: an observer that skipped it evaluates it (it is usually the last
   // step, which it evaluated as it saw it).
   if (lastGood_ && handsOverLastGood()) lastGood_(*state.x, *state.v, *state.a, state.t);
+  if (integrator_->layoutChanges() > 0) {
+    // g0 lives on the first model's space; the last state is another model's.
+    if (outArgs.Ng() > 0 && nonnull(outArgs.get_g(0)))
+      throw std::logic_error(stats_.solver + ": the final state g0 is not offered after a change of model");
+    return;
+  }
   returnFinalState(outArgs, *state.x);
 }
 

@@ -16,6 +16,7 @@ namespace grainbridge::coupling {
 ///
 ///   Criterion       (a RefinementCriterionRegistry name) and that criterion's entries,
 ///   Buffer Elements (integer >= 1),
+///   Check Interval  (integer >= 1: steps between two checks during a run),
 ///
 /// read into a rule: at a coupled state, with f the criterion's front and s_0 the position where
 /// the continuum begins (the mesh's node nearest the particles), both in s = sign() x, and h that
@@ -28,8 +29,7 @@ namespace grainbridge::coupling {
 /// from the continuum, which carries no fine-scale motion, so it must happen before the event
 /// reaches the strip it turns into grains (docs/adaptivity.md).
 ///
-/// Not yet a scene option (docs/adaptivity.md, "What is not built yet"): the driver does not
-/// move the window during a run, so no scene list accepts this one.
+/// The scene gives it as Coupling -> Refinement; coupling::AdaptiveWindow applies it during a run.
 class WindowGrowthRule {
  public:
   /// Validates \p list (InputError naming an unknown criterion, an entry of another criterion,
@@ -45,10 +45,13 @@ class WindowGrowthRule {
   double front(const CoupledModelEvaluator& model, const Thyra::VectorBase<double>& x,
                const Thyra::VectorBase<double>& xDot, double t) const;
   int bufferElements() const { return buffer_; }
+  /// Steps between two checks during a run (coupling::AdaptiveWindow).
+  int checkInterval() const { return checkInterval_; }
 
  private:
   std::unique_ptr<RefinementCriterion> criterion_;
   int buffer_ = 1;
+  int checkInterval_ = 1;
 };
 
 }  // namespace grainbridge::coupling

@@ -32,11 +32,14 @@ class BodyTable {
   /// Collective: continues the table of a restarted run (docs/checkpoint.md): rank 0 reopens it
   /// with the rows up to step \p written (OutputFile::resume cuts off later and torn ones).
   void resume(long long written);
+  /// Later steps are those of \p body of \p model (a DE window that grew renumbers the
+  /// particles, docs/adaptivity.md); the file continues.
+  void changeModule(const PhysicsModule& model, PointDescription::Body body);
   /// Collective: closes the file (RunError naming it if it cannot be written).
   void finish();
 
  private:
-  const PhysicsModule& model_;
+  const PhysicsModule* model_;
   PointDescription::Body body_;
   std::string path_;
   OutputFile file_;

@@ -28,11 +28,17 @@ class CellFailureTable {
   /// Collective: continues the table of a restarted run after step \p step, whose committed
   /// history the model holds: the cells failed by then count as written.
   void resume(long long step);
+  /// Later steps are those of \p model's cells (a DE window that grew renumbers its bonds,
+  /// docs/adaptivity.md), whose committed history holds the failures of the cells it kept: they
+  /// count as written. The file continues; cells are numbered as in the model of each row's step.
+  void changeModule(const PhysicsModule& model);
   /// Collective: flushes the file (RunError naming it if it cannot be written).
   void finish();
 
  private:
-  const PhysicsModule& model_;
+  /// \p model's cells that have failed by its committed history count as written.
+  void recordFailed(const PhysicsModule& model);
+  const PhysicsModule* model_;
   std::string path_;
   OutputFile file_;
   std::vector<char> recorded_;  ///< per owned cell: failure already written

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,24 @@ class CoupledOutputObserver : public ScheduledOutput {
   /// Evaluates every step (a run expected to blow up); always so with the handshake damping.
   void setEvaluateEveryStep(bool every) { schedule_.setEvaluateEveryStep(every || model_->handshakeDamping()); }
 
+  /// energy.csv gets a last column window_energy, E_x: the sum of the jumps of T + U + D at the
+  /// changes of model (enterModel()), which total subtracts. For a run whose DE window can move;
+  /// before the first step.
+  void setWindowMoves(bool moves) { windowMoves_ = moves; }
+  /// A DE window that grows (coupling::AdaptiveWindow, docs/adaptivity.md) replaces the coupled
+  /// model between two steps. Collective: evaluates the last observed state (\p x, \p xDot,
+  /// \p xDotDot at \p t) on the model being replaced; returns its T + U + D.
+  double leaveModel(const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
+                    const Thyra::VectorBase<double>& xDotDot, double t);
+  /// Collective, after leaveModel(): every output continues with \p to's points (the tables and
+  /// VTK series of both modules, the failure and striker tables), \p to is evaluated at the
+  /// moved state, W_ext carries on from the moved state, and the jump of T + U + D from the
+  /// replaced model's is counted apart (EnergyBalance::exchange). Returns \p to's T + U + D.
+  double enterModel(Teuchos::RCP<const coupling::CoupledModelEvaluator> to, const Thyra::VectorBase<double>& x,
+                    const Thyra::VectorBase<double>& xDot, const Thyra::VectorBase<double>& xDotDot, double t);
+  /// E_x so far.
+  double windowEnergy() const { return balance_.exchanged(); }
+
   void saveCheckpoint(Checkpoint& checkpoint) const override;
   void resume(const Checkpoint& checkpoint, const Thyra::VectorBase<double>& x, const Thyra::VectorBase<double>& xDot,
               const Thyra::VectorBase<double>& xDotDot, double t) override;
@@ -83,6 +102,8 @@ class CoupledOutputObserver : public ScheduledOutput {
     std::vector<RCP<const Vector>> damping;  ///< handshake damping force per module (empty: none)
     RCP<const Vector> freeParticles, freeNodes;  ///< the modules' displacements on their free-dof maps
   };
+  /// T + U + D of \p s (kinetic, potential, the cells' dissipation).
+  static double mechanicalAndDissipated(const Step& s) { return s.kinetic + s.potential + s.cellDissipation; }
   /// Does a held dof of either module move between \p t0 and \p t1?
   bool heldDofMoves(double t0, double t1) const;
   /// Where the largest work of \p s is (for the message of a non-finite balance).
@@ -110,9 +131,13 @@ class CoupledOutputObserver : public ScheduledOutput {
   std::string directory_;
   ModuleOutput particles_, nodes_;
   OutputFile energy_;
-  ExternalWork particleWork_, nodeWork_;  ///< W_ext of each module (not with the handshake damping)
+  /// W_ext of each module (not with the handshake damping); optional: a change of model builds
+  /// them anew.
+  std::optional<ExternalWork> particleWork_, nodeWork_;
   Vector qParticles_, qNodes_;            ///< the modules' displacements at a step not evaluated
   Step last_;
+  double departing_ = 0.0;  ///< T + U + D of the model leaveModel() evaluated
+  bool windowMoves_ = false;
   std::vector<std::unique_ptr<CellFailureTable>> failures_;  ///< one per module whose cells can fail
   std::vector<std::unique_ptr<BodyTable>> bodies_;          ///< one per striking body of the particles
 };

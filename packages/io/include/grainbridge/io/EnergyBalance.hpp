@@ -49,10 +49,18 @@ class EnergyBalance {
   /// after it).
   void resume(const Checkpoint& checkpoint, const std::string& name, const std::vector<RCP<const Vector>>& q,
               const std::vector<RCP<const Vector>>& F, const std::vector<RCP<const Vector>>& damping = {});
+  /// The system itself changed between two records (a DE window that grew, docs/adaptivity.md):
+  /// its T + U + D jumped by \p change without any work done on it. The jump is counted apart,
+  /// E_x += change, so that T + U + D + W_damp - W_ext - E_x stays what it was; the next
+  /// update() integrates from \p q, \p F and \p damping, the changed system's vectors.
+  void exchange(double change, const std::vector<RCP<const Vector>>& q, const std::vector<RCP<const Vector>>& F,
+                const std::vector<RCP<const Vector>>& damping = {});
+  /// E_x: the sum of the jumps exchange() counted.
+  double exchanged() const { return exchanged_; }
   double externalWork() const { return work_; }
   /// W_damp: the work of the damping forces so far (energy they removed, >= 0 for a damping).
   double dampingWork() const { return dampingWork_; }
-  /// T + U + D + W_damp - W_ext of the last step.
+  /// T + U + D + W_damp - W_ext - E_x of the last step.
   double total() const { return total_; }
   /// Largest |total - total_0| seen, relative to the largest |T + U| seen (D not included).
   double maxRelativeError() const;
@@ -67,7 +75,7 @@ class EnergyBalance {
   /// finite) and the balance is updated.
   void accept(double work, double dampingWork, double mechanical, double dissipated, const std::function<std::string()>& where);
   std::vector<RCP<const Vector>> lastQ_, lastF_, lastDamping_;
-  double dampingWork_ = 0.0;
+  double dampingWork_ = 0.0, exchanged_ = 0.0;
   double work_ = 0.0, total_ = 0.0, total0_ = 0.0, maxError_ = 0.0, maxMechanical_ = 0.0;
   bool first_ = true;
 };

@@ -68,6 +68,10 @@ class ExternalWork {
   /// older version) gives rank 0 \p olderTotal, the W_ext that version saved.
   void resume(const Checkpoint& checkpoint, const std::string& name, const Vector& x, double t,
               const ChainFields& fields, double olderTotal);
+  /// Starts accumulating at the state (\p x, \p t, \p fields) with this rank's sum \p local
+  /// so far: a module that replaced another mid-run (a DE window that grew, docs/adaptivity.md)
+  /// carries on the W_ext of the module it replaced (its total on one rank, 0 on the others).
+  void continueFrom(double local, const Vector& x, double t, const ChainFields& fields);
 
  private:
   /// One owned dof whose F can be non-zero: loaded (free) or held.

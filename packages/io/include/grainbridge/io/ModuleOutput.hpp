@@ -35,6 +35,9 @@ class ModuleOutput {
   /// gathered to rank 0 as one code per cell). A writer that fails on rank 0 throws RunError on
   /// every rank (onRankZero()), naming the file.
   void write(long long step, double t, const ChainFields& fields);
+  /// The module's points changed (a DE window that grew, docs/adaptivity.md): later steps are
+  /// \p module's, with \p roles; the files continue.
+  void changeModule(const PhysicsModule& module, std::vector<std::string> roles);
   /// Collective: rank 0 finishes every writer (see PointSetWriter::finish()); a failure there
   /// throws on every rank.
   void finish(const std::string& stopMessage);
@@ -49,7 +52,7 @@ class ModuleOutput {
   /// fail).
   std::vector<int> rootCellFailures(const std::vector<CellFailure>& owned) const;
 
-  const ChainTopology& topology_;
+  const ChainTopology* topology_;
   bool cellsCanFail_ = false;
   std::vector<std::unique_ptr<PointSetWriter>> writers_;
 };

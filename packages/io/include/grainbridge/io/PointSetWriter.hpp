@@ -30,6 +30,11 @@ class PointSetWriter {
   virtual void write(long long step, double time, Teuchos::ArrayView<const double> displacement,
                      Teuchos::ArrayView<const double> force, Teuchos::ArrayView<const int> cellFailures) = 0;
 
+  /// The module's points change from the next write() on (a DE window that grew: issue 15,
+  /// docs/adaptivity.md): the files already written stay as they are, later steps describe
+  /// \p points (same name and cells).
+  virtual void setPoints(PointSet points) = 0;
+
   /// The run is over (completed if \p stopMessage is empty, else stopped for that reason):
   /// flush and close what the format needs closing.
   virtual void finish(const std::string& stopMessage) = 0;

@@ -34,6 +34,7 @@ class PointTableWriter final : public PointSetWriter {
   void write(long long step, double time, Teuchos::ArrayView<const double> displacement,
              Teuchos::ArrayView<const double> force, Teuchos::ArrayView<const int> cellFailures) override;
   /// Flushes the table (it is the same for a stopped run: the steps up to the last good state).
+  void setPoints(PointSet points) override { points_ = std::move(points); }
   void finish(const std::string& stopMessage) override;
   /// Reopens the table, cut after the rows of \p lastWritten (OutputFile::resume()).
   void resume(const Checkpoint& checkpoint, const std::string& name, long long lastWritten) override;

@@ -40,6 +40,7 @@ class VtkPointSetWriter final : public PointSetWriter {
   void write(long long step, double time, Teuchos::ArrayView<const double> displacement,
              Teuchos::ArrayView<const double> force, Teuchos::ArrayView<const int> cellFailures) override;
   /// Writes `<name>.pvd` if any step was written.
+  void setPoints(PointSet points) override { points_ = std::move(points); }
   void finish(const std::string& stopMessage) override;
   /// The series so far: records NAME.times and NAME.steps.
   void save(Checkpoint& checkpoint, const std::string& name) const override;

@@ -23,6 +23,10 @@ namespace grainbridge::solvers {
 struct LayoutChange {
   Teuchos::RCP<Thyra::ModelEvaluator<double>> model;
   SolutionState state;
+  /// If given, called with the state the run continues from, once the stepper has been
+  /// initialized on the new model (its x'' that of the new model's equations): an observer
+  /// evaluates the new model there.
+  std::function<void(const SolutionState&)> started;
 };
 
 /// \brief Runs a Stepper over a TimeStepControl's window.
@@ -60,7 +64,8 @@ class Integrator {
   /// is initialized again on the new model (its x'' recomputed from the equations, the mass
   /// inverse and any factorization rebuilt), the step size is kept and checked against the new
   /// model's limit (checkTimeStep), and the run continues on the same time grid.
-  void setLayoutChange(ChangeLayout change) { changeLayout_ = std::move(change); }
+  /// InputError with the stepper's layoutChangeLimitation(), if it has one.
+  void setLayoutChange(ChangeLayout change);
   /// The next integrate() continues from \p resume (a restart) instead of starting: the stepper
   /// is initialized on the model as usual (mass factorization, Newton solver), the step fitted
   /// and checked, then the state is the resume point's (x, x', x'' as checkpointed: no x'' is

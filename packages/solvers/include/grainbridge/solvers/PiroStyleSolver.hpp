@@ -8,6 +8,7 @@
 #include <Teuchos_ParameterList.hpp>
 #include <Thyra_ResponseOnlyModelEvaluatorBase.hpp>
 
+#include "grainbridge/solvers/Integrator.hpp"
 #include "grainbridge/solvers/SolverStatistics.hpp"
 #include "grainbridge/solvers/StepCheckpoint.hpp"
 #include "grainbridge/solvers/Stepper.hpp"
@@ -56,6 +57,11 @@ class PiroStyleSolver : public Thyra::ResponseOnlyModelEvaluatorBase<double> {
   /// Continues the next evalModel from \p resume (a restart) instead of the nominal state.
   /// Default: std::logic_error (only solvers that acceptsResume()).
   virtual void setResume(ResumePoint resume);
+  /// Installs a hook that may continue the run on another model after any step but the last
+  /// (Integrator::setLayoutChange: a DE window that grows). The final state g0 is then the last
+  /// model's, so it is not offered after a change. Default: InputError (only the transient
+  /// steppers continue on another model).
+  virtual void setLayoutChange(Integrator::ChangeLayout change);
 
  protected:
   /// The load factor to evaluate the model with: the solver's p0 if given, else the model's.

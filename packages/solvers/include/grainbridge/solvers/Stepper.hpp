@@ -126,6 +126,11 @@ class Stepper {
   /// Why a run of this stepper cannot be checkpointed, or empty if it can.
   virtual std::string checkpointLimitation() const { return {}; }
   //@}
+
+  /// Why this stepper cannot continue on another model mid-run (Integrator::setLayoutChange:
+  /// initialize() there starts it afresh, so a stepper that carries energy or multipliers from
+  /// step to step would lose them), or empty if it can.
+  virtual std::string layoutChangeLimitation() const { return {}; }
 };
 
 }  // namespace grainbridge::solvers

@@ -41,6 +41,7 @@ class TransientSolver : public PiroStyleSolver {
   /// The stepper's own state (Stepper::saveState).
   void saveSolverState(Checkpoint& checkpoint) const override;
   void setResume(ResumePoint resume) override;
+  void setLayoutChange(Integrator::ChangeLayout change) override { integrator_->setLayoutChange(std::move(change)); }
 
  private:
   void evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<double>& in,
