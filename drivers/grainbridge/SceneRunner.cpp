@@ -535,20 +535,19 @@ void buildCoupled(const Scene& scene, const Arguments& args, const Teuchos::RCP<
     coupling::WindowRefinement::Scene lists{scene.sublist(CoupledModelEvaluator::particleModuleName()),
                                             scene.sublist(CoupledModelEvaluator::continuumModuleName()), couplingList};
     Teuchos::ParameterList& refinement = couplingList.sublist(coupling::AdaptiveWindow::listName());
-    auto window = std::make_unique<coupling::AdaptiveWindow>(std::move(lists), refinement, *run.coupled);
+    // First whether the solver can continue on a grown window at all, then whether this window can grow.
     auto* solver = run.ownMutable();
     if (!solver)
       throw InputError(refinement.name() + ": Piro's solver \"" + scene.solverType +
                        "\" cannot continue on a grown window; use one of grainbridge's transient steppers");
+    if (const std::string why = solver->layoutChangeLimitation(); !why.empty())
+      throw InputError(refinement.name() + ": " + why);
+    auto window = std::make_unique<coupling::AdaptiveWindow>(std::move(lists), refinement, *run.coupled);
     const bool announce = comm->getRank() == 0 && !args.quiet;
     run.window = std::make_shared<WindowAdaptation>(std::move(window), run.coupled, run.coupledObserver, scene.outDir,
                                                     announce ? &std::cout : nullptr);
     run.tables += std::string(", ") + io::WindowChangeTable::kFileName;
-    try {
-      run.window->install(*solver);
-    } catch (const InputError& e) {
-      throw InputError(refinement.name() + ": " + e.what());
-    }
+    run.window->install(*solver);
   }
 }
 

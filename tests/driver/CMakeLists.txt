@@ -32,7 +32,8 @@ foreach(case "dem_axial_compression;1e-12" "dem_transverse_shear;1e-9" "dem_axia
              "coupled_axial_pulse_handshake_damping;1e-12"
              "dem_striker_hits_chain;1e-12" "dem_heterogeneous_chain_breaks;1e-12"
              "coupled_axial_pulse_multirate;1e-12" "coupled_axial_tension_pulse_breaks;1e-12"
-             "coupled_striker_hits_chain;1e-12" "dem_indenter_quasi_static_implicit;1e-12")
+             "coupled_striker_hits_chain;1e-12" "dem_indenter_quasi_static_implicit;1e-12"
+             "coupled_striker_window_grows;1e-12")
   list(GET case 0 name)
   list(GET case 1 force_tol)
   add_test(NAME ranks_agree_${name}
@@ -146,7 +147,8 @@ set_tests_properties(driver_output_interval_coupled PROPERTIES LABELS "regressio
 # before the wave reaches the overlap); the far field is printed (docs/performance.md, "The
 # striker in a coupled bar"). Label agreement: two runs' numbers compared (the sanitizer pass
 # runs each scene itself as scene_*).
-foreach(name coupled_striker_hits_chain coupled_striker_breaks_bonds coupled_indenter_pushes_window)
+foreach(name coupled_striker_hits_chain coupled_striker_breaks_bonds coupled_indenter_pushes_window
+             coupled_striker_window_grows)
   add_test(NAME driver_striker_window_${name}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_striker_window.py $<TARGET_FILE:grainbridge>
             ${PROJECT_SOURCE_DIR}/input/${name}.xml ${GB_OUT}/striker_window_${name})

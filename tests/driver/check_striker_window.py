@@ -19,6 +19,13 @@ lists dropped). Both run; then
   - with breakable bonds, the bonds that break (bond_failures.csv) must be the chain's, bond for
     bond (window bond k is chain bond k + offset) at the same steps, as long as they break before
     the wave reaches the overlap, i.e. in all of the scenes of input/;
+  - with a window that grows (Coupling -> Refinement, window_changes.csv): every change keeps
+    T + U + D to 1e-8 of it (issue 15's bound for a refinement; the state ahead of the wave is at
+    rest, which the continuum carries exactly: measured 4e-16), and at the last step the window's
+    free grains are the chain's to 1e-6 of the largest |q_x| (the window grew ahead of the wave,
+    so the grains never saw the overlap; what they differ by is the continuum's share of the
+    lattice's exponentially small tail ahead of the front, interpolated into the new grains:
+    measured 3.8e-8);
   - printed, not asserted (docs/performance.md, "The striker in a coupled bar"): the far-field
     wave, u of each node against q_x of the chain's grain at the same x at the last step, over
     the largest |q_x| of the chain's grains; and the two runs' wall times.
@@ -152,6 +159,16 @@ def main():
               if role == "free" and q is not None]
     wworst = max(abs(q - min(grains, key=lambda g: abs(g[0] - x))[1]) for x, q in window) / scale
     print(f"  window (free grains): max |q_x - chain q_x| / max |q_x| = {wworst:.3e}")
+    changes = os.path.join(work, "coupled", "window_changes.csv")
+    if os.path.exists(changes):
+        hw, rw = table(changes)
+        before, after = hw.index("energy_before"), hw.index("energy_after")
+        jump = max(abs(float(r[after]) - float(r[before])) / abs(float(r[before])) for r in rw)
+        print(f"  window: {len(rw)} change(s), largest |T + U + D after - before| / before = {jump:.3e}")
+        if not jump <= 1e-8:
+            fail(f"a change of the window changed T + U + D by {jump:.3e} of it (allowed 1e-8)")
+        if not wworst <= 1e-6:
+            fail(f"the grown window's grains differ from the chain's by {wworst:.3e} (allowed 1e-6)")
     print(f"  wall time: coupled {t_coupled:.2f} s, full chain {t_chain:.2f} s")
     print("PASS")
 

@@ -196,7 +196,9 @@ def table(path):
 GROUPS = [("qx", "qy"), ("fx", "fy"), ("u", "v"), ("fu", "fv"), ("kinetic", "potential", "external_work", "total")]
 
 
-def compare(a, b, tol, force_tol):
+def compare(a, b, tol, force_tol, floors=None):
+    """Every column of tables a and b, each relative to the largest |value| of its group in a, or
+    to floors[group's first column] (else floors["*"]) if that is larger: the system's scale."""
     ha, ra = table(a)
     hb, rb = table(b)
     if ha != hb or len(ra) != len(rb):
@@ -215,9 +217,11 @@ def compare(a, b, tol, force_tol):
                 fail(f"column {name} differs")
             continue
         group = next((g for g in GROUPS if name in g), (name,))
-        scale = max(max(column_max(n) for n in group if n in ha), 1e-300)
+        floor = (floors or {}).get(group[0], (floors or {}).get("*", 0.0))
+        scale = max(max(column_max(n) for n in group if n in ha), floor, 1e-300)
         worst = max(abs(x - y) for x, y in zip(col_a, col_b)) / scale
-        print(f"  {os.path.basename(a)} {name}: max |1 rank - other| / max|{'|'.join(group)}| = {worst:.3e}")
+        over = f"max|{'|'.join(group)}|" + (" or the system's scale" if floor > 0.0 else "")
+        print(f"  {os.path.basename(a)} {name}: max |1 rank - other| / {over} = {worst:.3e}")
         # external_work (and so total) integrates the reaction forces: it inherits their round-off.
         allowed = force_tol if name in ("fx", "fy", "moment", "fu", "fv", "ftheta", "external_work", "total") else tol
         if worst > allowed:
@@ -402,12 +406,27 @@ def main():
             dirs.append(d)
         force_tol = float(sys.argv[6]) if len(sys.argv) > 6 else 1e-12
         # Breakable bonds: which broke, when and how (bond_failures.csv) must agree too.
-        # A striker: its record (striker.csv) too.
-        failures = [n for n in ("bond_failures.csv", "striker.csv") if os.path.exists(os.path.join(dirs[0], n))]
+        # A striker: its record (striker.csv) too; a window that moves: when and where (window_changes.csv).
+        failures = [n for n in ("bond_failures.csv", "striker.csv", "window_changes.csv") if os.path.exists(os.path.join(dirs[0], n))]
+        # A coupled run's round-off is relative to the system's displacements and forces: where the
+        # nodes barely move (a DE window that grows ahead of the wave keeps them at 1e-9 of the
+        # grains' displacement), their columns are compared on the grains' scale.
+        floors, energy_floors = {}, None
+        tables = [n for n, _ in point_tables(dirs[0])]
+        if "particles.csv" in tables and "nodes.csv" in tables:
+            hp, rp = table(os.path.join(dirs[0], "particles.csv"))
+            for group, node_group in ((("qx", "qy"), "u"), (("fx", "fy"), "fu")):
+                floors[node_group] = max(abs(float(r[hp.index(n)])) for r in rp for n in group)
+            # The parts of a coupled run's energy (kinetic_fe, overlap_de, ...) on the scale of its
+            # mechanical energy, of which they are parts.
+            he, re_ = table(os.path.join(dirs[0], "energy.csv"))
+            energy_floors = {"*": max(abs(float(r[he.index("kinetic")])) + abs(float(r[he.index("potential")]))
+                                      for r in re_)}
         for other in dirs[1:]:
             print(f"  1 rank against {other}:")
-            for name in [n for n, _ in point_tables(dirs[0])] + ["energy.csv"] + failures:
-                compare(os.path.join(dirs[0], name), os.path.join(other, name), tol, force_tol)
+            for name in tables + ["energy.csv"] + failures:
+                compare(os.path.join(dirs[0], name), os.path.join(other, name), tol, force_tol,
+                        floors if name == "nodes.csv" else energy_floors if name == "energy.csv" and floors else None)
         # The same seed gives the same chain on any number of ranks: the same values, bit for bit.
         if os.path.exists(os.path.join(dirs[0], "realized_chain.csv")):
             with open(os.path.join(dirs[0], "realized_chain.csv"), "rb") as f, \

@@ -98,6 +98,12 @@ double getPositive(const Teuchos::ParameterList& list, const std::string& name) 
   return v;
 }
 
+double getGivenPositive(const Teuchos::ParameterList& list, const std::string& name) {
+  if (list.getEntry(name).isDefault())
+    throw InputError("parameter \"" + parameterPath(list, name) + "\" is not given: it has no default, give a value > 0");
+  return getPositive(list, name);
+}
+
 double getNonNegative(const Teuchos::ParameterList& list, const std::string& name) {
   const double v = list.get<double>(name);
   requireInRange(list, name, v, 0.0, std::numeric_limits<double>::infinity(), true);

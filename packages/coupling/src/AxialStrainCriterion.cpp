@@ -25,7 +25,7 @@ namespace {
 /// body is not a bond and is left out. The front of a cell is its point nearer the continuum.
 class AxialStrainCriterion final : public RefinementCriterion {
  public:
-  explicit AxialStrainCriterion(const Teuchos::ParameterList& list) : threshold_(getPositive(list, "Threshold")) {}
+  explicit AxialStrainCriterion(const Teuchos::ParameterList& list) : threshold_(getGivenPositive(list, "Threshold")) {}
 
   double front(const CoupledModelEvaluator& model, const CoupledModelEvaluator::ModuleState& particles,
                const CoupledModelEvaluator::ModuleState& nodes, double) const override {
@@ -68,7 +68,8 @@ void registerAxialStrainCriterion(RefinementCriterionRegistry& registry) {
       "Axial Strain", "a bond or an element whose axial strain magnitude reaches Threshold",
       [] {
         auto valid = Teuchos::rcp(new Teuchos::ParameterList("Refinement"));
-        valid->set("Threshold", 1.0e-3, "Axial Strain: |strain| (> 0) from which a bond or an element needs grains");
+        valid->set("Threshold", 1.0e-3,
+                   "Axial Strain: |strain| (> 0, required) from which a bond or an element needs grains");
         return Teuchos::RCP<const Teuchos::ParameterList>(valid);
       },
       [](const Teuchos::ParameterList& list) -> std::unique_ptr<RefinementCriterion> {

@@ -22,7 +22,7 @@ namespace {
 class StrikerDistanceCriterion final : public RefinementCriterion {
  public:
   explicit StrikerDistanceCriterion(const Teuchos::ParameterList& list)
-      : distance_(getPositive(list, "Distance")), path_(parameterPath(list, "Criterion")) {}
+      : distance_(getGivenPositive(list, "Distance")), path_(parameterPath(list, "Criterion")) {}
 
   void requireApplicable(const CoupledModelEvaluator& model) const override {
     if (model.particleModule().points().bodies.empty())
@@ -60,7 +60,7 @@ void registerStrikerDistanceCriterion(RefinementCriterionRegistry& registry) {
       "Striker Distance", "every point within Distance of a striking body's centre",
       [] {
         auto valid = Teuchos::rcp(new Teuchos::ParameterList("Refinement"));
-        valid->set("Distance", 1.0e-3, "Striker Distance: in m (> 0), from the body's centre toward the continuum");
+        valid->set("Distance", 1.0e-3, "Striker Distance: in m (> 0, required), from the body's centre toward the continuum");
         return Teuchos::RCP<const Teuchos::ParameterList>(valid);
       },
       [](const Teuchos::ParameterList& list) -> std::unique_ptr<RefinementCriterion> {

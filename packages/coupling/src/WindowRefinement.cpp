@@ -65,9 +65,11 @@ double particleSpacing(const Teuchos::ParameterList& de) {
   return 2.0 * chain.get<double>("Radius") - chain.sublist("Bond").get<double>("Initial Overlap");
 }
 
-/// Adds \p shift to every point index of the conditions of \p module's list (key \p key); an
-/// index that falls outside [0, \p count) is refused, naming the condition.
-void moveConditions(Teuchos::ParameterList& module, const char* key, long long shift, long long count) {
+/// Adds \p shift to every point index of the conditions of \p module's list (key \p key), an index
+/// counted from the end (-1 the last of \p oldCount) first resolved; an index that falls outside
+/// [0, \p count) is refused, naming the condition and the point.
+void moveConditions(Teuchos::ParameterList& module, const char* key, long long shift, long long oldCount,
+                    long long count) {
   if (!module.isSublist("Boundary Conditions")) return;
   Teuchos::ParameterList& all = module.sublist("Boundary Conditions");
   for (auto it = all.begin(); it != all.end(); ++it) {
@@ -76,10 +78,11 @@ void moveConditions(Teuchos::ParameterList& module, const char* key, long long s
     if (!c.isParameter(key)) continue;
     auto points = c.get<Teuchos::Array<int>>(key);
     for (int& p : points) {
-      const long long moved = p + shift;
+      const long long point = p < 0 ? p + oldCount : p;  // BoundaryConditionSet: -1 is the last
+      const long long moved = point + shift;
       if (moved < 0 || moved >= count) {
         std::ostringstream os;
-        os << parameterPath(c, key) << ": " << kWhat << " removes point " << p
+        os << parameterPath(c, key) << ": " << kWhat << " removes point " << point
            << " (it lies in the elements that become particles); hold a point beyond the grown window";
         throw InputError(os.str());
       }
@@ -148,7 +151,7 @@ WindowRefinement::WindowRefinement(const Scene& scene, int elements)
     for (int& b : pairs) b += static_cast<int>(added);
     de.sublist("Bond").set("Unbonded Pairs", pairs);
   }
-  moveConditions(de, "Particles", left ? added : 0, n + added);
+  moveConditions(de, "Particles", left ? added : 0, n, n + added);
   // On the Right the new particles n .. n + kp - 1 follow the old last one (no striker there).
   particleChange_ = left ? shifted(points, points + added, added) : TopologyChange::appended(points, added);
 
@@ -165,7 +168,7 @@ WindowRefinement::WindowRefinement(const Scene& scene, int elements)
   mesh.set("Number of Elements", ne - elements_);
   mesh.set(left ? "End" : "Start", m.get<double>(left ? "End" : "Start") + shift);
   const long long nodes = ne + 1;
-  moveConditions(refined_.continuum, "Nodes", left ? 0 : -elements_, nodes - elements_);
+  moveConditions(refined_.continuum, "Nodes", left ? 0 : -elements_, nodes, nodes - elements_);
   nodeChange_ = shifted(nodes, nodes - elements_, left ? 0 : -elements_);
 
   // The regions move with the window: the strategies' bounds (Bridging Scale: a, b, c; Arlequin:

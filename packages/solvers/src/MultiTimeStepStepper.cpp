@@ -190,7 +190,7 @@ class MultiTimeStepStepper : public Stepper {
   /// first order (its interface dissipation), the energy-conserving scheme second.
   int order() const override { return conserving_ ? 2 : 1; }
   std::string layoutChangeLimitation() const override {
-    return name_ + " cannot continue on a changed model yet: its start (the interface multipliers and the "
+    return "the multi-time-step stepper cannot continue on a changed model yet: its start (the interface multipliers and the "
                    "interface dissipation so far) would be made anew";
   }
   bool canFail() const override { return false; }

@@ -129,8 +129,12 @@ void PiroStyleSolver::setResume(ResumePoint /*resume*/) {
 }
 
 void PiroStyleSolver::setLayoutChange(Integrator::ChangeLayout /*change*/) {
-  throw InputError("solver \"" + stats_.solver + "\" cannot continue on another model during a run (only the "
-                   "transient steppers can)");
+  throw InputError(layoutChangeLimitation());
+}
+
+std::string PiroStyleSolver::layoutChangeLimitation() const {
+  return "solver \"" + stats_.solver + "\" cannot continue on another model during a run (only the transient "
+         "steppers can)";
 }
 
 void PiroStyleSolver::recordNewtonStep(long long step, double t, const NewtonLog& log) const {

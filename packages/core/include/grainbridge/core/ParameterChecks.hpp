@@ -21,6 +21,9 @@ void requireInRange(const Teuchos::ParameterList& list, const std::string& name,
 
 /// Reads the double parameter \p name and requires it to be strictly positive and finite.
 double getPositive(const Teuchos::ParameterList& list, const std::string& name);
+/// getPositive() of a parameter the scene must give (a threshold has no value that fits every
+/// scene): InputError naming it if its value is the validator's default, filled in, not given.
+double getGivenPositive(const Teuchos::ParameterList& list, const std::string& name);
 
 /// Reads the double parameter \p name and requires it to be finite and >= 0.
 double getNonNegative(const Teuchos::ParameterList& list, const std::string& name);

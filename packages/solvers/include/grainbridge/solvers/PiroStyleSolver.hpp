@@ -59,9 +59,12 @@ class PiroStyleSolver : public Thyra::ResponseOnlyModelEvaluatorBase<double> {
   virtual void setResume(ResumePoint resume);
   /// Installs a hook that may continue the run on another model after any step but the last
   /// (Integrator::setLayoutChange: a DE window that grows). The final state g0 is then the last
-  /// model's, so it is not offered after a change. Default: InputError (only the transient
-  /// steppers continue on another model).
+  /// model's, so it is not offered after a change. InputError with layoutChangeLimitation() if
+  /// there is one.
   virtual void setLayoutChange(Integrator::ChangeLayout change);
+  /// Why a run of this solver cannot continue on another model, or empty. Default: only the
+  /// transient steppers can.
+  virtual std::string layoutChangeLimitation() const;
 
  protected:
   /// The load factor to evaluate the model with: the solver's p0 if given, else the model's.

@@ -42,6 +42,8 @@ class TransientSolver : public PiroStyleSolver {
   void saveSolverState(Checkpoint& checkpoint) const override;
   void setResume(ResumePoint resume) override;
   void setLayoutChange(Integrator::ChangeLayout change) override { integrator_->setLayoutChange(std::move(change)); }
+  /// The stepper's (Stepper::layoutChangeLimitation).
+  std::string layoutChangeLimitation() const override { return integrator_->stepper().layoutChangeLimitation(); }
 
  private:
   void evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<double>& in,

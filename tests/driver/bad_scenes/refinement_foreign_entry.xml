@@ -1,0 +1,89 @@
+<!-- A Striker Distance entry under the Axial Strain criterion, which would ignore it (input/coupled_striker_window_grows.xml otherwise): exit 2, naming the parameter. -->
+<!-- expect: Coupling->Refinement->Distance -->
+<!-- expect: belongs to Criterion = "Striker Distance" -->
+<ParameterList name="grainbridge">
+  <Parameter name="Title" type="string" value="A steel ball strikes a coupled glued quartz bar at 1 m/s; the DE window grows ahead of the wave"/>
+
+  <ParameterList name="Discrete Elements">
+    <Parameter name="Number of Particles" type="int" value="30"/>
+    <Parameter name="Origin" type="double" value="0.169915"/>          <!-- m: 170d -->
+    <Parameter name="Radius" type="double" value="5.0e-4"/>
+    <Parameter name="Density" type="double" value="2650.0"/>
+    <Parameter name="Young's Modulus" type="double" value="2.9e10"/>
+    <Parameter name="Poisson's Ratio" type="double" value="0.25"/>
+    <ParameterList name="Bond">
+      <Parameter name="Law" type="string" value="Hertz-Mindlin"/>
+      <Parameter name="Initial Overlap" type="double" value="5.0e-7"/>  <!-- m: R/1000 -->
+    </ParameterList>
+    <ParameterList name="Striker">
+      <Parameter name="Radius" type="double" value="1.8e-4"/>
+      <Parameter name="Young's Modulus" type="double" value="2.0e11"/>
+      <Parameter name="Poisson's Ratio" type="double" value="0.3"/>
+      <Parameter name="Mass" type="double" value="1.918e-7"/>            <!-- kg: steel, 7850 kg/m^3 -->
+      <Parameter name="Initial Velocity" type="double" value="1.0"/>     <!-- m/s toward the chain -->
+      <Parameter name="Initial Gap" type="double" value="1.0e-7"/>       <!-- m: contact at t = 0.1 us -->
+      <Parameter name="Motion" type="string" value="Free"/>
+    </ParameterList>
+  </ParameterList>
+
+  <ParameterList name="Micropolar Continuum">
+    <Parameter name="Shear Formulation" type="string" value="Reduced Integration"/>
+    <ParameterList name="Material">
+      <Parameter name="Elastic Constants" type="string" value="Lame"/>
+      <Parameter name="Lambda" type="double" value="1.16e10"/>      <!-- Pa; replaced by the calibration -->
+      <Parameter name="Mu" type="double" value="1.16e10"/>
+      <Parameter name="Kappa" type="double" value="5.8e9"/>
+      <Parameter name="Gamma" type="double" value="2900.0"/>
+      <Parameter name="Density" type="double" value="2650.0"/>
+      <Parameter name="Micro-Inertia" type="double" value="1.0e-7"/>
+    </ParameterList>
+    <ParameterList name="Cross Section">
+      <Parameter name="Shape" type="string" value="Circular"/>
+      <Parameter name="Radius" type="double" value="1.1e-5"/>       <!-- m: the glued contact disc -->
+    </ParameterList>
+    <ParameterList name="Mesh">
+      <Parameter name="Start" type="double" value="0.0"/>
+      <Parameter name="End" type="double" value="0.17991"/>         <!-- 180d = a -->
+      <Parameter name="Number of Elements" type="int" value="90"/>  <!-- h = 2d -->
+    </ParameterList>
+    <ParameterList name="Boundary Conditions">
+      <ParameterList name="Clamp left end">
+        <Parameter name="Type" type="string" value="Displacement"/>
+        <Parameter name="Nodes" type="Array(int)" value="{0}"/>
+        <Parameter name="Components" type="Array(string)" value="{x, y, rotation}"/>
+      </ParameterList>
+    </ParameterList>
+  </ParameterList>
+
+  <ParameterList name="Coupling">
+    <Parameter name="Strategy" type="string" value="Bridging Scale"/>
+    <Parameter name="Continuum Calibration" type="string" value="Homogenized"/>
+    <Parameter name="Continuum Side" type="string" value="Left"/>
+    <ParameterList name="Regions">
+      <Parameter name="Prescribed Overlap Start" type="double" value="0.17991"/>   <!-- a = 180d -->
+      <Parameter name="Ghost Overlap Start" type="double" value="0.177911"/>       <!-- b = 178d -->
+      <Parameter name="Ghost Overlap End" type="double" value="0.169915"/>         <!-- c = 170d -->
+    </ParameterList>
+    <ParameterList name="Energy Partition">
+      <Parameter name="Ramp" type="string" value="Linear"/>
+    </ParameterList>
+    <ParameterList name="Refinement">
+      <Parameter name="Criterion" type="string" value="Axial Strain"/>
+      <Parameter name="Threshold" type="double" value="1.0e-6"/>
+      <Parameter name="Distance" type="double" value="1.0e-3"/>
+    </ParameterList>
+  </ParameterList>
+
+  <ParameterList name="Piro">
+    <Parameter name="Solver Type" type="string" value="Central Difference"/>
+    <ParameterList name="Central Difference">
+      <Parameter name="Final Time" type="double" value="2.0e-4"/>
+      <Parameter name="Time Step" type="double" value="4.0e-8"/>       <!-- s: 0.05 of the full chain's dt_crit -->
+    </ParameterList>
+  </ParameterList>
+
+  <ParameterList name="Output">
+    <Parameter name="Interval" type="int" value="10"/>
+    <Parameter name="Energy Plot" type="bool" value="true"/>
+  </ParameterList>
+</ParameterList>
