@@ -155,6 +155,23 @@ foreach(name coupled_striker_hits_chain coupled_striker_breaks_bonds coupled_ind
   set_tests_properties(driver_striker_window_${name} PROPERTIES LABELS "regression;agreement" TIMEOUT 300)
 endforeach()
 
+# The window that grows (issue 15) under an implicit stepper too: Newmark's run across 49 changes
+# against Newmark's full chain (the same bounds: the window's grains never saw the overlap).
+add_test(NAME driver_striker_window_coupled_striker_window_grows_newmark
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_striker_window.py $<TARGET_FILE:grainbridge>
+          ${PROJECT_SOURCE_DIR}/input/coupled_striker_window_grows.xml ${GB_OUT}/striker_window_grows_newmark
+          --set "Piro/Solver Type=Newmark" --set "Piro/Newmark/Final Time=2.0e-4" --set "Piro/Newmark/Time Step=4.0e-8")
+set_tests_properties(driver_striker_window_coupled_striker_window_grows_newmark PROPERTIES
+  LABELS "regression;agreement" TIMEOUT 300)
+
+# A window that grows late (the wave already in the strip that becomes grains): the energy jump of
+# each change is listed, summed into window_energy and closes the balance; the tables hold each
+# step's layout (check_window_bookkeeping.py).
+add_test(NAME driver_window_bookkeeping
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_window_bookkeeping.py $<TARGET_FILE:grainbridge>
+          ${PROJECT_SOURCE_DIR}/input/coupled_striker_window_grows.xml ${GB_OUT}/window_bookkeeping)
+set_tests_properties(driver_window_bookkeeping PROPERTIES LABELS "regression" TIMEOUT 300)
+
 # Output failures are collective: a bad output directory (below a regular file, or a regular
 # file) is bad input, exit 2 naming it, nothing written; a file that cannot be written during
 # the run (energy.csv, summary.json, vtk/) stops it, exit 3 naming the file; on 1 and 2 ranks,

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The coupled striker scenes against the same bar all in DE (issue 14).
 
-  check_striker_window.py EXE SCENE WORKDIR
+  check_striker_window.py EXE SCENE WORKDIR [--set PATH=VALUE]...
+
+(the --set values go to both runs, e.g. another stepper)
 
 SCENE is a coupled scene with a striker and Coupling -> Continuum Side = Left (the DE window on
 the right, the continuum on the left, clamped at its first node x = 0). The reference is the
@@ -85,10 +87,11 @@ def full_chain_scene(scene, path):
     return offset
 
 
-def timed(exe, scene, outdir):
+def timed(exe, scene, outdir, extra):
     start = time.perf_counter()
     # No plots: the comparison reads the tables only.
-    code, out = run([exe, scene, "--output", outdir, "--set", "Output/Plot=false", "--set", "Output/Energy Plot=false"])
+    code, out = run([exe, scene, "--output", outdir, "--set", "Output/Plot=false", "--set", "Output/Energy Plot=false"]
+                    + extra)
     if code != 0:
         print(out)
         fail(f"{scene}: exit code {code}")
@@ -103,12 +106,13 @@ def last_step(path, key):
 
 def main():
     exe, scene, work = sys.argv[1:4]
+    extra = sys.argv[4:]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     chain = os.path.join(work, "full_chain.xml")
     offset = full_chain_scene(scene, chain)
-    t_coupled = timed(exe, scene, os.path.join(work, "coupled"))
-    t_chain = timed(exe, chain, os.path.join(work, "chain"))
+    t_coupled = timed(exe, scene, os.path.join(work, "coupled"), extra)
+    t_chain = timed(exe, chain, os.path.join(work, "chain"), extra)
 
     # The striker's record.
     hc, rc = table(os.path.join(work, "coupled", "striker.csv"))
