@@ -1,3 +1,28 @@
+<!-- A DE window that grows ahead of the wave a striker sends (issue 15; the seed's Fig. 3c). The
+     bar of input/coupled_striker_hits_chain.xml made longer: 200 glued Hertz-Mindlin quartz grains
+     (R = 0.5 mm, delta0 = R/1000, d = 0.9995 mm) clamped at x = 0, of which the scene models 30 as
+     grains, x = 170d .. 199d, and the rest as 90 homogenized micropolar elements of h = 2d on
+     x = 0 .. 180d (bridging scale, Continuum Side = Left: c = 170d, b = 178d, a = 180d). The steel
+     ball of that scene hits grain 199d at 1 m/s.
+     Coupling -> Refinement: wherever a bond or an element strains by 1e-6 or more (1e-3 of the
+     wave's peak), the window grows so that the continuum begins at least 4 elements beyond it,
+     checked every step. The wave's front runs at ~500 m/s toward x = 0; the window follows it by
+     one element (2 grains) every ~90 steps: 49 changes, 31 -> 129 particle points, 91 -> 42 nodes
+     by t = 200 us (window_changes.csv; the console says each). -->
+<!-- Measured: the window's grains at the last step are those of the same bar all in DE (200
+     grains) to 3.8e-8 of their largest displacement, the striker's record to 4e-16: the grains
+     never see the overlap (driver_striker_window_coupled_striker_window_grows, with Newmark too).
+     Each change keeps T + U + D to 2.8e-16 of it (the strip that becomes grains is at rest, which
+     the continuum carries exactly; bound 1e-8). Checked every 400 steps with a buffer of one
+     element, the wave reaches the strip first and the grains are off by 2.3 % (every 1500 steps:
+     19 %): the buffer and the check interval are what keep the window ahead. -->
+<!-- Time Step: given (0.05 of the full chain's dt_crit), so that the adaptive run and the full
+     chain step alike; the stepper checks it against each grown model's limit. Energy: as the
+     striker scene, |T + U - E_0| stays at 4.4e-4 of max(T + U), the contact's O((omega dt)^2).
+     1 and 2 ranks agree to 1e-12, the changes included (ranks_agree_coupled_striker_window_grows). -->
+<!-- check: max_relative_energy_error < 1e-3 -->
+<!-- check: window_changes = 49 within 0 -->
+<!-- check: largest_relative_window_energy_jump < 1e-8 -->
 <ParameterList name="grainbridge">
   <Parameter name="Title" type="string" value="A steel ball strikes a coupled glued quartz bar at 1 m/s; the DE window grows ahead of the wave"/>
 

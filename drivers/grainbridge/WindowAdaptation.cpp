@@ -61,7 +61,7 @@ std::optional<solvers::LayoutChange> WindowAdaptation::change(const solvers::Sol
     if (console_) {
       std::ostringstream line;
       line << std::setprecision(6) << "  window  step " << row.step << " (t = " << row.time << " s): grown by "
-           << row.elements << " element(s) toward x = " << row.front << ": " << row.particlesBefore << " -> "
+           << row.elements << " element(s), the front at x = " << row.front << " m: " << row.particlesBefore << " -> "
            << row.particlesAfter << " particles, " << row.nodesBefore << " -> " << row.nodesAfter
            << " nodes; T + U + D " << row.energyBefore << " -> " << row.energyAfter << " J\n";
       *console_ << line.str();

@@ -42,3 +42,5 @@ target_compile_definitions(coupling_window_refinement_test PRIVATE GB_SOURCE_DIR
 gb_add_unit_test(NAME coupling_window_growth_rule_test SOURCES WindowGrowthRuleTest.cpp
   DEPENDS grainbridge::coupling MPI_RANKS 1 2)
 target_compile_definitions(coupling_window_growth_rule_test PRIVATE GB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gb_add_unit_test(NAME coupling_adaptive_window_test SOURCES AdaptiveWindowTest.cpp
+  DEPENDS grainbridge::coupling MPI_RANKS 1 2)

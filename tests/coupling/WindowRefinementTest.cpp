@@ -394,3 +394,24 @@ TEST(WindowRefinement, BadGeometriesAreRefusedNamingTheEntry) {
               std::string::npos);
   }
 }
+
+// A condition may name its points from the end (-1 the last: BoundaryConditionSet). Right: node
+// -1 is the mesh's far end, node 10, which stays the last node, 10 - k after a growth by k = 2.
+// Left: node -1 is node 10 at the particles' end, which becomes particles: refused, naming node 10
+// (the resolved id, not -1), while node 0, the far end there, keeps its id.
+TEST(WindowRefinement, ConditionsCountedFromTheEndAreResolvedFirst) {
+  const auto withCondition = [](bool mirrored, int node) {
+    test::CoupledSceneSpec spec = test::longBar(mirrored);
+    spec.feConditions = "<ParameterList name=\"Hold\"><Parameter name=\"Type\" type=\"string\" value=\"Displacement\"/>"
+                        "<Parameter name=\"Nodes\" type=\"Array(int)\" value=\"{" + std::to_string(node) + "}\"/>"
+                        "<Parameter name=\"Components\" type=\"Array(string)\" value=\"{x}\"/></ParameterList>";
+    return sceneOf(*test::coupledScene(spec));
+  };
+  const auto nodesOf = [](const WindowRefinement& grow) {
+    return grow.refined().continuum.sublist("Boundary Conditions").sublist("Hold").get<Teuchos::Array<int>>("Nodes");
+  };
+  EXPECT_EQ(nodesOf(WindowRefinement(withCondition(false, -1), 2)), Teuchos::Array<int>(1, 8));
+  EXPECT_EQ(nodesOf(WindowRefinement(withCondition(true, 0), 2)), Teuchos::Array<int>(1, 0));
+  const std::string message = test::inputErrorOf([&] { WindowRefinement(withCondition(true, -1), 2); });
+  EXPECT_NE(message.find("removes point 10 "), std::string::npos) << message;
+}
