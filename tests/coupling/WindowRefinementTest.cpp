@@ -371,8 +371,9 @@ TEST(WindowRefinement, BadGeometriesAreRefusedNamingTheEntry) {
   EXPECT_NE(test::inputErrorOf([&] { WindowRefinement(scene, 10); }).find("Number of Elements"), std::string::npos);
   {
     WindowRefinement::Scene graded = scene;
-    graded.continuum.sublist("Mesh").set("Grading", 2.0);
-    EXPECT_NE(test::inputErrorOf([&] { WindowRefinement(graded, 1); }).find("uniform mesh"), std::string::npos);
+    graded.continuum.sublist("Mesh").set("Grading", 2.0);  // h_0 = 1.37 d: not a whole number
+    EXPECT_NE(test::inputErrorOf([&] { WindowRefinement(graded, 1); }).find("whole number of particle spacings; element 0"),
+              std::string::npos);
   }
   {
     WindowRefinement::Scene odd = scene;
@@ -392,6 +393,74 @@ TEST(WindowRefinement, BadGeometriesAreRefusedNamingTheEntry) {
     const auto clamped = test::coupledScene(spec);
     EXPECT_NE(test::inputErrorOf([&] { WindowRefinement(sceneOf(*clamped), 1); }).find("removes point 0"),
               std::string::npos);
+  }
+}
+
+// A mesh given by its Node Coordinates: the long bar's first 6 elements of 2 d (a fine band the
+// window grows into), then 2 coarse elements of 4.5 d. Growing by k <= 6 removes the k elements at
+// the particle end and keeps every other node where it was (bit for bit); the regions move by 2 k d;
+// the closed-form state keeps its field and T + U, as on the uniform mesh. Growing by 6 leaves the
+// prescribed overlap [a, b] = [26 d, 28 d] across a coarse element: the grown model is refused
+// (the mesh's limit, which AdaptiveWindow reports). Growing by 7 would turn the 4.5 d element into
+// particles: refused, naming it. Both orientations; 1 and 2 ranks.
+TEST(WindowRefinement, AnExplicitMeshGrowsIntoItsFineBandAndKeepsTheNodesBeyond) {
+  const Field field;
+  for (bool mirrored : {false, true}) {
+    SCOPED_TRACE(mirrored ? "Left" : "Right");
+    const test::CoupledSceneSpec spec = longBar(mirrored);
+    const double d = test::spacingOf(spec);
+    std::vector<double> x;
+    for (int i = 0; i <= 6; ++i) x.push_back((14.0 + 2.0 * i) * d);
+    x.push_back(30.5 * d);
+    x.push_back(35.0 * d);
+    Teuchos::Array<double> nodes;
+    if (mirrored)
+      for (auto it = x.rbegin(); it != x.rend(); ++it) nodes.push_back(-*it);
+    else
+      nodes.assign(x.begin(), x.end());
+    const auto all = test::coupledScene(spec);
+    WindowRefinement::Scene scene = sceneOf(*all);
+    scene.continuum.sublist("Mesh").set("Node Coordinates", nodes);
+    const auto from = build(scene);
+    for (int k : {1, 4}) {
+      SCOPED_TRACE("k = " + std::to_string(k));
+      const WindowRefinement grow(scene, k);
+      EXPECT_EQ(grow.newParticles(), 2 * k);
+      const auto kept = grow.refined().continuum.sublist("Mesh").get<Teuchos::Array<double>>("Node Coordinates");
+      const Teuchos::Array<double> expected =
+          mirrored ? Teuchos::Array<double>(nodes.begin(), nodes.end() - k) : Teuchos::Array<double>(nodes.begin() + k, nodes.end());
+      EXPECT_EQ(kept, expected);
+      const double shift = (mirrored ? -2.0 : 2.0) * k * d;
+      for (const char* bound : {"Prescribed Overlap Start", "Ghost Overlap Start", "Ghost Overlap End"})
+        EXPECT_NEAR(grow.refined().coupling.sublist("Regions").get<double>(bound),
+                    scene.coupling.sublist("Regions").get<double>(bound) + shift, 1e-12 * d)
+            << bound;
+      const auto to = build(grow.refined());
+      RCP<Thyra::VectorBase<double>> s[3];
+      for (int dv = 0; dv < 3; ++dv) {
+        s[dv] = Thyra::createMember(from->get_x_space());
+        from->restrictToUnknowns(*sample(from->particleModule(), field, dv), *sample(from->continuumModule(), field, dv),
+                                 *s[dv]);
+      }
+      ASSERT_LT(fieldError(*from, *s[0], *s[1], *s[2], field), 1e-12);
+      const double before = mechanicalEnergy(*from, *s[0], *s[1], *s[2]);
+      const WindowRefinement::State moved = grow.transfer(*from, *to, *s[0], *s[1], *s[2], 0.0);
+      EXPECT_LT(fieldError(*to, *moved.x, *moved.xDot, *moved.xDotDot, field), 1e-12);
+      // Round-off of sums of ~100 terms, as on the uniform mesh.
+      const double after = mechanicalEnergy(*to, *moved.x, *moved.xDot, *moved.xDotDot);
+      EXPECT_NEAR(after, before, 1e-12 * before);
+      if (Tpetra::getDefaultComm()->getRank() == 0)
+        std::cout << "explicit mesh, " << (mirrored ? "Left" : "Right") << ", k = " << k << ": T + U relative change "
+                  << (after - before) / before << "\n";
+    }
+    const WindowRefinement sixth(scene, 6);
+    EXPECT_NE(test::inputErrorOf([&] { build(sixth.refined()); }).find("must start and end on FE nodes"),
+              std::string::npos);
+    const std::string seventh = test::inputErrorOf([&] { WindowRefinement(scene, 7); });
+    EXPECT_NE(seventh.find(std::string("whole number of particle spacings; element ") + (mirrored ? "1" : "6")),
+              std::string::npos)
+        << seventh;
+    EXPECT_NE(seventh.find("is 4.5 spacings"), std::string::npos) << seventh;
   }
 }
 

@@ -164,6 +164,19 @@ add_test(NAME driver_striker_window_coupled_striker_window_grows_newmark
 set_tests_properties(driver_striker_window_coupled_striker_window_grows_newmark PROPERTIES
   LABELS "regression;agreement" TIMEOUT 300)
 
+# A window that grows while bonds break (issue 15 on issue 14's scene): the breaking striker bar
+# with Coupling -> Refinement (Axial Strain 2e-7, 1e-3 of the wave's peak; 4 elements of buffer),
+# to 50 us: 9 changes, and bonds break after a change (the stepper's force-jump correction runs on
+# the grown model). The same bonds at the same steps as the 60-grain chain, ids mapped through
+# window_changes.csv; the striker's record and the grains as for the window above.
+add_test(NAME driver_striker_window_coupled_striker_breaks_bonds_grows
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_striker_window.py $<TARGET_FILE:grainbridge>
+          ${PROJECT_SOURCE_DIR}/input/coupled_striker_breaks_bonds.xml ${GB_OUT}/striker_window_breaks_grows
+          --set "Coupling/Refinement/Criterion=Axial Strain" --set "Coupling/Refinement/Threshold=2e-7"
+          --set "Coupling/Refinement/Buffer Elements=4" --set "Piro/Central Difference/Final Time=5e-5")
+set_tests_properties(driver_striker_window_coupled_striker_breaks_bonds_grows PROPERTIES
+  LABELS "regression;agreement" TIMEOUT 300)
+
 # A window that grows late (the wave already in the strip that becomes grains): the energy jump of
 # each change is listed, summed into window_energy and closes the balance; the tables hold each
 # step's layout (check_window_bookkeeping.py).

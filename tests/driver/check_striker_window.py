@@ -3,7 +3,7 @@
 
   check_striker_window.py EXE SCENE WORKDIR [--set PATH=VALUE]...
 
-(the --set values go to both runs, e.g. another stepper)
+(the --set values go to both runs, e.g. another stepper; those of Coupling/... to the coupled run only)
 
 SCENE is a coupled scene with a striker and Coupling -> Continuum Side = Left (the DE window on
 the right, the continuum on the left, clamped at its first node x = 0). The reference is the
@@ -111,8 +111,11 @@ def main():
     os.makedirs(work)
     chain = os.path.join(work, "full_chain.xml")
     offset = full_chain_scene(scene, chain)
+    # A --set of the Coupling list is the coupled run's alone (the chain has none).
+    pairs = list(zip(extra[0::2], extra[1::2]))
+    chain_extra = [w for flag, value in pairs if not value.startswith("Coupling/") for w in (flag, value)]
     t_coupled = timed(exe, scene, os.path.join(work, "coupled"), extra)
-    t_chain = timed(exe, chain, os.path.join(work, "chain"), extra)
+    t_chain = timed(exe, chain, os.path.join(work, "chain"), chain_extra)
 
     # The striker's record.
     hc, rc = table(os.path.join(work, "coupled", "striker.csv"))
@@ -132,7 +135,15 @@ def main():
     if os.path.exists(failures):
         _, bc = table(failures)
         _, bd = table(os.path.join(work, "chain", "bond_failures.csv"))
-        coupled = [(int(r[0]), int(r[2]) + offset) for r in bc]
+        # On the Left a change adds its particles before the old ones: a row's bond id is in the
+        # layout of its step, shifted by the particles added at the changes before that step.
+        added = []
+        changes = os.path.join(work, "coupled", "window_changes.csv")
+        if os.path.exists(changes):
+            hw, rw = table(changes)
+            s, b, a = hw.index("step"), hw.index("particles_before"), hw.index("particles_after")
+            added = [(int(r[s]), int(r[a]) - int(r[b])) for r in rw]
+        coupled = [(int(r[0]), int(r[2]) + offset - sum(n for step, n in added if step < int(r[0]))) for r in bc]
         full = [(int(r[0]), int(r[2])) for r in bd]
         print(f"  broken bonds (step, chain bond): coupled {coupled}, chain {full}")
         if coupled != full:

@@ -1,6 +1,8 @@
 #include "grainbridge/coupling/GhostParticleInterpolation.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <Tpetra_CrsMatrix.hpp>
@@ -16,9 +18,13 @@ bool GhostParticleInterpolation::locate(const std::vector<double>& nodes, double
   if (nodes.size() < 2) return false;
   // A particle meant to sit on an end node may land a round-off outside the mesh (its centre is a
   // sum of spacings: the mirrored layout's chain, Continuum Side = Left, ends on the mesh's last
-  // node from the other side): within 1e-12 of the end element it is on the node.
+  // node from the other side): within 1e-12 of the end element it is on the node. That sum's
+  // round-off grows with |x| (an ulp of 10 m is 1.8e-15 m, 1e-12 of a 2 mm element 2e-15 m): a few
+  // ulps of the node's coordinate are allowed too.
   const size_t n = nodes.size();
-  const double below = 1e-12 * (nodes[1] - nodes[0]), above = 1e-12 * (nodes[n - 1] - nodes[n - 2]);
+  const auto ulps = [](double at) { return 16.0 * std::numeric_limits<double>::epsilon() * std::abs(at); };
+  const double below = 1e-12 * (nodes[1] - nodes[0]) + ulps(nodes[0]);
+  const double above = 1e-12 * (nodes[n - 1] - nodes[n - 2]) + ulps(nodes[n - 1]);
   if (!(x >= nodes.front() - below && x <= nodes.back() + above)) return false;
   // First node strictly right of x, clamped so that x = nodes.back() falls in the last element.
   auto right = std::upper_bound(nodes.begin(), nodes.end(), x);
@@ -29,8 +35,9 @@ bool GhostParticleInterpolation::locate(const std::vector<double>& nodes, double
   wRight = (x - xa) / (xb - xa);
   // A particle meant to sit on a node lands ~1e-18 m off it (its centre is a sum of spacings):
   // snap, so that it does not see the neighbouring element with a weight of round-off size.
-  if (wRight < 1e-12) wRight = 0.0;
-  if (wRight > 1.0 - 1e-12) wRight = 1.0;
+  const double snap = 1e-12 + ulps(x) / (xb - xa);
+  if (wRight < snap) wRight = 0.0;
+  if (wRight > 1.0 - snap) wRight = 1.0;
   wLeft = 1.0 - wRight;
   return true;
 }

@@ -1,6 +1,8 @@
 #include "grainbridge/coupling/PartitionWeights.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace grainbridge::coupling {
 namespace {
@@ -51,8 +53,8 @@ PartitionWeights PartitionWeights::compute(const EnergyPartition& partition,
     for (double side : {-1.0, 1.0}) {
       for (size_t e = 0; e < ne; ++e) {
         // Just left / right of x (a particle on a node, up to the round-off of its position,
-        // sees both elements).
-        const double tol = 1e-12 * (nodeX[e + 1] - nodeX[e]);
+        // sees both elements; that round-off grows with |x|: a few ulps of it).
+        const double tol = 1e-12 * (nodeX[e + 1] - nodeX[e]) + 16.0 * std::numeric_limits<double>::epsilon() * std::abs(x);
         const double xs = x + side * 2.0 * tol;
         const bool inside = nodeX[e] <= xs && xs <= nodeX[e + 1];
         if (inside) {

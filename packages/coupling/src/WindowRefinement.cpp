@@ -33,14 +33,31 @@ Teuchos::ParameterList withDefaults(const Teuchos::ParameterList& list, const Te
   return copy;
 }
 
-/// The uniform mesh's element length h; InputError for a graded or explicit mesh.
-double elementLength(const Teuchos::ParameterList& fe) {
-  const Teuchos::ParameterList mesh = withDefaults(fe.sublist("Mesh"), *micropolar::BeamMesh::getValidParameters());
-  const auto& explicitNodes = mesh.get<Teuchos::Array<double>>("Node Coordinates");
-  if (!explicitNodes.empty() || mesh.get<double>("Grading") != 1.0)
-    throw InputError(parameterPath(fe, "Mesh") + ": " + kWhat +
-                     " needs a uniform mesh (Grading = 1, no Node Coordinates): the window grows by whole elements");
-  return (mesh.get<double>("End") - mesh.get<double>("Start")) / mesh.get<int>("Number of Elements");
+/// The mesh of \p fe's "Mesh" list and whether the list gives it in the uniform form (Start, End,
+/// Number of Elements, Grading = 1, no Node Coordinates), which the grown list keeps.
+struct SceneMesh {
+  micropolar::BeamMesh mesh;
+  bool uniformForm;
+};
+SceneMesh sceneMesh(const Teuchos::ParameterList& fe) {
+  const Teuchos::ParameterList m = withDefaults(fe.sublist("Mesh"), *micropolar::BeamMesh::getValidParameters());
+  const bool uniform = m.get<Teuchos::Array<double>>("Node Coordinates").empty() && m.get<double>("Grading") == 1.0;
+  return {micropolar::BeamMesh(m), uniform};
+}
+
+/// The whole number of particle spacings \p d in element \p e of \p mesh (length h_e); InputError
+/// naming the mesh when h_e / d is not an integer to 1e-9.
+long long spacingsIn(const micropolar::BeamMesh& mesh, long long e, double d, const Teuchos::ParameterList& fe) {
+  const double h = mesh.elementLength(e), ratio = h / d;
+  const long long p = std::llround(ratio);
+  if (p < 1 || std::abs(ratio - static_cast<double>(p)) > 1e-9 * ratio) {
+    std::ostringstream os;
+    os.precision(12);
+    os << parameterPath(fe, "Mesh") << ": " << kWhat << " needs elements of a whole number of particle spacings; element "
+       << e << " (h = " << h << " m) is " << ratio << " spacings d = 2 R - delta0 = " << d << " m";
+    throw InputError(os.str());
+  }
+  return p;
 }
 
 /// The uniform chain's spacing d = 2 R - delta0; InputError for a heterogeneous chain.
@@ -123,26 +140,34 @@ WindowRefinement::WindowRefinement(const Scene& scene, int elements)
     os << kWhat << ": the number of elements to grow by is " << elements << ", allowed: >= 1";
     throw InputError(os.str());
   }
-  const double h = elementLength(scene.continuum), d = particleSpacing(scene.particles);
-  const double ratio = h / d;
-  const long long particlesPerElement = std::llround(ratio);
-  if (particlesPerElement < 1 || std::abs(ratio - static_cast<double>(particlesPerElement)) > 1e-9 * ratio) {
+  const double d = particleSpacing(scene.particles);
+  const ContinuumSide side = ContinuumSide::read(scene.coupling);
+  const bool left = side.side() == ContinuumSide::Side::Left;
+  const auto [mesh0, uniformForm] = sceneMesh(scene.continuum);
+  const long long ne = mesh0.numElements();
+  if (ne - elements_ < 1) {
     std::ostringstream os;
-    os.precision(12);
-    os << parameterPath(scene.continuum, "Mesh") << ": " << kWhat << " needs elements of a whole number of particle spacings; h = "
-       << h << " m is " << ratio << " spacings d = 2 R - delta0 = " << d << " m";
+    os << parameterPath(scene.continuum.sublist("Mesh"), uniformForm ? "Number of Elements" : "Node Coordinates")
+       << ": " << kWhat << " by " << elements_ << " elements leaves the " << ne
+       << "-element mesh without elements; allowed: at most " << ne - 1;
     throw InputError(os.str());
   }
-  const ContinuumSide side = ContinuumSide::read(scene.coupling);
-  const long long added = elements_ * particlesPerElement;
-  const double shift = side.sign() * elements_ * h;  // in x, toward the continuum
+  // The k elements at the mesh's particle end (its last on the Left, its first on the Right)
+  // become particles: sum_j h_j / d of them, each element holding a whole number.
+  long long added = 0;
+  double length = 0.0;
+  for (long long j = 0; j < elements_; ++j) {
+    const long long e = left ? ne - 1 - j : j;
+    added += spacingsIn(mesh0, e, d, scene.continuum);
+    length += mesh0.elementLength(e);
+  }
+  const double shift = side.sign() * length;  // in x, toward the continuum
 
-  // The chain: k p particles more at its continuum end (on the Left its origin moves).
+  // The chain: sum_j p_j particles more at its continuum end (on the Left its origin moves).
   Teuchos::ParameterList& de = refined_.particles;
   const Teuchos::ParameterList chain = withDefaults(de, *dem::ParticleChain::getValidParameters());
   const long long n = chain.get<int>("Number of Particles");
   de.set("Number of Particles", static_cast<int>(n + added));
-  const bool left = side.side() == ContinuumSide::Side::Left;
   if (left) de.set("Origin", chain.get<double>("Origin") + shift);
   const long long points = n + (de.isSublist("Striker") ? 1 : 0);
   // Bonds that start broken keep their bond: bond i joins particles i and i + 1.
@@ -152,21 +177,21 @@ WindowRefinement::WindowRefinement(const Scene& scene, int elements)
     de.sublist("Bond").set("Unbonded Pairs", pairs);
   }
   moveConditions(de, "Particles", left ? added : 0, n, n + added);
-  // On the Right the new particles n .. n + kp - 1 follow the old last one (no striker there).
+  // On the Right the new particles n .. n + added - 1 follow the old last one (no striker there).
   particleChange_ = left ? shifted(points, points + added, added) : TopologyChange::appended(points, added);
 
-  // The mesh: k elements fewer at its particle end.
+  // The mesh: k elements fewer at its particle end; a graded or explicit mesh as the node
+  // coordinates that remain (the nodes beyond are kept where they were, not re-meshed).
   Teuchos::ParameterList& mesh = refined_.continuum.sublist("Mesh");
-  const Teuchos::ParameterList m = withDefaults(mesh, *micropolar::BeamMesh::getValidParameters());
-  const int ne = m.get<int>("Number of Elements");
-  if (ne - elements_ < 1) {
-    std::ostringstream os;
-    os << parameterPath(mesh, "Number of Elements") << ": " << kWhat << " by " << elements_ << " elements leaves the "
-       << ne << "-element mesh without elements; allowed: at most " << ne - 1;
-    throw InputError(os.str());
+  if (uniformForm) {
+    mesh.set("Number of Elements", static_cast<int>(ne - elements_));
+    const char* end = left ? "End" : "Start";
+    mesh.set(end, (left ? mesh0.nodes().back() : mesh0.nodes().front()) + shift);
+  } else {
+    const auto& x = mesh0.nodes();
+    mesh.set("Node Coordinates", left ? Teuchos::Array<double>(x.begin(), x.end() - elements_)
+                                      : Teuchos::Array<double>(x.begin() + elements_, x.end()));
   }
-  mesh.set("Number of Elements", ne - elements_);
-  mesh.set(left ? "End" : "Start", m.get<double>(left ? "End" : "Start") + shift);
   const long long nodes = ne + 1;
   moveConditions(refined_.continuum, "Nodes", left ? 0 : -elements_, nodes, nodes - elements_);
   nodeChange_ = shifted(nodes, nodes - elements_, left ? 0 : -elements_);

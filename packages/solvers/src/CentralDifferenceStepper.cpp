@@ -129,6 +129,7 @@ class CentralDifferenceStepper : public Stepper {
              nonnull(Teuchos::rcp_dynamic_cast<const TpetraThyraVector>(massInverse_->inverseDiagonal()));
     if (fused_) in_.set_x_dot_dot(Teuchos::null);
     jump_ = std::make_unique<ForceJump>(*model_);
+    jumpRate_ = Teuchos::null;  // made in the model's space at its first break (a layout change changes it)
     // a_0 = -M^-1 f(x_0)
     model_->evalModel(in_, out_);
     accelerationFromResidual(*state.a);

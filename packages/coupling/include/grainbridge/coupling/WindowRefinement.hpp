@@ -16,20 +16,25 @@ class CoupledModelEvaluator;
 
 /// \brief Growing the particle region of a coupled bar by k elements of the continuum.
 ///
-/// *Geometry.* Let s = sign() x increase toward the continuum (ContinuumSide), h be the element
-/// length of the uniform mesh and d the particle spacing of the uniform chain, with p = h / d an
-/// integer. Growing by k elements moves everything that separates the regions by k h in s: the
-/// three region bounds a, b, c (Coupling -> Regions), the mesh's end on the particles' side (its
-/// k elements there and their k nodes are removed) and the chain's end on the continuum's side
-/// (k p particles are added there, at spacing d, so that they sit where the old mesh was). So the
-/// new layout is the old one with the roles of a strip of length k h changed: continuum-only ->
-/// ghost overlap -> prescribed overlap -> particles only. Why whole elements and p integer: the
-/// new particles then sit at the same relative positions in their (now ghost) elements as the
-/// old ghosts did in theirs, and the mesh keeps its nodes (nothing is re-meshed or interpolated
-/// between meshes; docs/adaptivity.md).
+/// *Geometry.* Let s = sign() x increase toward the continuum (ContinuumSide), d be the particle
+/// spacing of the uniform chain and h_1 .. h_k the lengths of the k elements at the mesh's
+/// particle end, each a whole number p_j = h_j / d of spacings, L = sum_j h_j. Growing by k
+/// elements moves everything that separates the regions by L in s: the three region bounds a,
+/// b, c (Coupling -> Regions), the mesh's end on the particles' side (its k elements there and
+/// their k nodes are removed) and the chain's end on the continuum's side (sum_j p_j particles are
+/// added there, at spacing d, so that they sit where the removed elements were). So the new
+/// layout is the old one with the roles of a strip of length L changed: continuum-only -> ghost
+/// overlap -> prescribed overlap -> particles only. Why whole elements and p_j integer: the nodes
+/// that remain are kept where they were (nothing is re-meshed or interpolated between meshes;
+/// docs/adaptivity.md) and the chain stays uniform. A uniform mesh stays in its uniform form
+/// (Start, End, Number of Elements); a graded or explicit one becomes the Node Coordinates that
+/// remain. The grown regions must again fit the mesh (the prescribed overlap [a, b] of whole
+/// elements, OverlapRegions): on a mesh whose elements are equal over the overlap and the strip
+/// the window grows into (a fine band, coarse elements beyond) they do, and where the band ends
+/// the grown model is refused, which AdaptiveWindow reports as the mesh's limit.
 ///
 /// *Ids.* On the Left (continuum at small x), the new particles come before the old ones:
-/// particle i becomes i + k p, the striker (the point after the last particle) too, and the
+/// particle i becomes i + sum_j p_j, the striker (the point after the last particle) too, and the
 /// last k nodes go. On the Right, particles keep their ids, new ones follow, and the first k
 /// nodes go: node n becomes n - k. Boundary conditions move with their points; one on a removed
 /// node is refused; the chain's Unbonded Pairs move with their bonds.
@@ -44,9 +49,9 @@ class CoupledModelEvaluator;
 /// For a state the continuum carries exactly (fields linear in each element: a uniform strain
 /// and a uniform velocity) with a continuum calibrated to the chain, T + U does not change.
 ///
-/// Refused (InputError naming the entry): k < 1; a graded or explicit mesh; a chain with
+/// Refused (InputError naming the entry): k < 1; k elements or more than the mesh has; a chain with
 /// per-particle radii or a non-constant property distribution, of a particle or a bond (the new
-/// ones' values, and the redrawn ones of the shifted particles, would differ); h / d not an
+/// ones' values, and the redrawn ones of the shifted particles, would differ); an h_j / d not an
 /// integer (to 1e-9); a
 /// grown window that the new coupled model refuses (the overlap would leave the mesh), with its
 /// reason.
@@ -68,7 +73,7 @@ class WindowRefinement {
   const TopologyChange& particleChange() const { return particleChange_; }
   const TopologyChange& nodeChange() const { return nodeChange_; }
   int elements() const { return elements_; }
-  /// Particles added (k p).
+  /// Particles added (sum_j p_j).
   long long newParticles() const { return particleChange_.numNewPoints(); }
 
   /// The state moved onto the grown window.
