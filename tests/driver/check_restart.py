@@ -51,7 +51,11 @@ LONGER = {
     "dem_heterogeneous_chain_breaks": ([], 2000, "Piro/Central Difference/Final Time"),
     "coupled_axial_pulse_handshake_damping": (["--set", "Output/Interval=3"], 40, "Piro/Newmark/Final Time"),
     # (Beyond its Final Time of 2e-4 s the chain rebounds from the clamp and a glued bond separates.)
-    "dem_striker_hits_chain": (["--set", "Output/Interval=20", "--set", "Output/VTK=true"], 100,
+    # Its 1739 steps take 0.05 s, no longer than the moment the stop waits after the first
+    # checkpoint: the run could end before the signal (a flaky sigterm test). A step 20 times
+    # smaller makes it 34,780 steps (~1 s).
+    "dem_striker_hits_chain": (["--set", "Piro/Central Difference/Critical Step Fraction=0.005",
+                                "--set", "Output/Interval=400", "--set", "Output/VTK=true"], 2000,
                                "Piro/Central Difference/Final Time"),
     "coupled_axial_pulse_bridging_scale": (["--set", "Output/Interval=3"], 20, "Piro/Newmark/Final Time"),
     # The striker in a coupled bar: striker.csv (CoupledOutputObserver's body table) continues too.
@@ -153,7 +157,7 @@ def stopped_run(exe, scene, outdir, np, mpiexec, sig):
     """Starts the long run into outdir and stops it with sig after its first checkpoint."""
     p = ci.start(ci.command(exe, scene, outdir, np, mpiexec, settings(scene, None)))
     wait_for_checkpoint(outdir, p)
-    time.sleep(0.05)
+    time.sleep(0.005)  # a moment later: the stop falls on another step than the checkpoint's
     if sig == signal.SIGKILL:
         ci.kill_job(p, outdir)
         print("  killed")
