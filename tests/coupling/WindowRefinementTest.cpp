@@ -128,6 +128,23 @@ double fieldError(const CoupledModelEvaluator& model, const Thyra::VectorBase<do
   return std::max(globalErr[0] / globalScale[0], globalErr[1] / globalScale[1]);
 }
 
+/// The closed-form \p field as the state of \p from, moved by \p grow onto \p to: both states must
+/// carry the field (to 1e-12 of its largest value); returns T + U before and after.
+std::pair<double, double> transferField(const CoupledModelEvaluator& from, CoupledModelEvaluator& to,
+                                        const WindowRefinement& grow, const Field& field) {
+  RCP<Thyra::VectorBase<double>> x[3];
+  for (int d = 0; d < 3; ++d) {
+    x[d] = Thyra::createMember(from.get_x_space());
+    from.restrictToUnknowns(*sample(from.particleModule(), field, d), *sample(from.continuumModule(), field, d), *x[d]);
+  }
+  // The state before is the field (the coupling's dependent dofs reproduce it).
+  EXPECT_LT(fieldError(from, *x[0], *x[1], *x[2], field), 1e-12);
+  const double before = mechanicalEnergy(from, *x[0], *x[1], *x[2]);
+  const WindowRefinement::State moved = grow.transfer(from, to, *x[0], *x[1], *x[2], 0.0);
+  EXPECT_LT(fieldError(to, *moved.x, *moved.xDot, *moved.xDotDot, field), 1e-12);
+  return {before, mechanicalEnergy(to, *moved.x, *moved.xDot, *moved.xDotDot)};
+}
+
 /// \p steps central-difference steps of \p dt on \p start, the window grown by \p grow (if
 /// given) at the end of step \p at; the particles' q and q' at the end, gathered.
 std::pair<std::vector<double>, std::vector<double>> runCoupled(const RCP<CoupledModelEvaluator>& start,
@@ -208,18 +225,7 @@ TEST(WindowRefinement, StateTheContinuumCarriesExactlyKeepsItsFieldAndEnergy) {
       EXPECT_EQ(to->particleModule().numPoints(), from->particleModule().numPoints() + 2 * k);
       EXPECT_EQ(to->continuumModule().numPoints(), from->continuumModule().numPoints() - k);
 
-      RCP<Thyra::VectorBase<double>> x[3];
-      for (int d = 0; d < 3; ++d) {
-        x[d] = Thyra::createMember(from->get_x_space());
-        from->restrictToUnknowns(*sample(from->particleModule(), field, d), *sample(from->continuumModule(), field, d),
-                                 *x[d]);
-      }
-      // The state before is the field (the coupling's dependent dofs reproduce it).
-      ASSERT_LT(fieldError(*from, *x[0], *x[1], *x[2], field), 1e-12);
-      const double before = mechanicalEnergy(*from, *x[0], *x[1], *x[2]);
-      const WindowRefinement::State moved = grow.transfer(*from, *to, *x[0], *x[1], *x[2], 0.0);
-      EXPECT_LT(fieldError(*to, *moved.x, *moved.xDot, *moved.xDotDot, field), 1e-12);
-      const double after = mechanicalEnergy(*to, *moved.x, *moved.xDot, *moved.xDotDot);
+      const auto [before, after] = transferField(*from, *to, grow, field);
       // Round-off of sums of ~100 terms: 1e-12 of T + U (the bound is 1e-8).
       EXPECT_NEAR(after, before, 1e-12 * before) << "T + U " << before << " -> " << after;
       if (Tpetra::getDefaultComm()->getRank() == 0)
@@ -436,18 +442,8 @@ TEST(WindowRefinement, AnExplicitMeshGrowsIntoItsFineBandAndKeepsTheNodesBeyond)
                     scene.coupling.sublist("Regions").get<double>(bound) + shift, 1e-12 * d)
             << bound;
       const auto to = build(grow.refined());
-      RCP<Thyra::VectorBase<double>> s[3];
-      for (int dv = 0; dv < 3; ++dv) {
-        s[dv] = Thyra::createMember(from->get_x_space());
-        from->restrictToUnknowns(*sample(from->particleModule(), field, dv), *sample(from->continuumModule(), field, dv),
-                                 *s[dv]);
-      }
-      ASSERT_LT(fieldError(*from, *s[0], *s[1], *s[2], field), 1e-12);
-      const double before = mechanicalEnergy(*from, *s[0], *s[1], *s[2]);
-      const WindowRefinement::State moved = grow.transfer(*from, *to, *s[0], *s[1], *s[2], 0.0);
-      EXPECT_LT(fieldError(*to, *moved.x, *moved.xDot, *moved.xDotDot, field), 1e-12);
+      const auto [before, after] = transferField(*from, *to, grow, field);
       // Round-off of sums of ~100 terms, as on the uniform mesh.
-      const double after = mechanicalEnergy(*to, *moved.x, *moved.xDot, *moved.xDotDot);
       EXPECT_NEAR(after, before, 1e-12 * before);
       if (Tpetra::getDefaultComm()->getRank() == 0)
         std::cout << "explicit mesh, " << (mirrored ? "Left" : "Right") << ", k = " << k << ": T + U relative change "
