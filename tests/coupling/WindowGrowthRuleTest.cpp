@@ -119,6 +119,58 @@ TEST(WindowGrowthRule, AxialStrainAheadOfTheWindowIsSeenInTheContinuum) {
   }
 }
 
+// Strain Gradient. A kink in the chain: bonds strained by epsilon up to particle j, the rest of
+// the bar displaced rigidly. Bonds j - 1 and j differ by epsilon over one spacing d, every other
+// pair by nothing, so the front is the outer point of that pair, s_{j+1} = (j + 1) d, for a
+// threshold of 0.5 epsilon / d, and there is none at 2 epsilon / d. Every kink j = 1 .. 12 of the
+// particle-only region: on 2 ranks one of them is the pair across the rank boundary (the
+// imported neighbour). A uniform strain has no gradient at all, where Axial Strain holds
+// everywhere. A kink in the continuum (elements of 2d strained beyond node 9, s = 32d): the pair
+// of elements at node 9 differs by epsilon over 2d: front s_10 = 34d at 0.25 epsilon / d, none at
+// 0.75 epsilon / d. Both orientations.
+TEST(WindowGrowthRule, StrainGradientFindsTheKinkNotTheStrain) {
+  const double eps = 1.0e-4, d = 1.0e-3;
+  for (bool mirrored : {false, true}) {
+    SCOPED_TRACE(mirrored ? "Left" : "Right");
+    auto all = test::coupledScene(longBar(mirrored));
+    const auto model = build(*all);
+    const double sign = mirrored ? -1.0 : 1.0;
+    auto v = state(*model, [](double) { return 0.0; });
+    const auto front = [&](const std::function<double(double)>& u, double threshold) {
+      auto list = refinement("Strain Gradient", "Gradient Threshold", threshold, 2);
+      return WindowGrowthRule(list, *model).front(*model, *state(*model, u), *v, 0.0);
+    };
+    for (int j = 1; j <= 12; ++j) {
+      const double sj = j * d;
+      const auto kink = [&](double x) { return sign * eps * std::min(sign * x, sj); };
+      EXPECT_NEAR(front(kink, 0.5 * eps / d), sj + d, 1e-15) << "kink at particle " << j;
+      EXPECT_EQ(front(kink, 2.0 * eps / d), -std::numeric_limits<double>::infinity()) << "kink at particle " << j;
+    }
+    const auto uniform = [&](double x) { return eps * x; };
+    EXPECT_EQ(front(uniform, 1e-6 * eps / d), -std::numeric_limits<double>::infinity());
+    auto strain = refinement("Axial Strain", "Threshold", 0.5 * eps, 2);
+    EXPECT_NEAR(WindowGrowthRule(strain, *model).front(*model, *state(*model, uniform), *v, 0.0), 34.0 * d, 1e-15);
+    const double s9 = 32.0 * d;
+    const auto continuum = [&](double x) { return sign * eps * std::max(sign * x - s9, 0.0); };
+    EXPECT_NEAR(front(continuum, 0.25 * eps / d), 34.0 * d, 1e-15);
+    EXPECT_EQ(front(continuum, 0.75 * eps / d), -std::numeric_limits<double>::infinity());
+  }
+}
+
+// The striker's contact is not a bond: the striker displaced alone (its contact cell compressed
+// by 5 um over ~0.7 mm, a strain of ~7e-3 next to bonds at rest) gives no gradient front.
+TEST(WindowGrowthRule, StrainGradientLeavesTheStrikersContactOut) {
+  auto all = Teuchos::getParametersFromXmlFile(std::string(GB_SOURCE_DIR) + "/input/coupled_striker_hits_chain.xml");
+  const auto model = build(*all);
+  const double R = 5.0e-4, delta0 = 5.0e-7, d = 2.0 * R - delta0, origin = 2.9985e-2;
+  const double xs = origin + 29.0 * d + R + 1.8e-4 + 1.0e-7;
+  const auto x = state(*model, [&](double X) { return std::abs(X - xs) < 1e-9 ? -5.0e-6 : 0.0; });
+  auto v = x->clone_v();
+  Thyra::assign(v.ptr(), 0.0);
+  auto list = refinement("Strain Gradient", "Gradient Threshold", 1e-3, 1);
+  EXPECT_EQ(WindowGrowthRule(list, *model).front(*model, *x, *v, 0.0), -std::numeric_limits<double>::infinity());
+}
+
 // The striker scene (Continuum Side = Left, s = -x): the striker's centre at rest is
 // x_s = Origin + 29 d + R + R_s + gap (Striker: the target's position, both radii and the gap),
 // and the mesh begins at its End, x = 40d (s_0 = -40d). The front is s(x_s + u_s) + D: moved by
@@ -156,4 +208,8 @@ TEST(WindowGrowthRule, BadListsAreRefusedNamingTheEntry) {
   EXPECT_NE(message(refinement("Axial Strain", "Distance", 1e-3, 2)).find("belongs to Criterion = \"Striker Distance\""),
             std::string::npos);
   EXPECT_NE(message(refinement("Striker Distance", "Distance", 1e-3, 2)).find("needs a striking body"), std::string::npos);
+  EXPECT_NE(message(refinement("Strain Gradient", "Threshold", 1e-3, 2)).find("belongs to Criterion = \"Axial Strain\""),
+            std::string::npos);
+  Teuchos::ParameterList noGradient = refinement("Strain Gradient", "Buffer Elements", 2, 2);
+  EXPECT_NE(message(noGradient).find("Gradient Threshold"), std::string::npos);
 }

@@ -164,6 +164,16 @@ add_test(NAME driver_striker_window_coupled_striker_window_grows_newmark
 set_tests_properties(driver_striker_window_coupled_striker_window_grows_newmark PROPERTIES
   LABELS "regression;agreement" TIMEOUT 300)
 
+# The same window grown by the Strain Gradient criterion (issue 15, criterion (c)): 1e-3 1/m, ~1e-3
+# of the impact front's gradient (peak strain ~1e-3 over ~1 mm). The same bounds; measured: 49
+# changes, the grains 2.1e-8 off the full chain's.
+add_test(NAME driver_striker_window_coupled_striker_window_grows_gradient
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_striker_window.py $<TARGET_FILE:grainbridge>
+          ${PROJECT_SOURCE_DIR}/input/coupled_striker_window_grows.xml ${GB_OUT}/striker_window_grows_gradient
+          --criterion "Strain Gradient" "Gradient Threshold=1e-3")
+set_tests_properties(driver_striker_window_coupled_striker_window_grows_gradient PROPERTIES
+  LABELS "regression;agreement" TIMEOUT 300)
+
 # A window that grows while bonds break (issue 15 on issue 14's scene): the breaking striker bar
 # with Coupling -> Refinement (Axial Strain 2e-7, 1e-3 of the wave's peak; 4 elements of buffer),
 # to 50 us: 9 changes, and bonds break after a change (the stepper's force-jump correction runs on

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """The coupled striker scenes against the same bar all in DE (issue 14).
 
-  check_striker_window.py EXE SCENE WORKDIR [--set PATH=VALUE]...
+  check_striker_window.py EXE SCENE WORKDIR [--criterion NAME ENTRY=VALUE] [--set PATH=VALUE]...
 
-(the --set values go to both runs, e.g. another stepper; those of Coupling/... to the coupled run only)
+(the --set values go to both runs, e.g. another stepper; those of Coupling/... to the coupled run
+only; --criterion replaces the scene's Coupling -> Refinement criterion and its entry, in a copy
+of the scene written to WORKDIR, since --set cannot remove the other criterion's entry)
 
 SCENE is a coupled scene with a striker and Coupling -> Continuum Side = Left (the DE window on
 the right, the continuum on the left, clamped at its first node x = 0). The reference is the
@@ -87,6 +89,21 @@ def full_chain_scene(scene, path):
     return offset
 
 
+def with_criterion(scene, path, name, entry):
+    """SCENE with its Refinement criterion replaced by NAME and ENTRY (KEY=VALUE, a double), to path."""
+    tree = ET.parse(scene)
+    refinement = sublist(sublist(tree.getroot(), "Coupling"), "Refinement")
+    if refinement is None:
+        fail(f"{scene}: --criterion needs a scene with Coupling -> Refinement")
+    for child in list(refinement):
+        if child.get("name") not in ("Buffer Elements", "Check Interval"):
+            refinement.remove(child)
+    key, value = entry.split("=", 1)
+    ET.SubElement(refinement, "Parameter", name="Criterion", type="string", value=name)
+    ET.SubElement(refinement, "Parameter", name=key, type="double", value=value)
+    tree.write(path)
+
+
 def timed(exe, scene, outdir, extra):
     start = time.perf_counter()
     # No plots: the comparison reads the tables only.
@@ -109,6 +126,10 @@ def main():
     extra = sys.argv[4:]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
+    if extra[:1] == ["--criterion"]:
+        copy = os.path.join(work, "scene.xml")
+        with_criterion(scene, copy, extra[1], extra[2])
+        scene, extra = copy, extra[3:]
     chain = os.path.join(work, "full_chain.xml")
     offset = full_chain_scene(scene, chain)
     # A --set of the Coupling list is the coupled run's alone (the chain has none).

@@ -5,12 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 #include <Teuchos_CommHelpers.hpp>
-#include <Tpetra_Import.hpp>
 
 #include "grainbridge/core/ParameterChecks.hpp"
+#include "grainbridge/coupling/CellAxialStrains.hpp"
 #include "grainbridge/coupling/RefinementCriterionRegistry.hpp"
 
 namespace grainbridge::coupling {
@@ -32,25 +31,9 @@ class AxialStrainCriterion final : public RefinementCriterion {
     const double sign = model.continuumSide().sign();
     double local = -std::numeric_limits<double>::infinity();
     for (const auto& [module, state] :
-         {std::pair{&model.particleModule(), &particles}, {&model.continuumModule(), &nodes}}) {
-      std::vector<long long> bodies;
-      for (const auto& body : module->points().bodies) bodies.push_back(body.point);
-      const ChainTopology& topo = module->topology();
-      // The weighted modules hold every dof free: the free map's local layout is the all-dof one.
-      Vector owned(topo.ownedDofMap()), overlap(topo.overlapDofMap());
-      Tpetra::deep_copy(owned, *state->q);
-      overlap.doImport(owned, *topo.overlapImporter(), Tpetra::INSERT);  // collective
-      auto q = overlap.getLocalViewHost(Tpetra::Access::ReadOnly);
-      const auto isBody = [&](long long p) { return std::find(bodies.begin(), bodies.end(), p) != bodies.end(); };
-      for (long long c = topo.firstCell(); c < topo.firstCell() + topo.numLocalCells(); ++c) {
-        if (!topo.ownsCell(c) || isBody(c) || isBody(c + 1)) continue;
-        double a[3] = {0, 0, 0}, b[3] = {0, 0, 0};
-        module->referencePosition(c, a);
-        module->referencePosition(c + 1, b);
-        const double strain = (q(topo.overlapDof(c + 1, 0), 0) - q(topo.overlapDof(c, 0), 0)) / (b[0] - a[0]);
-        if (std::abs(strain) >= threshold_) local = std::max({local, sign * a[0], sign * b[0]});
-      }
-    }
+         {std::pair{&model.particleModule(), &particles}, {&model.continuumModule(), &nodes}})
+      for (const CellAxialStrain& c : ownedCellAxialStrains(*module, *state->q))  // NaN (a contact) never holds
+        if (std::abs(c.strain) >= threshold_) local = std::max({local, sign * c.xa, sign * c.xb});
     double global = local;
     Teuchos::reduceAll<int, double>(*model.particleModule().topology().comm(), Teuchos::REDUCE_MAX, local,
                                     Teuchos::outArg(global));

@@ -6,6 +6,7 @@ namespace grainbridge::coupling {
 /// register<Name>(RefinementCriterionRegistry&), one line here names it.
 #define GRAINBRIDGE_REFINEMENT_CRITERIA(X) \
   X(AxialStrainCriterion)                  \
+  X(StrainGradientCriterion)               \
   X(StrikerDistanceCriterion)
 
 GRAINBRIDGE_DEFINE_REGISTRY(RefinementCriterionRegistry, refinementCriterionRegistry, "refinement criterion",
