@@ -6,8 +6,6 @@
 #include <cmath>
 #include <limits>
 
-#include <Teuchos_CommHelpers.hpp>
-
 #include "grainbridge/core/ParameterChecks.hpp"
 #include "grainbridge/coupling/CellAxialStrains.hpp"
 #include "grainbridge/coupling/RefinementCriterionRegistry.hpp"
@@ -29,15 +27,12 @@ class AxialStrainCriterion final : public RefinementCriterion {
   double front(const CoupledModelEvaluator& model, const CoupledModelEvaluator::ModuleState& particles,
                const CoupledModelEvaluator::ModuleState& nodes, double) const override {
     const double sign = model.continuumSide().sign();
-    double local = -std::numeric_limits<double>::infinity();
-    for (const auto& [module, state] :
-         {std::pair{&model.particleModule(), &particles}, {&model.continuumModule(), &nodes}})
-      for (const CellAxialStrain& c : ownedCellAxialStrains(*module, *state->q))  // NaN (a contact) never holds
-        if (std::abs(c.strain) >= threshold_) local = std::max({local, sign * c.xa, sign * c.xb});
-    double global = local;
-    Teuchos::reduceAll<int, double>(*model.particleModule().topology().comm(), Teuchos::REDUCE_MAX, local,
-                                    Teuchos::outArg(global));
-    return global;
+    return frontOverModules(model, particles, nodes, [&](const PhysicsModule& module, const Vector& q) {
+      double front = -std::numeric_limits<double>::infinity();
+      for (const CellAxialStrain& c : ownedCellAxialStrains(module, q))  // NaN (a contact) never holds
+        if (std::abs(c.strain) >= threshold_) front = std::max({front, sign * c.xa, sign * c.xb});
+      return front;
+    });
   }
 
  private:
@@ -47,17 +42,9 @@ class AxialStrainCriterion final : public RefinementCriterion {
 }  // namespace
 
 void registerAxialStrainCriterion(RefinementCriterionRegistry& registry) {
-  registry.add(
-      "Axial Strain", "a bond or an element whose axial strain magnitude reaches Threshold",
-      [] {
-        auto valid = Teuchos::rcp(new Teuchos::ParameterList("Refinement"));
-        valid->set("Threshold", 1.0e-3,
-                   "Axial Strain: |strain| (> 0, required) from which a bond or an element needs grains");
-        return Teuchos::RCP<const Teuchos::ParameterList>(valid);
-      },
-      [](const Teuchos::ParameterList& list) -> std::unique_ptr<RefinementCriterion> {
-        return std::make_unique<AxialStrainCriterion>(list);
-      });
+  addSingleEntryCriterion<AxialStrainCriterion>(
+      registry, "Axial Strain", "a bond or an element whose axial strain magnitude reaches Threshold", "Threshold", 1.0e-3,
+      "Axial Strain: |strain| (> 0, required) from which a bond or an element needs grains");
 }
 
 }  // namespace grainbridge::coupling

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Import.hpp>
 
 namespace grainbridge::coupling {
@@ -29,6 +30,19 @@ std::vector<CellAxialStrain> ownedCellAxialStrains(const PhysicsModule& module, 
     cells.push_back({c, a[0], b[0], strain});
   }
   return cells;
+}
+
+double frontOverModules(const CoupledModelEvaluator& model, const CoupledModelEvaluator::ModuleState& particles,
+                        const CoupledModelEvaluator::ModuleState& nodes,
+                        const std::function<double(const PhysicsModule&, const Vector&)>& moduleFront) {
+  double local = -std::numeric_limits<double>::infinity();
+  for (const auto& [module, state] :
+       {std::pair{&model.particleModule(), &particles}, {&model.continuumModule(), &nodes}})
+    local = std::max(local, moduleFront(*module, *state->q));
+  double global = local;
+  Teuchos::reduceAll<int, double>(*model.particleModule().topology().comm(), Teuchos::REDUCE_MAX, local,
+                                  Teuchos::outArg(global));
+  return global;
 }
 
 }  // namespace grainbridge::coupling

@@ -8,7 +8,6 @@
 #include <limits>
 #include <vector>
 
-#include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Import.hpp>
 #include <Tpetra_MultiVector.hpp>
 
@@ -36,14 +35,8 @@ class StrainGradientCriterion final : public RefinementCriterion {
   double front(const CoupledModelEvaluator& model, const CoupledModelEvaluator::ModuleState& particles,
                const CoupledModelEvaluator::ModuleState& nodes, double) const override {
     const double sign = model.continuumSide().sign();
-    double local = -std::numeric_limits<double>::infinity();
-    for (const auto& [module, state] :
-         {std::pair{&model.particleModule(), &particles}, {&model.continuumModule(), &nodes}})
-      local = std::max(local, moduleFront(*module, *state->q, sign));
-    double global = local;
-    Teuchos::reduceAll<int, double>(*model.particleModule().topology().comm(), Teuchos::REDUCE_MAX, local,
-                                    Teuchos::outArg(global));
-    return global;
+    return frontOverModules(model, particles, nodes,
+                            [&](const PhysicsModule& module, const Vector& q) { return moduleFront(module, q, sign); });
   }
 
  private:
@@ -90,18 +83,9 @@ class StrainGradientCriterion final : public RefinementCriterion {
 }  // namespace
 
 void registerStrainGradientCriterion(RefinementCriterionRegistry& registry) {
-  registry.add(
-      "Strain Gradient", "two neighbouring bonds or elements whose axial strains differ by Gradient Threshold per metre",
-      [] {
-        auto valid = Teuchos::rcp(new Teuchos::ParameterList("Refinement"));
-        valid->set("Gradient Threshold", 1.0,
-                   "Strain Gradient: |strain difference| / mean length of two neighbouring cells, in 1/m (> 0, "
-                   "required), from which they need grains");
-        return Teuchos::RCP<const Teuchos::ParameterList>(valid);
-      },
-      [](const Teuchos::ParameterList& list) -> std::unique_ptr<RefinementCriterion> {
-        return std::make_unique<StrainGradientCriterion>(list);
-      });
+  addSingleEntryCriterion<StrainGradientCriterion>(
+      registry, "Strain Gradient", "two neighbouring bonds or elements whose axial strains differ by Gradient Threshold per metre", "Gradient Threshold", 1.0,
+      "Strain Gradient: |strain difference| / mean length of two neighbouring cells, in 1/m (> 0, required), from which they need grains");
 }
 
 }  // namespace grainbridge::coupling

@@ -56,16 +56,9 @@ class StrikerDistanceCriterion final : public RefinementCriterion {
 }  // namespace
 
 void registerStrikerDistanceCriterion(RefinementCriterionRegistry& registry) {
-  registry.add(
-      "Striker Distance", "every point within Distance of a striking body's centre",
-      [] {
-        auto valid = Teuchos::rcp(new Teuchos::ParameterList("Refinement"));
-        valid->set("Distance", 1.0e-3, "Striker Distance: in m (> 0, required), from the body's centre toward the continuum");
-        return Teuchos::RCP<const Teuchos::ParameterList>(valid);
-      },
-      [](const Teuchos::ParameterList& list) -> std::unique_ptr<RefinementCriterion> {
-        return std::make_unique<StrikerDistanceCriterion>(list);
-      });
+  addSingleEntryCriterion<StrikerDistanceCriterion>(
+      registry, "Striker Distance", "every point within Distance of a striking body's centre", "Distance", 1.0e-3,
+      "Striker Distance: in m (> 0, required), from the body's centre toward the continuum");
 }
 
 }  // namespace grainbridge::coupling
