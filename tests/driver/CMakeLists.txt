@@ -174,6 +174,15 @@ add_test(NAME driver_striker_window_coupled_striker_window_grows_gradient
 set_tests_properties(driver_striker_window_coupled_striker_window_grows_gradient PROPERTIES
   LABELS "regression;agreement" TIMEOUT 300)
 
+# A window that grows into an explicit mesh (a fine band, graded elements beyond: the layout of
+# drivers/bench/striker_window_cost.py at N = 1000): the striker's record and the broken bonds are
+# the full chain's, and 1 and 2 ranks agree to 1e-12 (check_graded_window.py).
+add_test(NAME driver_graded_window
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_graded_window.py $<TARGET_FILE:grainbridge>
+          ${GB_OUT}/graded_window ${MPIEXEC_EXECUTABLE})
+set_tests_properties(driver_graded_window PROPERTIES PROCESSORS 2 LABELS "regression;mpi;agreement" TIMEOUT 300
+  ENVIRONMENT "${GB_MPI_TEST_ENVIRONMENT}")
+
 # A window that grows while bonds break (issue 15 on issue 14's scene): the breaking striker bar
 # with Coupling -> Refinement (Axial Strain 2e-7, 1e-3 of the wave's peak; 4 elements of buffer),
 # to 50 us: 9 changes, and bonds break after a change (the stepper's force-jump correction runs on
