@@ -170,7 +170,7 @@ set_tests_properties(driver_striker_window_coupled_striker_window_grows_newmark 
 add_test(NAME driver_striker_window_coupled_striker_window_grows_gradient
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_striker_window.py $<TARGET_FILE:grainbridge>
           ${PROJECT_SOURCE_DIR}/input/coupled_striker_window_grows.xml ${GB_OUT}/striker_window_grows_gradient
-          --criterion "Strain Gradient" "Gradient Threshold=1e-3")
+          --min-changes 49 --criterion "Strain Gradient" "Gradient Threshold=1e-3")
 set_tests_properties(driver_striker_window_coupled_striker_window_grows_gradient PROPERTIES
   LABELS "regression;agreement" TIMEOUT 300)
 
@@ -191,7 +191,7 @@ set_tests_properties(driver_graded_window PROPERTIES PROCESSORS 2 LABELS "regres
 add_test(NAME driver_striker_window_coupled_striker_breaks_bonds_grows
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_striker_window.py $<TARGET_FILE:grainbridge>
           ${PROJECT_SOURCE_DIR}/input/coupled_striker_breaks_bonds.xml ${GB_OUT}/striker_window_breaks_grows
-          --set "Coupling/Refinement/Criterion=Axial Strain" --set "Coupling/Refinement/Threshold=2e-7"
+          --min-changes 9 --set "Coupling/Refinement/Criterion=Axial Strain" --set "Coupling/Refinement/Threshold=2e-7"
           --set "Coupling/Refinement/Buffer Elements=4" --set "Piro/Central Difference/Final Time=5e-5")
 set_tests_properties(driver_striker_window_coupled_striker_breaks_bonds_grows PROPERTIES
   LABELS "regression;agreement" TIMEOUT 300)

@@ -7,7 +7,8 @@ executable, against the full chain and on 1 and 2 ranks (issue 15).
 The scenes are drivers/bench/striker_window_cost.py's at N = 1000 grains (its scene() function:
 the breaking striker bar, 30 grains of window on 60 elements of 2d and elements growing by 1.25
 up to 1000d to x = 0, Refinement by Axial Strain 2e-7 with a buffer of 4, 1e-4 s). Asserted:
-  - the window grows (window_changes.csv has rows) and the mesh it grows into is explicit;
+  - the window grows (window_changes.csv has rows) and the mesh the run wrote (nodes.csv) is the
+    scene's: elements of 2d next to the window, more than 20 times longer far from it;
   - the striker's force record (striker.csv) is the full chain's to 1e-9 of its largest value
     (measured: identical; the grains never see the overlap, as in check_striker_window.py);
   - the broken bonds, counted from the struck grain, and their steps are the full chain's;
@@ -46,9 +47,14 @@ def main():
     full, ad = runs["full-DE"], runs["adaptive"]
     if len(ad["changes"]) < 2:
         fail("the window did not grow")
-    with open(ad["path"]) as f:
-        if "Node Coordinates" not in f.read():
-            fail("the adaptive scene's mesh is not explicit")
+    # The mesh the run wrote (nodes.csv, its first step): graded, not uniform.
+    with open(os.path.join(work, "adaptive", "nodes.csv")) as f:
+        rows = list(swc.csv.DictReader(f))
+    xs = sorted(float(r["x0"]) for r in rows if int(r["step"]) == int(rows[0]["step"]))
+    lengths = [b - a for a, b in zip(xs, xs[1:])]
+    print(f"  the mesh written: {len(xs)} nodes, elements from {min(lengths) / swc.D:.3f} d to {max(lengths) / swc.D:.1f} d")
+    if not (abs(min(lengths) / swc.D - 2.0) < 1e-6 and max(lengths) > 20.0 * min(lengths)):
+        fail("the run's mesh is not the fine band and graded elements of the scene")
     peak = max(abs(v) for v in full["forces"].values())
     if sorted(full["forces"]) != sorted(ad["forces"]):
         fail("striker.csv: the two runs wrote other steps")

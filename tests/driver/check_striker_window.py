@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """The coupled striker scenes against the same bar all in DE (issue 14).
 
-  check_striker_window.py EXE SCENE WORKDIR [--criterion NAME ENTRY=VALUE] [--set PATH=VALUE]...
+  check_striker_window.py EXE SCENE WORKDIR [--min-changes N] [--criterion NAME ENTRY=VALUE] [--set PATH=VALUE]...
 
 (the --set values go to both runs, e.g. another stepper; those of Coupling/... to the coupled run
 only; --criterion replaces the scene's Coupling -> Refinement criterion and its entry, in a copy
-of the scene written to WORKDIR, since --set cannot remove the other criterion's entry)
+of the scene written to WORKDIR, since --set cannot remove the other criterion's entry; with
+--min-changes the window must change at least N times, and with breakable bonds a bond must
+break after the first change)
 
 SCENE is a coupled scene with a striker and Coupling -> Continuum Side = Left (the DE window on
 the right, the continuum on the left, clamped at its first node x = 0). The reference is the
@@ -92,7 +94,8 @@ def full_chain_scene(scene, path):
 def with_criterion(scene, path, name, entry):
     """SCENE with its Refinement criterion replaced by NAME and ENTRY (KEY=VALUE, a double), to path."""
     tree = ET.parse(scene)
-    refinement = sublist(sublist(tree.getroot(), "Coupling"), "Refinement")
+    coupling = sublist(tree.getroot(), "Coupling")
+    refinement = sublist(coupling, "Refinement") if coupling is not None else None
     if refinement is None:
         fail(f"{scene}: --criterion needs a scene with Coupling -> Refinement")
     for child in list(refinement):
@@ -126,6 +129,9 @@ def main():
     extra = sys.argv[4:]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
+    min_changes = 0
+    if extra[:1] == ["--min-changes"]:
+        min_changes, extra = int(extra[1]), extra[2:]
     if extra[:1] == ["--criterion"]:
         copy = os.path.join(work, "scene.xml")
         with_criterion(scene, copy, extra[1], extra[2])
@@ -153,9 +159,12 @@ def main():
 
     # Broken bonds.
     failures = os.path.join(work, "coupled", "bond_failures.csv")
+    chain_failures = os.path.join(work, "chain", "bond_failures.csv")
+    if os.path.exists(failures) != os.path.exists(chain_failures):
+        fail("only one of the two runs wrote bond_failures.csv (breakable bonds in one of them only?)")
     if os.path.exists(failures):
         _, bc = table(failures)
-        _, bd = table(os.path.join(work, "chain", "bond_failures.csv"))
+        _, bd = table(chain_failures)
         # On the Left a change adds its particles before the old ones: a row's bond id is in the
         # layout of its step, shifted by the particles added at the changes before that step.
         added = []
@@ -169,6 +178,8 @@ def main():
         print(f"  broken bonds (step, chain bond): coupled {coupled}, chain {full}")
         if coupled != full:
             fail("the coupled window breaks other bonds, or at other steps, than the full chain")
+        if min_changes and (not added or not any(step > added[0][0] for step, _ in coupled)):
+            fail("no bond breaks after a change of the window (the case is meant to break bonds on a grown window)")
 
     # The far field (printed).
     grains = [(x, q) for x, q, role in last_step(os.path.join(work, "chain", "particles.csv"), "qx") if role != "striker"]
@@ -196,6 +207,11 @@ def main():
     wworst = max(abs(q - min(grains, key=lambda g: abs(g[0] - x))[1]) for x, q in window) / scale
     print(f"  window (free grains): max |q_x - chain q_x| / max |q_x| = {wworst:.3e}")
     changes = os.path.join(work, "coupled", "window_changes.csv")
+    if min_changes:
+        rows = table(changes)[1] if os.path.exists(changes) else []
+        print(f"  window: {len(rows)} change(s), at least {min_changes} asked")
+        if len(rows) < min_changes:
+            fail(f"the window changed {len(rows)} time(s), fewer than the {min_changes} this case is for")
     if os.path.exists(changes):
         hw, rw = table(changes)
         before, after = hw.index("energy_before"), hw.index("energy_after")

@@ -155,12 +155,13 @@ WindowRefinement::WindowRefinement(const Scene& scene, int elements)
   // The k elements at the mesh's particle end (its last on the Left, its first on the Right)
   // become particles: sum_j h_j / d of them, each element holding a whole number.
   long long added = 0;
-  double length = 0.0;
-  for (long long j = 0; j < elements_; ++j) {
-    const long long e = left ? ne - 1 - j : j;
-    added += spacingsIn(mesh0, e, d, scene.continuum);
-    length += mesh0.elementLength(e);
-  }
+  for (long long j = 0; j < elements_; ++j) added += spacingsIn(mesh0, left ? ne - 1 - j : j, d, scene.continuum);
+  // L: on a uniform mesh k h, h = (End - Start) / N (the mesh is rebuilt from its list, so that
+  // form keeps a grown uniform scene what it always was); on another mesh the distance between the
+  // kept node and the removed end node (one rounding: the grown bound a lands on the kept node).
+  const auto& x = mesh0.nodes();
+  const double length = uniformForm ? elements_ * ((x.back() - x.front()) / static_cast<double>(ne))
+                                    : (left ? x[ne] - x[ne - elements_] : x[elements_] - x[0]);
   const double shift = side.sign() * length;  // in x, toward the continuum
 
   // The chain: sum_j p_j particles more at its continuum end (on the Left its origin moves).
@@ -188,7 +189,8 @@ WindowRefinement::WindowRefinement(const Scene& scene, int elements)
     const char* end = left ? "End" : "Start";
     mesh.set(end, (left ? mesh0.nodes().back() : mesh0.nodes().front()) + shift);
   } else {
-    const auto& x = mesh0.nodes();
+    // The uniform-form entries no longer describe it: removed, so that a dumped scene says one thing.
+    for (const char* entry : {"Start", "End", "Number of Elements", "Grading"}) mesh.remove(entry, false);
     mesh.set("Node Coordinates", left ? Teuchos::Array<double>(x.begin(), x.end() - elements_)
                                       : Teuchos::Array<double>(x.begin() + elements_, x.end()));
   }

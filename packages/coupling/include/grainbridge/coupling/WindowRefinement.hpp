@@ -25,10 +25,10 @@ class CoupledModelEvaluator;
 /// added there, at spacing d, so that they sit where the removed elements were). So the new
 /// layout is the old one with the roles of a strip of length L changed: continuum-only -> ghost
 /// overlap -> prescribed overlap -> particles only. Why whole elements and p_j integer: the nodes
-/// that remain are kept where they were (nothing is re-meshed or interpolated between meshes;
-/// docs/adaptivity.md) and the chain stays uniform. A uniform mesh stays in its uniform form
-/// (Start, End, Number of Elements); a graded or explicit one becomes the Node Coordinates that
-/// remain. The grown regions must again fit the mesh (the prescribed overlap [a, b] of whole
+/// that remain are kept (nothing is re-meshed or interpolated between meshes; docs/adaptivity.md)
+/// and the chain stays uniform. A uniform mesh stays in its uniform form (Start, End, Number of
+/// Elements; its nodes are rebuilt from them, so they move by round-off); a graded or explicit one
+/// becomes the Node Coordinates that remain, bit for bit. The grown regions must again fit the mesh (the prescribed overlap [a, b] of whole
 /// elements, OverlapRegions): on a mesh whose elements are equal over the overlap and the strip
 /// the window grows into (a fine band, coarse elements beyond) they do, and where the band ends
 /// the grown model is refused, which AdaptiveWindow reports as the mesh's limit.
