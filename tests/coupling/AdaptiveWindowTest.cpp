@@ -34,24 +34,7 @@ RCP<CoupledModelEvaluator> build(const WindowRefinement::Scene& scene) {
   return rcp(new CoupledModelEvaluator(copy.particles, copy.continuum, copy.coupling, Tpetra::getDefaultComm()));
 }
 
-/// x of \p model with the axial displacement u(X) at every point (other dofs 0).
-RCP<Thyra::VectorBase<double>> state(const CoupledModelEvaluator& model, const std::function<double(double)>& u) {
-  const auto sample = [&](const MechanicsModelEvaluator& module) {
-    auto v = rcp(new Vector(module.topology().ownedDofMap()));
-    auto view = v->getLocalViewHost(Tpetra::Access::OverwriteAll);
-    const auto& map = *module.topology().ownedDofMap();
-    for (size_t i = 0; i < view.extent(0); ++i) {
-      const GO dof = map.getGlobalElement(static_cast<LO>(i));
-      double x[3] = {0, 0, 0};
-      module.referencePosition(dof / 3, x);
-      view(i, 0) = dof % 3 == 0 ? u(x[0]) : 0.0;
-    }
-    return v;
-  };
-  auto x = Thyra::createMember(model.get_x_space());
-  model.restrictToUnknowns(*sample(model.particleModule()), *sample(model.continuumModule()), *x);
-  return x;
-}
+using test::axialState;
 
 Teuchos::ParameterList refinement(double threshold, int buffer, int interval) {
   Teuchos::ParameterList list("Refinement");
@@ -81,7 +64,7 @@ TEST(AdaptiveWindow, ChecksEveryCheckIntervalStepsAndGrowsAsTheRuleAsks) {
     SCOPED_TRACE(mirrored ? "Left" : "Right");
     Bar bar(mirrored);
     const double sign = mirrored ? -1.0 : 1.0;
-    const auto x = state(*bar.model, [&](double X) { return sign * eps * std::min(sign * X, 5.0 * d); });
+    const auto x = axialState(*bar.model, [&](double X) { return sign * eps * std::min(sign * X, 5.0 * d); });
     auto v = x->clone_v();
     Thyra::assign(v.ptr(), 0.0);
     auto list = refinement(0.5 * eps, 6, 3);
@@ -116,7 +99,7 @@ TEST(AdaptiveWindow, GrowsAsFarAsTheMeshAllowsAndIsThenSaturated) {
   for (bool mirrored : {false, true}) {
     SCOPED_TRACE(mirrored ? "Left" : "Right");
     Bar bar(mirrored);
-    const auto x = state(*bar.model, [&](double X) { return eps * X; });
+    const auto x = axialState(*bar.model, [&](double X) { return eps * X; });
     auto v = x->clone_v();
     Thyra::assign(v.ptr(), 0.0);
     auto list = refinement(0.5 * eps, 2, 1);
@@ -134,7 +117,7 @@ TEST(AdaptiveWindow, GrowsAsFarAsTheMeshAllowsAndIsThenSaturated) {
               std::string::npos)
         << window.saturation();
     window.apply(*growth, *bar.model, *x, *v, *v, 0.0);
-    EXPECT_FALSE(window.plan(*growth->model, 2, *state(*growth->model, [&](double X) { return eps * X; }), *v, 0.0))
+    EXPECT_FALSE(window.plan(*growth->model, 2, *axialState(*growth->model, [&](double X) { return eps * X; }), *v, 0.0))
         << "a saturated window is not checked again";
   }
 }

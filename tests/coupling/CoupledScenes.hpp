@@ -3,12 +3,15 @@
 /// \brief Parameter lists of coupled scenes for the coupling tests: the seed's layout (Fig. 4:
 /// 11 particles, 4 elements of two particle spacings) and its variants.
 
+#include <functional>
 #include <sstream>
 #include <string>
 
 #include <Teuchos_ParameterList.hpp>
+#include <Thyra_VectorBase.hpp>
 
 #include "ModelTesting.hpp"
+#include "grainbridge/coupling/CoupledModelEvaluator.hpp"
 
 namespace grainbridge::test {
 
@@ -158,6 +161,27 @@ inline std::string condition(const std::string& name, const std::string& type, c
      << "value=\"Constant\"/><Parameter name=\"Value\" type=\"double\" value=\"" << value
      << "\"/></ParameterList></ParameterList>";
   return os.str();
+}
+
+/// x of the coupled \p model whose every point has the axial displacement u(X) (other dofs 0): the
+/// states the refinement tests make for a criterion's closed-form front.
+inline RCP<Thyra::VectorBase<double>> axialState(const coupling::CoupledModelEvaluator& model,
+                                                 const std::function<double(double)>& u) {
+  const auto sample = [&](const MechanicsModelEvaluator& module) {
+    auto v = rcp(new Vector(module.topology().ownedDofMap()));
+    auto view = v->getLocalViewHost(Tpetra::Access::OverwriteAll);
+    const auto& map = *module.topology().ownedDofMap();
+    for (size_t i = 0; i < view.extent(0); ++i) {
+      const GO dof = map.getGlobalElement(static_cast<LO>(i));
+      double x[3] = {0, 0, 0};
+      module.referencePosition(dof / 3, x);
+      view(i, 0) = dof % 3 == 0 ? u(x[0]) : 0.0;
+    }
+    return v;
+  };
+  auto x = Thyra::createMember(model.get_x_space());
+  model.restrictToUnknowns(*sample(model.particleModule()), *sample(model.continuumModule()), *x);
+  return x;
 }
 
 }  // namespace grainbridge::test

@@ -36,24 +36,7 @@ RCP<CoupledModelEvaluator> build(Teuchos::ParameterList& all) {
                                        all.sublist("Coupling"), Tpetra::getDefaultComm()));
 }
 
-/// x of the coupled model whose every point has the axial displacement u(X) (other dofs 0).
-RCP<Thyra::VectorBase<double>> state(const CoupledModelEvaluator& model, const std::function<double(double)>& u) {
-  const auto sample = [&](const MechanicsModelEvaluator& module) {
-    auto v = rcp(new Vector(module.topology().ownedDofMap()));
-    auto view = v->getLocalViewHost(Tpetra::Access::OverwriteAll);
-    const auto& map = *module.topology().ownedDofMap();
-    for (size_t i = 0; i < view.extent(0); ++i) {
-      const GO dof = map.getGlobalElement(static_cast<LO>(i));
-      double x[3] = {0, 0, 0};
-      module.referencePosition(dof / 3, x);
-      view(i, 0) = dof % 3 == 0 ? u(x[0]) : 0.0;
-    }
-    return v;
-  };
-  auto x = Thyra::createMember(model.get_x_space());
-  model.restrictToUnknowns(*sample(model.particleModule()), *sample(model.continuumModule()), *x);
-  return x;
-}
+using test::axialState;
 
 Teuchos::ParameterList refinement(const std::string& criterion, const char* entry, double value, int buffer) {
   Teuchos::ParameterList list("Refinement");
@@ -81,7 +64,7 @@ TEST(WindowGrowthRule, AxialStrainInTheBondsGivesItsFrontAndTheElementsToGrow) {
     // end at particle 20 (s = 0). Either way the DE-only end is at s = 0 and s_j = 5d.
     const double sj = 5.0 * d, s0 = 14.0 * d;
     const auto u = [&](double x) { return sign * eps * std::min(sign * x, sj); };
-    const auto x = state(*model, u);
+    const auto x = axialState(*model, u);
     auto v = x->clone_v();
     Thyra::assign(v.ptr(), 0.0);
     for (const auto& [buffer, k] : {std::pair{2, 0}, {6, 2}}) {
@@ -109,7 +92,7 @@ TEST(WindowGrowthRule, AxialStrainAheadOfTheWindowIsSeenInTheContinuum) {
     const auto model = build(*all);
     const double sign = mirrored ? -1.0 : 1.0;
     const double s9 = 32.0 * d;
-    const auto x = state(*model, [&](double x) { return sign * eps * std::max(sign * x - s9, 0.0); });
+    const auto x = axialState(*model, [&](double x) { return sign * eps * std::max(sign * x - s9, 0.0); });
     auto v = x->clone_v();
     Thyra::assign(v.ptr(), 0.0);
     auto list = refinement("Axial Strain", "Threshold", 0.5 * eps, 2);
@@ -135,10 +118,10 @@ TEST(WindowGrowthRule, StrainGradientFindsTheKinkNotTheStrain) {
     auto all = test::coupledScene(longBar(mirrored));
     const auto model = build(*all);
     const double sign = mirrored ? -1.0 : 1.0;
-    auto v = state(*model, [](double) { return 0.0; });
+    auto v = axialState(*model, [](double) { return 0.0; });
     const auto front = [&](const std::function<double(double)>& u, double threshold) {
       auto list = refinement("Strain Gradient", "Gradient Threshold", threshold, 2);
-      return WindowGrowthRule(list, *model).front(*model, *state(*model, u), *v, 0.0);
+      return WindowGrowthRule(list, *model).front(*model, *axialState(*model, u), *v, 0.0);
     };
     for (int j = 1; j <= 12; ++j) {
       const double sj = j * d;
@@ -149,7 +132,7 @@ TEST(WindowGrowthRule, StrainGradientFindsTheKinkNotTheStrain) {
     const auto uniform = [&](double x) { return eps * x; };
     EXPECT_EQ(front(uniform, 1e-6 * eps / d), -std::numeric_limits<double>::infinity());
     auto strain = refinement("Axial Strain", "Threshold", 0.5 * eps, 2);
-    EXPECT_NEAR(WindowGrowthRule(strain, *model).front(*model, *state(*model, uniform), *v, 0.0), 34.0 * d, 1e-15);
+    EXPECT_NEAR(WindowGrowthRule(strain, *model).front(*model, *axialState(*model, uniform), *v, 0.0), 34.0 * d, 1e-15);
     const double s9 = 32.0 * d;
     const auto continuum = [&](double x) { return sign * eps * std::max(sign * x - s9, 0.0); };
     EXPECT_NEAR(front(continuum, 0.25 * eps / d), 34.0 * d, 1e-15);
@@ -164,7 +147,7 @@ TEST(WindowGrowthRule, StrainGradientLeavesTheStrikersContactOut) {
   const auto model = build(*all);
   const double R = 5.0e-4, delta0 = 5.0e-7, d = 2.0 * R - delta0, origin = 2.9985e-2;
   const double xs = origin + 29.0 * d + R + 1.8e-4 + 1.0e-7;
-  const auto x = state(*model, [&](double X) { return std::abs(X - xs) < 1e-9 ? -5.0e-6 : 0.0; });
+  const auto x = axialState(*model, [&](double X) { return std::abs(X - xs) < 1e-9 ? -5.0e-6 : 0.0; });
   auto v = x->clone_v();
   Thyra::assign(v.ptr(), 0.0);
   auto list = refinement("Strain Gradient", "Gradient Threshold", 1e-3, 1);
@@ -183,7 +166,7 @@ TEST(WindowGrowthRule, StrikerDistanceFollowsTheStriker) {
   const double xs = origin + 29.0 * d + R + 1.8e-4 + 1.0e-7, us = -5.0e-6, D = 2.47e-2, h = 2.0 * d;
   const double s0 = -3.998e-2;
   const auto body = model->particleModule().points().bodies.at(0).point;
-  const auto x = state(*model, [&](double X) { return std::abs(X - xs) < 1e-9 ? us : 0.0; });
+  const auto x = axialState(*model, [&](double X) { return std::abs(X - xs) < 1e-9 ? us : 0.0; });
   auto v = x->clone_v();
   Thyra::assign(v.ptr(), 0.0);
   auto list = refinement("Striker Distance", "Distance", D, 1);

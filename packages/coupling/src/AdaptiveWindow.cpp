@@ -32,9 +32,10 @@ std::optional<AdaptiveWindow::Growth> AdaptiveWindow::plan(const CoupledModelEva
                                                            const Thyra::VectorBase<double>& x,
                                                            const Thyra::VectorBase<double>& xDot, double t) {
   if (!saturation_.empty() || step % rule_.checkInterval() != 0) return std::nullopt;
-  const int asked = rule_.elementsToGrow(current, x, xDot, t);
+  const double f = rule_.front(current, x, xDot, t);  // collective, once per check
+  const int asked = rule_.elementsFor(current, f);
   if (asked == 0) return std::nullopt;
-  const double front = current.continuumSide().sign() * rule_.front(current, x, xDot, t);
+  const double front = current.continuumSide().sign() * f;
   // The largest growth the mesh can give, from the one asked for down. Every rank builds the
   // same lists and decides the same.
   for (int k = asked; k >= 1; --k) {

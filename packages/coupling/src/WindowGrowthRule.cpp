@@ -58,7 +58,10 @@ double WindowGrowthRule::front(const CoupledModelEvaluator& model, const Thyra::
 
 int WindowGrowthRule::elementsToGrow(const CoupledModelEvaluator& model, const Thyra::VectorBase<double>& x,
                                      const Thyra::VectorBase<double>& xDot, double t) const {
-  const double f = front(model, x, xDot, t);
+  return elementsFor(model, front(model, x, xDot, t));
+}
+
+int WindowGrowthRule::elementsFor(const CoupledModelEvaluator& model, double f) const {
   if (!(f > -std::numeric_limits<double>::infinity())) return 0;
   // Where the continuum begins: the node of smallest s, and its element's length (every rank
   // knows every node's reference position).

@@ -44,6 +44,8 @@ class WindowGrowthRule {
   /// Collective: the criterion's front at that state (-infinity where it holds nowhere).
   double front(const CoupledModelEvaluator& model, const Thyra::VectorBase<double>& x,
                const Thyra::VectorBase<double>& xDot, double t) const;
+  /// k for a front \p f of \p model (elementsToGrow = elementsFor(front)); local, no communication.
+  int elementsFor(const CoupledModelEvaluator& model, double f) const;
   int bufferElements() const { return buffer_; }
   /// Steps between two checks during a run (coupling::AdaptiveWindow).
   int checkInterval() const { return checkInterval_; }
